@@ -1,0 +1,65 @@
+"""The ``comres`` command. Each sub-command lives in its own module with ``register(sub)``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from comres import __version__
+
+#: Sub-command modules; each defines ``register(subparsers)`` which adds a parser whose
+#: ``func`` default takes the parsed namespace and returns an exit code.
+COMMAND_MODULES = (
+    "comres.cli.run_cmd",
+    "comres.cli.render_cmd",
+    "comres.cli.backend_cmd",
+    "comres.cli.bench_cmd",
+    "comres.cli.report_cmd",
+)
+
+
+class CliError(Exception):
+    """A user error: printed as one line, exit code 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="comres",
+        description="Coordinated multi-robot exploration and search (COMRES-VLM and baselines).",
+    )
+    parser.add_argument("--version", action="version", version=f"comres {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for mod_name in COMMAND_MODULES:
+        try:
+            mod = importlib.import_module(mod_name)
+        except ModuleNotFoundError as exc:
+            if exc.name == mod_name:
+                continue
+            raise
+        mod.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the process exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        code: int = args.func(args)
+        return code
+    except (CliError, ValueError, FileNotFoundError) as exc:
+        print(f"comres {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"comres {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,60 @@
+"""Planners registered by name, so the CLI, the benchmark and user code find them the same way."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+from comres.planners.base import Coordinator
+
+__all__ = ["available_planners", "make_planner", "register"]
+
+_REGISTRY: dict[str, Callable[..., Coordinator]] = {}
+_BUILTIN_MODULES = (
+    "comres.planners.greedy",
+    "comres.planners.hungarian",
+    "comres.planners.burgard",
+    "comres.planners.racer",
+    "comres.planners.aep_dvc",
+    "comres.planners.comres_vlm",
+)
+
+C = TypeVar("C", bound=type[Coordinator])
+
+
+def register(name: str) -> Callable[[C], C]:
+    """Class decorator: register a :class:`Coordinator` subclass under ``name``."""
+
+    def deco(cls: C) -> C:
+        if name in _REGISTRY and _REGISTRY[name] is not cls:
+            raise ValueError(f"a planner named {name!r} is already registered")
+        cls.name = name
+        _REGISTRY[name] = cls
+        return cls
+
+    return deco
+
+
+def _load_builtins() -> None:
+    import importlib
+
+    for mod in _BUILTIN_MODULES:
+        try:
+            importlib.import_module(mod)
+        except ModuleNotFoundError as exc:  # a planner not written yet, or its extra missing
+            if exc.name != mod:
+                raise
+
+
+def available_planners() -> list[str]:
+    """Names of every registered planner, sorted."""
+    _load_builtins()
+    return sorted(_REGISTRY)
+
+
+def make_planner(name: str, **options: Any) -> Coordinator:
+    """Build the planner registered as ``name`` with keyword ``options``."""
+    _load_builtins()
+    if name not in _REGISTRY:
+        raise ValueError(f"unknown planner {name!r}; available: {', '.join(sorted(_REGISTRY))}")
+    return _REGISTRY[name](**options)

@@ -1,0 +1,1 @@
+"""Ground-truth worlds: cell codes, the building generator and map containers."""

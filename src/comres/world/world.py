@@ -1,0 +1,156 @@
+"""The ground-truth world container: never seen by planners, only by the simulator, the sensor
+and the metrics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+from comres.world.cells import FREE, OCCUPIED, Position
+
+__all__ = ["GUARANTEED_RADIUS", "Room", "World"]
+
+#: Radius (cells) of the always-known disc around a robot (reference ``GUARANTEED_RADIUS``).
+GUARANTEED_RADIUS = 2
+
+
+@dataclass(frozen=True, slots=True)
+class Room:
+    """An axis-aligned room of a generated building: rows ``row0..row1-1``, cols ``col0..col1-1``.
+
+    ``side`` is ``"top"`` (rows above the corridor, smaller row numbers) or ``"bottom"``.
+    """
+
+    row0: int
+    col0: int
+    row1: int
+    col1: int
+    side: str
+    door_cols: tuple[int, int] = (0, 0)
+
+    def contains(self, pos: Position) -> bool:
+        """Whether ``pos`` lies inside the room."""
+        return self.row0 <= pos[0] < self.row1 and self.col0 <= pos[1] < self.col1
+
+
+def disc_offsets(radius: float) -> np.ndarray:
+    """Offsets ``(k, 2)`` with ``dr**2 + dc**2 <= radius**2``."""
+    r = int(np.floor(radius))
+    dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
+    keep = dr**2 + dc**2 <= radius**2
+    return np.stack([dr[keep], dc[keep]], axis=1)
+
+
+@dataclass(frozen=True, eq=False)
+class World:
+    """Ground truth of one environment.
+
+    Parameters
+    ----------
+    ground_truth : (H, W) ndarray of int8
+        Only FREE (0) and OCCUPIED (100).
+    name : str
+        Human-readable id (scale and seed, or the map file).
+    entrance : (row, col) or None
+        Where a team starts by default (the corridor's entrance for generated buildings).
+    corridor_rows : (row0, row1) or None
+        Free rows ``row0..row1-1`` of the main corridor, when known.
+    rooms : tuple of Room
+        The rooms of a generated building (empty for loaded maps).
+    resolution : float
+        Metres per cell (informational).
+    """
+
+    ground_truth: np.ndarray
+    name: str = "world"
+    entrance: Position | None = None
+    corridor_rows: tuple[int, int] | None = None
+    rooms: tuple[Room, ...] = ()
+    resolution: float = 1.0
+    meta: dict[str, object] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        gt = self.ground_truth
+        if gt.ndim != 2 or gt.dtype != np.int8:
+            raise ValueError(f"ground truth must be a 2-D int8 array, got {gt.dtype} {gt.shape}")
+        bad = ~np.isin(gt, (FREE, OCCUPIED))
+        if bad.any():
+            raise ValueError("ground truth may hold only FREE (0) and OCCUPIED (100) cells")
+        if not (gt == FREE).any():
+            raise ValueError("the map has no free cells")
+        gt.setflags(write=False)
+
+    @classmethod
+    def from_array(cls, walls: np.ndarray, **kwargs: object) -> World:
+        """Build from an array with 0 = free and anything else = wall (the reference format)."""
+        arr = np.asarray(walls)
+        if arr.ndim == 3:
+            arr = arr[..., 0]
+        if arr.ndim != 2:
+            raise ValueError(f"a map array must be 2-D, got shape {arr.shape}")
+        gt = np.where(arr == 0, FREE, OCCUPIED).astype(np.int8)
+        return cls(gt, **kwargs)  # type: ignore[arg-type]
+
+    @classmethod
+    def from_npy(cls, path: str | Path, **kwargs: object) -> World:
+        """Load a ``.npy`` array (0 free, 1 wall)."""
+        p = Path(path)
+        try:
+            arr = np.load(p, allow_pickle=False)
+        except (OSError, ValueError) as exc:
+            raise ValueError(f"cannot read map array {p}: {exc}") from exc
+        kwargs.setdefault("name", p.stem)
+        return cls.from_array(arr, **kwargs)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(H, W)``."""
+        return (int(self.ground_truth.shape[0]), int(self.ground_truth.shape[1]))
+
+    @cached_property
+    def free(self) -> np.ndarray:
+        """``(H, W)`` bool, True on free cells."""
+        out: np.ndarray = self.ground_truth == FREE
+        return out
+
+    @cached_property
+    def reachable(self) -> np.ndarray:
+        """Free cells in the 8-connected component of the entrance (else the largest one)."""
+        labels, n = ndimage.label(self.free, structure=np.ones((3, 3), bool))
+        if n == 1:
+            out: np.ndarray = labels == 1
+            return out
+        if self.entrance is not None and labels[self.entrance] > 0:
+            return labels == labels[self.entrance]
+        sizes = np.bincount(labels.ravel())
+        sizes[0] = 0
+        return labels == int(np.argmax(sizes))
+
+    @cached_property
+    def observable(self) -> np.ndarray:
+        """Cells the sensor can observe from some reachable cell (the paper's G minus G_res).
+
+        Rays pass only free cells and stop at the first wall, which is 8-adjacent to a free
+        cell; the guaranteed disc adds every cell within radius 2. So the observable set is
+        the reachable free space dilated by the radius-2 disc, clipped to the map.
+        """
+        off = disc_offsets(GUARANTEED_RADIUS)
+        r = GUARANTEED_RADIUS
+        struct = np.zeros((2 * r + 1, 2 * r + 1), bool)
+        struct[off[:, 0] + r, off[:, 1] + r] = True
+        out: np.ndarray = ndimage.binary_dilation(self.reachable, structure=struct)
+        return out
+
+    @cached_property
+    def n_observable(self) -> int:
+        """Number of observable cells (denominator of the paper's coverage)."""
+        return int(self.observable.sum())
+
+    @cached_property
+    def n_reachable_free(self) -> int:
+        """Number of reachable free cells (denominator of the reference coverage)."""
+        return int(self.reachable.sum())
