@@ -23,7 +23,11 @@ if TYPE_CHECKING:
     from comres.perception.frontiers import FrontierCluster
     from comres.perception.skeleton import SkeletonGraph
 
+#: Euclidean distance (cells) within which a waypoint counts as reached (reference value).
+REACHED_DISTANCE = 1.5
+
 __all__ = [
+    "REACHED_DISTANCE",
     "CoordinationInput",
     "Coordinator",
     "LocalInput",
@@ -103,7 +107,9 @@ class TaskSpec:
         if self.kind not in ("explore", "search"):
             raise ValueError(f"task must be 'explore' or 'search', got {self.kind!r}")
         if not (0 < self.coverage_threshold <= 1):
-            raise ValueError(f"coverage_threshold must lie in (0, 1], got {self.coverage_threshold}")
+            raise ValueError(
+                f"coverage_threshold must lie in (0, 1], got {self.coverage_threshold}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -272,6 +278,8 @@ class Coordinator(ABC):
 
         The default is the paper's local backup controller: the frontier cluster of the robot's
         own map whose representative is nearest (Euclidean), ties to the lower cluster id.
+        Representatives already within the reached distance (1.5 cells) are skipped: going
+        there would not move the robot, and a robot that stands still never turns to see.
         """
         return nearest_frontier_waypoint(inp)
 
@@ -284,5 +292,8 @@ def nearest_frontier_waypoint(inp: LocalInput) -> list[Position]:
     reps = np.array([c.representative for c in clusters], dtype=float)
     here = np.asarray(inp.robot.position, dtype=float)
     d2 = ((reps - here) ** 2).sum(axis=1)
+    d2[d2 < REACHED_DISTANCE**2] = np.inf
     best = int(np.argmin(d2))
+    if not np.isfinite(d2[best]):
+        return []
     return [clusters[best].representative]

@@ -132,17 +132,15 @@ class World:
 
     @cached_property
     def observable(self) -> np.ndarray:
-        """Cells the sensor can observe from some reachable cell (the paper's G minus G_res).
+        """Cells the field-of-view sensor can observe from some reachable cell (G minus G_res).
 
         Rays pass only free cells and stop at the first wall, which is 8-adjacent to a free
-        cell; the guaranteed disc adds every cell within radius 2. So the observable set is
-        the reachable free space dilated by the radius-2 disc, clipped to the map.
+        cell, so the observable set is the reachable free space dilated by one cell (3x3),
+        clipped to the map. Walls deeper than that are seen only through the radius-2
+        guaranteed disc while standing next to them; they are treated as part of G_res (see
+        docs/deviations.md, D1).
         """
-        off = disc_offsets(GUARANTEED_RADIUS)
-        r = GUARANTEED_RADIUS
-        struct = np.zeros((2 * r + 1, 2 * r + 1), bool)
-        struct[off[:, 0] + r, off[:, 1] + r] = True
-        out: np.ndarray = ndimage.binary_dilation(self.reachable, structure=struct)
+        out: np.ndarray = ndimage.binary_dilation(self.reachable, structure=np.ones((3, 3), bool))
         return out
 
     @cached_property

@@ -1,0 +1,45 @@
+"""``greedy``: every robot to its nearest frontier cluster, conflicts avoided.
+
+Robots choose in id order; each takes the cluster representative with the smallest geodesic
+distance on the fused map (unknown passable) among those not yet taken, so two robots never
+head for the same cluster while there are enough clusters. This is the uncoordinated
+nearest-frontier baseline of the paper's related work.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from comres.navigation.astar import distance_field
+from comres.planners.base import REACHED_DISTANCE, CoordinationInput, Coordinator, Plan
+from comres.planners.registry import register
+
+__all__ = ["GreedyPlanner"]
+
+
+@register("greedy")
+class GreedyPlanner(Coordinator):
+    """Nearest frontier per robot, without two robots on one cluster."""
+
+    def plan(self, inp: CoordinationInput) -> Plan:
+        """One waypoint per robot: its nearest untaken frontier representative."""
+        clusters = inp.frontiers
+        if not clusters:
+            return Plan()
+        reps = np.array([c.representative for c in clusters])
+        taken: set[int] = set()
+        waypoints = {}
+        for robot in inp.robots:
+            dist = distance_field(inp.global_map, [robot.position]).astype(float)
+            d = dist[reps[:, 0], reps[:, 1]]
+            d[d < 0] = np.inf
+            near = ((reps - np.asarray(robot.position)) ** 2).sum(axis=1)
+            d[near < REACHED_DISTANCE**2] = np.inf
+            if len(taken) < len(clusters):
+                d[list(taken)] = np.inf
+            k = int(np.argmin(d))
+            if not np.isfinite(d[k]):
+                continue
+            taken.add(k)
+            waypoints[robot.id] = [(int(reps[k, 0]), int(reps[k, 1]))]
+        return Plan(waypoints=waypoints)

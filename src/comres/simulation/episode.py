@@ -1,0 +1,408 @@
+"""The episode loop (the paper's Algorithm 1) and the simulator that runs it.
+
+Order of one step ``t``:
+
+1. Coordination when ``t % t_h == 0`` (so at step 0, before the first move, then every
+   ``t_h``): fuse the local maps (element-wise max: occupied > free > unknown), share the fused
+   map with every robot, build a :class:`CoordinationInput`, call the planner (timed with
+   ``perf_counter``), validate the plan and hand each robot its queue.
+2. Each robot, in an order rotating with ``t``: if its queue is empty it asks the planner's
+   local rule on its own map (the backup controller); then it moves (see
+   :mod:`comres.simulation.motion`) and senses after every move.
+3. ``t += 1``; coverage is recorded; the task is checked on the union of all robots' knowledge.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+
+from comres.navigation.astar import distance_field
+from comres.planners.base import CoordinationInput, Coordinator, LocalInput, Plan, RobotSpec
+from comres.sensing.sensor import observe
+from comres.simulation.config import EpisodeConfig, EpisodeResult
+from comres.simulation.motion import Mover
+from comres.simulation.robot import Robot
+from comres.simulation.starts import default_starts, default_target
+from comres.world.cells import OCCUPIED, Position
+from comres.world.world import World
+
+__all__ = ["EpisodeConfig", "EpisodeResult", "Simulator", "run_episode"]
+
+
+class Simulator:
+    """A running episode. Ground truth stays here; planners see snapshots only."""
+
+    def __init__(self, world: World, planner: Coordinator, config: EpisodeConfig) -> None:
+        self.world = world
+        self.planner = planner
+        self.config = config
+        seeds = np.random.SeedSequence(config.seed).spawn(3)
+        self._heading_rng = np.random.default_rng(seeds[0])
+        self._target_rng = np.random.default_rng(seeds[1])
+        self.walls = world.ground_truth == OCCUPIED
+        self._gt_flat = world.ground_truth.ravel()
+        specs = self._team_specs()
+        starts = (
+            list(config.starts)
+            if config.starts is not None
+            else default_starts(world, len(specs), min_gap=max(2.0, max(s.d_safe for s in specs)))
+        )
+        self._check_starts(starts, specs)
+        if config.headings is not None:
+            headings = [float(h) for h in config.headings]
+        else:
+            headings = list(self._heading_rng.uniform(-math.pi, math.pi, size=len(specs)))
+        self.robots = [
+            Robot.spawn(i, tuple(map(int, p)), headings[i], specs[i], world.shape)  # type: ignore[arg-type]
+            for i, p in enumerate(starts)
+        ]
+        self.starts: list[Position] = [r.position for r in self.robots]
+        self.target: Position | None = None
+        if config.task.kind == "search":
+            self.target = config.target or default_target(world, self._target_rng)
+            self._check_target(self.target)
+        self.step = 0
+        self.known_union = np.zeros(world.shape, dtype=bool)
+        self._obs_flat = world.observable.ravel()
+        self._reach_flat = world.reachable.ravel()
+        self._known_observable = 0
+        self._known_reachable_free = 0
+        self.coverage_curve: list[float] = []
+        self.coordination_seconds: list[float] = []
+        self.fallbacks = 0
+        self.plan_totals = {k: 0 for k in ("model_calls", "tokens_in", "tokens_out", "retries")}
+        self.plan_totals |= {"repairs": 0, "plan_fallbacks": 0, "dropped": 0}
+        self._pending: list[tuple[int, Plan]] = []
+        self._idle_until: dict[int, int] = {}
+        self.mover = Mover(self.walls, self._sense)
+        planner.reset(n_robots=len(self.robots), shape=world.shape, rng=seeds[2])
+        for robot in self.robots:
+            self._sense(robot)
+        self.coverage_curve.append(self.coverage)
+
+    def _team_specs(self) -> list[RobotSpec]:
+        cfg = self.config
+        if cfg.specs is not None:
+            return list(cfg.specs)
+        n = cfg.n_robots or (len(cfg.starts) if cfg.starts else None)
+        if n is None:
+            n = int(self.world.meta.get("robots", 2))  # type: ignore[call-overload]
+        return [RobotSpec() for _ in range(n)]
+
+    def _check_starts(self, starts: list[Position], specs: list[RobotSpec]) -> None:
+        if len(starts) != len(specs):
+            raise ValueError(f"{len(starts)} start cells for {len(specs)} robots")
+        h, w = self.world.shape
+        for i, (r, c) in enumerate(starts):
+            if not (0 <= r < h and 0 <= c < w):
+                raise ValueError(f"start {i} ({r}, {c}) lies outside the {h}x{w} map")
+            if not self.world.reachable[r, c]:
+                why = "inside a wall" if self.walls[r, c] else "outside the reachable free space"
+                raise ValueError(f"start {i} ({r}, {c}) is {why}")
+        for i in range(len(starts)):
+            for j in range(i + 1, len(starts)):
+                d = math.dist(starts[i], starts[j])
+                if d < max(specs[i].d_safe, specs[j].d_safe, 1.0):
+                    raise ValueError(
+                        f"starts {i} {starts[i]} and {j} {starts[j]} are {d:.2f} cells apart, "
+                        "closer than the safety distance"
+                    )
+
+    def _check_target(self, target: Position) -> None:
+        h, w = self.world.shape
+        r, c = target
+        if not (0 <= r < h and 0 <= c < w):
+            raise ValueError(f"target ({r}, {c}) lies outside the {h}x{w} map")
+        if not self.world.observable[r, c]:
+            raise ValueError(f"target ({r}, {c}) can never be observed from the reachable space")
+
+    # -- sensing and knowledge ------------------------------------------------------------
+    def _sense(self, robot: Robot) -> None:
+        idx = observe(
+            self.walls,
+            robot.position,
+            robot.heading,
+            sensor_range=robot.spec.sensor_range,
+            fov=robot.spec.fov,
+        )
+        robot.local_map.ravel()[idx] = self._gt_flat[idx]
+        new = idx[~self.known_union.ravel()[idx]]
+        if new.size:
+            self.known_union.ravel()[new] = True
+            self._known_observable += int(self._obs_flat[new].sum())
+            self._known_reachable_free += int(self._reach_flat[new].sum())
+
+    @property
+    def coverage(self) -> float:
+        """Paper coverage: known cells over observable cells."""
+        return self._known_observable / self.world.n_observable
+
+    @property
+    def coverage_reference(self) -> float:
+        """Reference coverage: known free over reachable free cells."""
+        return self._known_reachable_free / self.world.n_reachable_free
+
+    def fused_map(self) -> np.ndarray:
+        """Element-wise union of every robot's map (occupied > free > unknown)."""
+        out: np.ndarray = np.maximum.reduce([r.local_map for r in self.robots])
+        return out
+
+    def done(self) -> bool:
+        """Whether the task is complete."""
+        cfg = self.config
+        if cfg.task.kind == "search":
+            assert self.target is not None
+            return bool(self.known_union[self.target])
+        cov = self.coverage if cfg.coverage == "paper" else self.coverage_reference
+        return cov >= cfg.task.coverage_threshold - 1e-12
+
+    # -- coordination ---------------------------------------------------------------------
+    def _coordinate(self, observer: Any) -> None:
+        fused = self.fused_map()
+        if self.config.share_maps:
+            for r in self.robots:
+                r.local_map[...] = fused
+        view = fused.copy()
+        view.setflags(write=False)
+        inp = CoordinationInput(
+            step=self.step,
+            global_map=view,
+            robots=tuple(r.snapshot() for r in self.robots),
+            task=self.config.task,
+            t_h=self.config.t_h,
+            c_max=self.config.c_max,
+            start_positions=tuple(self.starts),
+        )
+        t0 = time.perf_counter()
+        plan = self.planner.plan(inp)
+        seconds = time.perf_counter() - t0
+        self.coordination_seconds.append(seconds)
+        if not plan.diagnostics.wall_seconds:
+            plan.diagnostics.wall_seconds = seconds
+        d = plan.diagnostics
+        for key in ("model_calls", "tokens_in", "tokens_out", "retries", "repairs", "dropped"):
+            self.plan_totals[key] += int(getattr(d, key))
+        self.plan_totals["plan_fallbacks"] += int(d.fallbacks)
+        self._validate(plan, fused)
+        if observer is not None and hasattr(observer, "on_plan"):
+            observer.on_plan(self, inp, plan)
+        delay = 0
+        if self.config.plan_latency == "wall":
+            delay = math.ceil(seconds / self.config.step_seconds)
+        self._pending.append((self.step + delay, plan))
+
+    def _validate(self, plan: Plan, fused: np.ndarray) -> None:
+        """Drop waypoints that are out of bounds, occupied or unreachable (counted)."""
+        h, w = fused.shape
+        clean: dict[int, list[Position]] = {}
+        for rid, wps in plan.waypoints.items():
+            if not (isinstance(rid, int | np.integer) and 0 <= rid < len(self.robots)):
+                self.plan_totals["dropped"] += len(wps)
+                continue
+            robot = self.robots[int(rid)]
+            dist: np.ndarray | None = None
+            keep: list[Position] = []
+            for wp in wps:
+                try:
+                    r, c = int(wp[0]), int(wp[1])
+                except (TypeError, ValueError, IndexError):
+                    self.plan_totals["dropped"] += 1
+                    continue
+                if not (0 <= r < h and 0 <= c < w) or fused[r, c] == OCCUPIED:
+                    self.plan_totals["dropped"] += 1
+                    continue
+                if dist is None:
+                    dist = distance_field(fused, [robot.position])
+                if dist[r, c] < 0:
+                    self.plan_totals["dropped"] += 1
+                    continue
+                keep.append((r, c))
+            clean[int(rid)] = keep
+        plan.waypoints = clean
+
+    def _apply_due_plans(self) -> None:
+        due = [p for at, p in self._pending if at <= self.step]
+        self._pending = [(at, p) for at, p in self._pending if at > self.step]
+        for plan in due:
+            for rid, wps in plan.waypoints.items():
+                self.robots[rid].set_waypoints(list(wps))
+                self._idle_until.pop(rid, None)
+
+    # -- stepping -------------------------------------------------------------------------
+    def _ensure_queue(self, robot: Robot) -> None:
+        if robot.waypoints or self._idle_until.get(robot.id, -1) > self.step:
+            return
+        others = tuple(o.position for o in self.robots if o is not robot)
+        wps = self.planner.local_plan(
+            LocalInput(
+                step=self.step,
+                robot=robot.snapshot(),
+                own_map=robot.local_map,
+                others=others,
+                task=self.config.task,
+                c_max=self.config.c_max,
+            )
+        )
+        if wps:
+            robot.set_waypoints([(int(r), int(c)) for r, c in wps], fallback=True)
+            self.fallbacks += 1
+        else:  # nothing to do: ask again after a while rather than every step
+            self._idle_until[robot.id] = self.step + 5
+
+    def advance(self, observer: Any = None) -> None:
+        """Run one step."""
+        if self.step % self.config.t_h == 0:
+            self._coordinate(observer)
+        self._apply_due_plans()
+        n = len(self.robots)
+        self.mover.begin_step()
+        for k in range(n):
+            robot = self.robots[(self.step + k) % n]
+            self._ensure_queue(robot)
+            others = [o for o in self.robots if o is not robot]
+            self.mover.advance(robot, others)
+        self.step += 1
+        self.coverage_curve.append(self.coverage)
+
+    def result(self, success: bool, wall_seconds: float) -> EpisodeResult:
+        """The episode's record."""
+        totals = self.plan_totals
+        return EpisodeResult(
+            task=self.config.task.kind,
+            planner=self.planner.name or type(self.planner).__name__,
+            world=self.world.name,
+            n_robots=len(self.robots),
+            seed=self.config.seed,
+            success=success,
+            steps=self.step,
+            coverage=self.coverage,
+            coverage_reference=self.coverage_reference,
+            coverage_curve=[round(x, 6) for x in self.coverage_curve],
+            path_lengths=[round(r.path_length, 6) for r in self.robots],
+            coordination_seconds=self.coordination_seconds,
+            starts=self.starts,
+            target=self.target,
+            model_calls=totals["model_calls"],
+            tokens_in=totals["tokens_in"],
+            tokens_out=totals["tokens_out"],
+            retries=totals["retries"],
+            repairs=totals["repairs"],
+            plan_fallbacks=totals["plan_fallbacks"],
+            fallbacks=self.fallbacks,
+            dropped_waypoints=totals["dropped"] + self.mover.dropped,
+            wall_seconds=wall_seconds,
+            config=self.config.to_dict(),
+        )
+
+
+class _JsonlLog:
+    """Observer writing a JSON-lines log of the episode."""
+
+    def __init__(self, stream: IO[str]) -> None:
+        self.stream = stream
+
+    def write(self, record: dict[str, Any]) -> None:
+        self.stream.write(json.dumps(record, separators=(",", ":")) + "\n")
+
+    def on_plan(self, sim: Simulator, inp: CoordinationInput, plan: Plan) -> None:
+        self.write(
+            {
+                "event": "plan",
+                "step": sim.step,
+                "waypoints": {str(k): [list(p) for p in v] for k, v in plan.waypoints.items()},
+                "diagnostics": plan.diagnostics.to_dict(),
+            }
+        )
+
+    def on_step(self, sim: Simulator) -> None:
+        self.write(
+            {
+                "event": "step",
+                "step": sim.step,
+                "positions": [list(r.position) for r in sim.robots],
+                "coverage": round(sim.coverage, 6),
+            }
+        )
+
+
+def run_episode(
+    world: World,
+    planner: Coordinator,
+    config: EpisodeConfig | None = None,
+    *,
+    observer: Any = None,
+    log_path: str | Path | None = None,
+    progress: Callable[[Simulator], None] | None = None,
+) -> EpisodeResult:
+    """Run one episode to success or the step limit.
+
+    Parameters
+    ----------
+    world : World
+    planner : Coordinator
+    config : EpisodeConfig
+    observer : object, optional
+        With any of ``on_start(sim)``, ``on_step(sim)``, ``on_plan(sim, inp, plan)``.
+    log_path : path, optional
+        Write a JSON-lines log (start, every plan, every step, end).
+    progress : callable, optional
+        Called with the simulator after every step.
+    """
+    cfg = config or EpisodeConfig()
+    t0 = time.perf_counter()
+    sim = Simulator(world, planner, cfg)
+    observers = [o for o in (observer,) if o is not None]
+    log_file = open(log_path, "w", encoding="utf-8") if log_path else None  # noqa: SIM115
+    try:
+        if log_file is not None:
+            log = _JsonlLog(log_file)
+            log.write(
+                {
+                    "event": "start",
+                    "world": world.name,
+                    "config": cfg.to_dict(),
+                    "starts": [list(p) for p in sim.starts],
+                    "target": list(sim.target) if sim.target else None,
+                }
+            )
+            observers.append(log)
+        multi = _Fanout(observers)
+        for o in observers:
+            if hasattr(o, "on_start"):
+                o.on_start(sim)
+        success = sim.done()
+        while not success and sim.step < cfg.max_steps:
+            sim.advance(multi)
+            multi.on_step(sim)
+            if progress is not None:
+                progress(sim)
+            success = sim.done()
+        result = sim.result(success, time.perf_counter() - t0)
+        if log_file is not None:
+            log.write({"event": "end", "result": result.to_dict()})
+        return result
+    finally:
+        if log_file is not None:
+            log_file.close()
+
+
+class _Fanout:
+    def __init__(self, observers: list[Any]) -> None:
+        self.observers = observers
+
+    def on_plan(self, sim: Simulator, inp: CoordinationInput, plan: Plan) -> None:
+        for o in self.observers:
+            if hasattr(o, "on_plan"):
+                o.on_plan(sim, inp, plan)
+
+    def on_step(self, sim: Simulator) -> None:
+        for o in self.observers:
+            if hasattr(o, "on_step"):
+                o.on_step(sim)

@@ -1,0 +1,148 @@
+"""One robot's navigation and motion inside a step: reached test, A* replanning, safe moves.
+
+Rules (DESIGN.md "Time and motion"): at most ``v_max`` 8-connected moves per step; never into a
+wall, never onto another robot, never closer than ``d_safe`` to one, never crossing a diagonal
+another robot took in the same step (no passing through each other). Robots move one after the
+other against already-updated positions, in an order that rotates every step, so no robot loses
+its turn forever; a robot blocked for ``SIDESTEP_AFTER`` steps steps aside.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from comres.navigation.astar import cost_grid, find_path
+from comres.planners.base import REACHED_DISTANCE
+from comres.simulation.robot import Robot
+from comres.world.cells import FREE, OCCUPIED, Position
+
+__all__ = ["MAX_FAILURES", "REACHED_DISTANCE", "Mover"]
+
+#: Consecutive failed plans before a waypoint is dropped.
+MAX_FAILURES = 5
+#: Steps blocked by other robots before a robot steps aside.
+SIDESTEP_AFTER = 3
+
+_NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+
+
+class Mover:
+    """Moves the robots of one world; counts dropped waypoints."""
+
+    def __init__(self, walls: np.ndarray, on_move: Callable[[Robot], None]) -> None:
+        self.walls = walls
+        self.shape = walls.shape
+        self.on_move = on_move
+        self.dropped = 0
+        self._moves: set[tuple[Position, Position]] = set()
+
+    def begin_step(self) -> None:
+        """Forget the moves of the previous step."""
+        self._moves.clear()
+
+    def _pop_reached(self, robot: Robot) -> None:
+        r, c = robot.position
+        while robot.waypoints:
+            gr, gc = robot.waypoints[0]
+            if (gr - r) ** 2 + (gc - c) ** 2 < REACHED_DISTANCE**2:
+                robot.waypoints.pop(0)
+                robot.path = []
+                robot.path_goal = None
+                robot.failures = 0
+            else:
+                break
+
+    def _path_valid(self, robot: Robot, goal: Position) -> bool:
+        if robot.path_goal != goal or len(robot.path) < 2 or robot.path[0] != robot.position:
+            return False
+        arr = np.asarray(robot.path[1:])
+        return not bool((robot.local_map[arr[:, 0], arr[:, 1]] == OCCUPIED).any())
+
+    def _can_enter(self, robot: Robot, cell: Position, others: list[Robot]) -> bool:
+        r, c = cell
+        h, w = self.shape
+        if not (0 <= r < h and 0 <= c < w) or self.walls[r, c]:
+            return False
+        if robot.local_map[r, c] != FREE:
+            return False
+        d2 = robot.spec.d_safe**2
+        for o in others:
+            orow, ocol = o.position
+            if (orow, ocol) == cell:
+                return False
+            dist2 = (orow - r) ** 2 + (ocol - c) ** 2
+            if dist2 < max(d2, o.spec.d_safe**2):
+                return False
+        pr, pc = robot.position
+        if pr != r and pc != c and ((pr, c), (r, pc)) in self._moves:
+            return False
+        return True
+
+    def _move(self, robot: Robot, cell: Position) -> None:
+        pr, pc = robot.position
+        self._moves.add((robot.position, cell))
+        robot.heading = math.atan2(cell[0] - pr, cell[1] - pc)
+        robot.path_length += math.hypot(cell[0] - pr, cell[1] - pc)
+        robot.position = cell
+        if robot.path and robot.path[0] == (pr, pc):
+            robot.path.pop(0)
+        self.on_move(robot)
+
+    def _sidestep(self, robot: Robot, others: list[Robot]) -> None:
+        best: Position | None = None
+        best_d = -1.0
+        for dr, dc in _NEIGHBOURS:
+            cell = (robot.position[0] + dr, robot.position[1] + dc)
+            if not self._can_enter(robot, cell, others):
+                continue
+            d = min(
+                ((o.position[0] - cell[0]) ** 2 + (o.position[1] - cell[1]) ** 2) for o in others
+            )
+            if d > best_d:
+                best, best_d = cell, d
+        if best is not None:
+            self._move(robot, best)
+            robot.path = []
+            robot.blocked_steps = 0
+
+    def advance(self, robot: Robot, others: list[Robot]) -> None:
+        """Move ``robot`` up to ``v_max`` cells towards its first waypoint."""
+        for _ in range(robot.spec.v_max):
+            self._pop_reached(robot)
+            if not robot.waypoints:
+                return
+            goal = robot.waypoints[0]
+            if not self._path_valid(robot, goal):
+                if robot.local_map[goal] == OCCUPIED:
+                    robot.waypoints.pop(0)
+                    self.dropped += 1
+                    continue
+                cost = cost_grid(
+                    robot.local_map, [o.position for o in others], d_safe=robot.spec.d_safe
+                )
+                path = find_path(cost, robot.position, goal)
+                if path is None:
+                    path = find_path(cost_grid(robot.local_map), robot.position, goal)
+                if path is None:
+                    robot.failures += 1
+                    if robot.failures >= MAX_FAILURES:
+                        robot.waypoints.pop(0)
+                        robot.failures = 0
+                        self.dropped += 1
+                    return
+                robot.path = path
+                robot.path_goal = goal
+                robot.failures = 0
+            nxt = robot.path[1]
+            if self._can_enter(robot, nxt, others):
+                self._move(robot, nxt)
+                robot.blocked_steps = 0
+            else:
+                robot.path = []  # replan around the blocker next time
+                robot.blocked_steps += 1
+                if robot.blocked_steps >= SIDESTEP_AFTER and others:
+                    self._sidestep(robot, others)
+                return

@@ -1,0 +1,54 @@
+"""Default start cells and search targets (seeded)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from comres.navigation.astar import distance_field
+from comres.world.cells import FREE, Position
+from comres.world.world import World
+
+__all__ = ["default_starts", "default_target"]
+
+
+def default_starts(world: World, n: int, *, min_gap: float = 2.0) -> list[Position]:
+    """The team clustered at the world's entrance, as in the paper.
+
+    Cells are taken in order of geodesic distance from the entrance (ties row-major), each at
+    least ``min_gap`` cells (Euclidean) from those already taken. Deterministic.
+    """
+    if n < 1:
+        raise ValueError(f"a team needs at least one robot, got {n}")
+    entrance = world.entrance
+    if entrance is None or not world.reachable[entrance]:
+        cols = np.nonzero(world.reachable.any(axis=0))[0]
+        c = int(cols[0])
+        rows = np.nonzero(world.reachable[:, c])[0]
+        entrance = (int(rows[len(rows) // 2]), c)
+    belief = np.where(world.reachable, FREE, np.int8(100)).astype(np.int8)
+    dist = distance_field(belief, [entrance], unknown_passable=False)
+    flat = np.flatnonzero(dist.ravel() >= 0)
+    order = flat[np.argsort(dist.ravel()[flat], kind="stable")]
+    w = world.shape[1]
+    chosen: list[Position] = []
+    for f in order:
+        p = (int(f // w), int(f % w))
+        if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= min_gap**2 for q in chosen):
+            chosen.append(p)
+            if len(chosen) == n:
+                return chosen
+    raise ValueError(f"cannot place {n} robots {min_gap} cells apart in the reachable space")
+
+
+def default_target(world: World, rng: np.random.Generator) -> Position:
+    """A seeded observable free cell, inside a room when the world knows its rooms."""
+    mask = world.reachable.copy()
+    if world.rooms:
+        in_room = np.zeros_like(mask)
+        for room in world.rooms:
+            in_room[room.row0 : room.row1, room.col0 : room.col1] = True
+        if (mask & in_room).any():
+            mask &= in_room
+    cells = np.flatnonzero(mask.ravel())
+    f = int(rng.choice(cells))
+    return (f // world.shape[1], f % world.shape[1])
