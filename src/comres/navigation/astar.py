@@ -10,13 +10,22 @@ costs the same as a straight one (one move per step).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import numpy as np
 import tcod.path
+from scipy import ndimage
 
 from comres.world.cells import FREE, OCCUPIED, Position
 
-__all__ = ["COST_FREE", "COST_UNKNOWN", "cost_grid", "distance_field", "find_path"]
+__all__ = [
+    "COST_FREE",
+    "COST_UNKNOWN",
+    "cost_grid",
+    "distance_field",
+    "find_path",
+    "passable_components",
+]
 
 COST_FREE = 3
 COST_UNKNOWN = 6
@@ -45,19 +54,29 @@ def cost_grid(
         return cost
     h, w = belief.shape
     reach = max(2, int(np.ceil(d_safe)))
+    stencil = _stencil(reach, float(d_safe), soft_penalty)
     for r, c in others:
         r0, r1 = max(0, r - reach), min(h, r + reach + 1)
         c0, c1 = max(0, c - reach), min(w, c + reach + 1)
-        rr, cc = np.mgrid[r0:r1, c0:c1]
+        pen = stencil[r0 - r + reach : r1 - r + reach, c0 - c + reach : c1 - c + reach]
         win = cost[r0:r1, c0:c1]
-        if soft_penalty:
-            cheb = np.maximum(np.abs(rr - r), np.abs(cc - c))
-            pen = np.where(cheb == 1, PENALTY_NEAR[0], np.where(cheb == 2, PENALTY_NEAR[1], 0))
-            win[...] = np.where(win > 0, win + pen, 0)
-        blocked = (rr - r) ** 2 + (cc - c) ** 2 < max(d_safe, 1.0) ** 2
-        blocked[r - r0, c - c0] = True
-        win[blocked] = 0
+        win[...] = np.where((win > 0) & (pen >= 0), win + pen, 0)
     return cost
+
+
+@lru_cache(maxsize=32)
+def _stencil(reach: int, d_safe: float, soft: bool) -> np.ndarray:
+    """Additive penalty around a robot; -1 marks impassable cells."""
+    dr, dc = np.mgrid[-reach : reach + 1, -reach : reach + 1]
+    cheb = np.maximum(np.abs(dr), np.abs(dc))
+    pen = np.zeros(dr.shape, dtype=np.int32)
+    if soft:
+        pen[cheb == 1] = PENALTY_NEAR[0]
+        pen[cheb == 2] = PENALTY_NEAR[1]
+    pen[dr**2 + dc**2 < max(d_safe, 1.0) ** 2] = -1
+    pen[reach, reach] = -1
+    pen.setflags(write=False)
+    return pen
 
 
 def find_path(cost: np.ndarray, start: Position, goal: Position) -> list[Position] | None:
@@ -104,4 +123,15 @@ def distance_field(
         tcod.path.dijkstra2d(dist, cost, 1, 1, out=dist)
     out = dist.astype(np.int64)
     out[out == np.iinfo(np.int32).max] = -1
+    return out
+
+
+def passable_components(belief: np.ndarray, *, unknown_passable: bool = True) -> np.ndarray:
+    """Labels ``(H, W)`` of the 8-connected components of passable cells (0 = wall).
+
+    Two cells are mutually reachable exactly when they carry the same non-zero label.
+    """
+    passable = belief != OCCUPIED if unknown_passable else belief == FREE
+    labels, _ = ndimage.label(passable, structure=np.ones((3, 3), bool))
+    out: np.ndarray = labels
     return out

@@ -12,10 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from comres.world.cells import FREE, UNKNOWN, Position
 
 __all__ = ["FrontierCluster", "extract_frontier_clusters", "frontier_mask"]
+
+_CROSS = ndimage.generate_binary_structure(2, 1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,16 +62,6 @@ def frontier_mask(grid: np.ndarray) -> np.ndarray:
     return result
 
 
-def _grow4(reached: np.ndarray, passable: np.ndarray) -> np.ndarray:
-    grown = reached.copy()
-    grown[1:, :] |= reached[:-1, :]
-    grown[:-1, :] |= reached[1:, :]
-    grown[:, 1:] |= reached[:, :-1]
-    grown[:, :-1] |= reached[:, 1:]
-    out: np.ndarray = grown & passable
-    return out
-
-
 def extract_frontier_clusters(grid: np.ndarray, *, c_max: int = 10) -> list[FrontierCluster]:
     """Cluster the frontier cells of ``grid``.
 
@@ -93,35 +86,32 @@ def extract_frontier_clusters(grid: np.ndarray, *, c_max: int = 10) -> list[Fron
     unlabelled = fmask.copy()
     h, w = grid.shape
     clusters: list[FrontierCluster] = []
-    seeds = np.flatnonzero(fmask)
-    for flat in seeds:
-        r, c = divmod(int(flat), w)
+    for flat in np.flatnonzero(fmask).tolist():
+        r, c = divmod(flat, w)
         if not unlabelled[r, c]:
             continue
         r0, r1 = max(0, r - c_max), min(h, r + c_max + 1)
         c0, c1 = max(0, c - c_max), min(w, c + c_max + 1)
-        passable = free[r0:r1, c0:c1]
-        reached = np.zeros_like(passable)
-        reached[r - r0, c - c0] = True
-        for _ in range(c_max):
-            grown = _grow4(reached, passable)
-            if np.array_equal(grown, reached):
-                break
-            reached = grown
-        members = reached & unlabelled[r0:r1, c0:c1]
-        rows, cols = np.nonzero(members)
-        rows = rows + r0
-        cols = cols + c0
-        unlabelled[rows, cols] = False
-        cells = np.stack([rows, cols], axis=1).astype(np.int64)
-        centroid = (float(rows.mean()), float(cols.mean()))
-        d2 = (rows - centroid[0]) ** 2 + (cols - centroid[1]) ** 2
-        k = int(np.argmin(d2))
+        seed = np.zeros((r1 - r0, c1 - c0), dtype=bool)
+        seed[r - r0, c - c0] = True
+        # c_max steps of 4-connected BFS through free cells = masked binary dilation
+        if c_max > 0:
+            seed = ndimage.binary_dilation(
+                seed, structure=_CROSS, iterations=c_max, mask=free[r0:r1, c0:c1]
+            )
+        window = unlabelled[r0:r1, c0:c1]
+        rows, cols = np.nonzero(seed & window)
+        window[rows, cols] = False
+        rows += r0
+        cols += c0
+        n = rows.size
+        cr, cc = float(rows.sum()) / n, float(cols.sum()) / n
+        k = int(np.argmin((rows - cr) ** 2 + (cols - cc) ** 2))
         clusters.append(
             FrontierCluster(
                 id=len(clusters),
-                cells=cells,
-                centroid=centroid,
+                cells=np.column_stack((rows, cols)).astype(np.int64),
+                centroid=(cr, cc),
                 representative=(int(rows[k]), int(cols[k])),
             )
         )

@@ -1,16 +1,17 @@
 """``greedy``: every robot to its nearest frontier cluster, conflicts avoided.
 
-Robots choose in id order; each takes the cluster representative with the smallest geodesic
-distance on the fused map (unknown passable) among those not yet taken, so two robots never
-head for the same cluster while there are enough clusters. This is the uncoordinated
-nearest-frontier baseline of the paper's related work.
+Robots choose in id order; each takes the reachable cluster representative with the smallest
+Euclidean distance (the reference's backup-controller rule) among those not yet taken, so two
+robots never head for the same cluster while there are enough clusters. Reachability is the
+connected component of the robot on the fused map with unknown cells passable. This is the
+uncoordinated nearest-frontier baseline of the paper's related work.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from comres.navigation.astar import distance_field
+from comres.navigation.astar import passable_components
 from comres.planners.base import REACHED_DISTANCE, CoordinationInput, Coordinator, Plan
 from comres.planners.registry import register
 
@@ -29,12 +30,11 @@ class GreedyPlanner(Coordinator):
         reps = np.array([c.representative for c in clusters])
         taken: set[int] = set()
         waypoints = {}
+        labels = passable_components(inp.global_map)
+        rep_label = labels[reps[:, 0], reps[:, 1]]
         for robot in inp.robots:
-            dist = distance_field(inp.global_map, [robot.position]).astype(float)
-            d = dist[reps[:, 0], reps[:, 1]]
-            d[d < 0] = np.inf
-            near = ((reps - np.asarray(robot.position)) ** 2).sum(axis=1)
-            d[near < REACHED_DISTANCE**2] = np.inf
+            d = ((reps - np.asarray(robot.position)) ** 2).sum(axis=1).astype(float)
+            d[(rep_label != labels[robot.position]) | (d < REACHED_DISTANCE**2)] = np.inf
             if len(taken) < len(clusters):
                 d[list(taken)] = np.inf
             k = int(np.argmin(d))

@@ -68,6 +68,23 @@ def ray_table(sensor_range: float) -> RayTable:
     return RayTable(targets, angles, cells, before, disc_offsets(GUARANTEED_RADIUS))
 
 
+_CONES: dict[tuple[int, float, float], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _cone(table: RayTable, heading: float, fov: float) -> tuple[np.ndarray, np.ndarray]:
+    """Rays inside the field of view (cached per heading: moves give only 8 headings)."""
+    key = (id(table), heading, fov)
+    hit = _CONES.get(key)
+    if hit is None:
+        diff = np.abs((table.angles - heading + np.pi) % (2 * np.pi) - np.pi)
+        sel = diff <= fov / 2 + 1e-9
+        hit = (table.cells[sel], table.before[sel])
+        if len(_CONES) > 4096:
+            _CONES.clear()
+        _CONES[key] = hit
+    return hit
+
+
 def observe(
     walls: np.ndarray,
     position: tuple[int, int],
@@ -96,14 +113,13 @@ def observe(
     h, w = walls.shape
     table = ray_table(float(sensor_range))
     r0, c0 = position
-    diff = np.abs((table.angles - heading + np.pi) % (2 * np.pi) - np.pi)
-    sel = diff <= fov / 2 + 1e-9
-    cells = table.cells[sel] + np.array([r0, c0])
-    rows, cols = cells[..., 0], cells[..., 1]
+    cells_sel, before_sel = _cone(table, float(heading), float(fov))
+    rows = cells_sel[..., 0] + r0
+    cols = cells_sel[..., 1] + c0
     inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)
     blocking = ~inside
     blocking[inside] = walls[rows[inside], cols[inside]]
-    blocked = (blocking & table.before[sel]).any(axis=1)
+    blocked = (blocking & before_sel).any(axis=1)
     tgt_r, tgt_c = rows[:, -1], cols[:, -1]
     ok = ~blocked & inside[:, -1]
     fov_idx = tgt_r[ok] * w + tgt_c[ok]

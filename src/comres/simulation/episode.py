@@ -23,7 +23,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from comres.navigation.astar import distance_field
+from comres.navigation.astar import passable_components
 from comres.planners.base import CoordinationInput, Coordinator, LocalInput, Plan, RobotSpec
 from comres.sensing.sensor import observe
 from comres.simulation.config import EpisodeConfig, EpisodeResult
@@ -202,12 +202,12 @@ class Simulator:
         """Drop waypoints that are out of bounds, occupied or unreachable (counted)."""
         h, w = fused.shape
         clean: dict[int, list[Position]] = {}
+        labels: np.ndarray | None = None
         for rid, wps in plan.waypoints.items():
             if not (isinstance(rid, int | np.integer) and 0 <= rid < len(self.robots)):
                 self.plan_totals["dropped"] += len(wps)
                 continue
             robot = self.robots[int(rid)]
-            dist: np.ndarray | None = None
             keep: list[Position] = []
             for wp in wps:
                 try:
@@ -218,9 +218,9 @@ class Simulator:
                 if not (0 <= r < h and 0 <= c < w) or fused[r, c] == OCCUPIED:
                     self.plan_totals["dropped"] += 1
                     continue
-                if dist is None:
-                    dist = distance_field(fused, [robot.position])
-                if dist[r, c] < 0:
+                if labels is None:
+                    labels = passable_components(fused)
+                if labels[r, c] != labels[robot.position]:
                     self.plan_totals["dropped"] += 1
                     continue
                 keep.append((r, c))
