@@ -82,7 +82,9 @@ class Simulator:
         self._pending: list[tuple[int, Plan]] = []
         self._idle_until: dict[int, int] = {}
         self.mover = Mover(self.walls, self._sense)
-        planner.reset(n_robots=len(self.robots), shape=world.shape, rng=seeds[2])
+        planner.reset(
+            n_robots=len(self.robots), shape=world.shape, rng=np.random.default_rng(seeds[2])
+        )
         for robot in self.robots:
             self._sense(robot)
         self.coverage_curve.append(self.coverage)

@@ -77,9 +77,8 @@ class Mover:
             if dist2 < max(d2, o.spec.d_safe**2):
                 return False
         pr, pc = robot.position
-        if pr != r and pc != c and ((pr, c), (r, pc)) in self._moves:
-            return False
-        return True
+        # a diagonal move may not cross the opposite diagonal another robot took this step
+        return not (pr != r and pc != c and ((pr, c), (r, pc)) in self._moves)
 
     def _move(self, robot: Robot, cell: Position) -> None:
         pr, pc = robot.position

@@ -18,6 +18,7 @@ Two presets: ``"reference"`` (the reference code's square arrays 60/100/150) and
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -129,7 +130,7 @@ def generate_building(
             grid[door_row, d0 : d0 + 2] = FREE
             side_rooms.append(Room(r0, col, r1, col + rw, side, (d0, d0 + 1)))
             col += rw + 3
-        for a, b in zip(side_rooms[:-1], side_rooms[1:], strict=True):
+        for a, b in itertools.pairwise(side_rooms):
             if gen.random() >= params.opening_probability:
                 continue
             ha, hb = a.row1 - a.row0, b.row1 - b.row0
@@ -143,7 +144,7 @@ def generate_building(
             grid[o0:o1, a.col1 : b.col0] = FREE
             openings += 1
         rooms.extend(side_rooms)
-    labels, n = ndimage.label(grid == FREE, structure=np.ones((3, 3), bool))
+    _, n = ndimage.label(grid == FREE, structure=np.ones((3, 3), bool))
     if n != 1:  # cannot happen with these rules; fail loudly rather than hand out a bad map
         raise RuntimeError(f"generated building has {n} free components")
     mid = (c0 + c1) // 2
