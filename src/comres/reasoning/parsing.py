@@ -8,6 +8,7 @@ What real models send, and what this accepts:
 * ``assignments`` as a list of ``{"robot_id": .., "waypoints": [..]}`` (the schema's shape) or as
   an object keyed by robot (the reference's shape, ``{"0": [[r, c], ...]}``);
 * robot keys ``0``, ``"0"``, ``"robot_0"``, ``"Robot 0"``, ``"R0"`` (normalised, counted);
+* a top-level ``"frontier_ids": {"0": [3], ...}`` object (the schema's frontier-id mode);
 * a waypoint as ``[r, c]``, ``{"row": r, "col": c}`` (or ``"column"``; ``x``/``y`` keys are not
   accepted, the convention is row/col only) or the string ``"(r, c)"``; numbers as ints,
   integral floats or numeric strings (coerced, counted).
@@ -319,6 +320,24 @@ def parse_answer(text: str) -> ParsedAnswer:
         out.waypoints[robot] = wps
         out.frontier_ids[robot] = fids
         readable += len(wps) + len(fids)
+    top_fids = obj.get("frontier_ids")
+    if isinstance(top_fids, dict):
+        for key, vals in top_fids.items():
+            rid = _robot_id(key)
+            if rid is None or vals is None:
+                continue
+            robot = rid[0]
+            fids = out.frontier_ids.setdefault(robot, [])
+            out.waypoints.setdefault(robot, [])
+            for f in vals if isinstance(vals, list) else [vals]:
+                got = _as_int(f)
+                if got is None:
+                    out.dropped += 1
+                    out.notes.append(f"robot {robot}: unreadable frontier id {str(f)[:20]!r}")
+                    continue
+                out.coerced += int(got[1])
+                fids.append(got[0])
+                readable += 1
     if readable == 0:
         raise AnswerFormatError(
             "the answer contains no readable waypoint; give each robot a list of [row, col] "

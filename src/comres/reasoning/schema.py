@@ -1,25 +1,21 @@
 """The JSON answer the central planner asks for, built per call.
 
-Shape (strict-mode compatible: every property required, ``additionalProperties: false``,
-optional values as a union with null)::
+Shape (the reference's, which the prompt text of :mod:`comres.perception.prompt_text` shows;
+strict-mode compatible: the robot ids are enumerated as required property names,
+``additionalProperties: false``)::
 
-    {
-      "assignments": [
-        {"robot_id": 0, "waypoints": [[12, 30], [14, 41]]},
-        {"robot_id": 1, "waypoints": [[40, 8]]}
-      ],
-      "rationale": "short text or null"
-    }
+    {"assignments": {"0": [[12, 30], [14, 41]], "1": [[40, 8]]}}
 
-``robot_id`` is an ``enum`` of the team's ids, a waypoint is an integer ``[row, col]`` pair
-(0-indexed, row 0 at the top), each robot gets 1 to ``K`` waypoints. With ``frontier_ids=True``
-(an ablation, off by default: the paper has the model emit coordinates) every assignment also
-carries ``"frontier_ids"``: a list of frontier cluster ids from the enumerated set, or null; the
-planner visits the listed clusters' representatives after the coordinate waypoints, and then a
-robot may have zero coordinate waypoints.
+A waypoint is an integer ``[row, col]`` pair (0-indexed, row 0 at the top); each robot gets 1
+to ``K`` waypoints in visiting order. With ``frontier_ids`` (an ablation, off by default: the
+paper has the model emit coordinates) the answer also carries
+``"frontier_ids": {"0": [3, 5] | null, ...}`` drawn from the enumerated cluster ids; the planner
+visits the listed clusters' representatives after the coordinate waypoints, and a robot's
+coordinate list may then be empty.
 
 The schema is sent as a strict ``json_schema`` response format where the backend enforces it,
-and :func:`answer_instruction` describes the same shape in words for every backend.
+and the prompt describes the same shape in words for every backend (:func:`answer_instruction`
+adds the limits the prompt text does not state).
 """
 
 from __future__ import annotations
@@ -57,15 +53,15 @@ def answer_schema(
     Parameters
     ----------
     robot_ids : sequence of int
-        The team's robot ids (the ``robot_id`` enum).
+        The team's robot ids (enumerated as the required keys of ``assignments``).
     shape : (H, W)
         Grid shape; coordinates are bounded by ``0 .. max(H, W) - 1`` in the schema (a pair's
         items share one item schema) and checked per axis by the validator.
     max_waypoints : int
         K, the most waypoints one robot may get.
     frontier_ids : sequence of int or None
-        When given, each assignment gets a nullable ``frontier_ids`` list drawn from this enum
-        and ``waypoints`` may be empty.
+        When given, the answer gets a ``frontier_ids`` object (per robot a nullable list drawn
+        from this enum) and a robot's waypoint list may be empty.
 
     Returns
     -------
@@ -84,48 +80,46 @@ def answer_schema(
         raise ValueError(f"max_waypoints must be >= 1, got {max_waypoints}")
     pair = {
         "type": "array",
-        "description": "[row, col], 0-indexed, row 0 at the top",
         "items": {"type": "integer", "minimum": 0, "maximum": max(h, w) - 1},
         "minItems": 2,
         "maxItems": 2,
     }
-    assignment_props: dict[str, Any] = {
-        "robot_id": {"type": "integer", "enum": ids},
-        "waypoints": {
-            "type": "array",
-            "items": pair,
-            "minItems": 0 if frontier_ids is not None else 1,
-            "maxItems": int(max_waypoints),
-        },
+    keys = [str(i) for i in ids]
+    waypoints = {
+        "type": "array",
+        "items": pair,
+        "minItems": 0 if frontier_ids is not None else 1,
+        "maxItems": int(max_waypoints),
+    }
+    props: dict[str, Any] = {
+        "assignments": {
+            "type": "object",
+            "properties": {k: waypoints for k in keys},
+            "required": keys,
+            "additionalProperties": False,
+        }
     }
     if frontier_ids is not None:
         fids = sorted({int(i) for i in frontier_ids})
         item: dict[str, Any] = {"type": "integer"}
         if fids:
             item["enum"] = fids
-        assignment_props["frontier_ids"] = {
+        nullable = {
             "anyOf": [
                 {"type": "array", "items": item, "maxItems": int(max_waypoints)},
                 {"type": "null"},
             ]
         }
+        props["frontier_ids"] = {
+            "type": "object",
+            "properties": {k: nullable for k in keys},
+            "required": keys,
+            "additionalProperties": False,
+        }
     return {
         "type": "object",
-        "properties": {
-            "assignments": {
-                "type": "array",
-                "items": {
-                    "type": "object",
-                    "properties": assignment_props,
-                    "required": list(assignment_props),
-                    "additionalProperties": False,
-                },
-                "minItems": 1,
-                "maxItems": len(ids),
-            },
-            "rationale": {"anyOf": [{"type": "string"}, {"type": "null"}]},
-        },
-        "required": ["assignments", "rationale"],
+        "properties": props,
+        "required": list(props),
         "additionalProperties": False,
     }
 
@@ -138,64 +132,43 @@ def response_format(schema: Mapping[str, Any], *, strict: bool = True) -> dict[s
     }
 
 
-def _schema_facts(schema: Mapping[str, Any]) -> tuple[list[int], int, int, bool]:
+def _schema_facts(schema: Mapping[str, Any]) -> tuple[list[int], int, bool]:
     try:
-        item = schema["properties"]["assignments"]["items"]["properties"]
-        ids = [int(i) for i in item["robot_id"]["enum"]]
-        k = int(item["waypoints"]["maxItems"])
-        hi = int(item["waypoints"]["items"]["items"]["maximum"])
-    except (KeyError, TypeError) as exc:
-        raise ValueError(f"not a comres answer schema (missing {exc})") from None
-    return ids, k, hi, "frontier_ids" in item
+        a = schema["properties"]["assignments"]
+        ids = [int(k) for k in a["required"]]
+        k = int(next(iter(a["properties"].values()))["maxItems"])
+    except (KeyError, TypeError, ValueError, StopIteration) as exc:
+        raise ValueError(f"not a comres answer schema ({exc!r})") from None
+    return ids, k, "frontier_ids" in schema["properties"]
 
 
-def answer_instruction(schema: Mapping[str, Any], shape: tuple[int, int]) -> str:
-    """The answer format in words, with a strictly valid JSON example, for every backend.
+def answer_instruction(schema: Mapping[str, Any]) -> str:
+    """The limits of ``schema`` in words, appended to the prompt's own format instruction.
 
     Parameters
     ----------
     schema : dict
         From :func:`answer_schema`.
-    shape : (H, W)
-        Grid shape, stated in the text.
     """
-    ids, k, _, with_fids = _schema_facts(schema)
-    h, w = int(shape[0]), int(shape[1])
-    example: dict[str, Any] = {
-        "assignments": [
-            {"robot_id": i, "waypoints": [[0, 0], [1, 1]]}
-            | ({"frontier_ids": None} if with_fids else {})
-            for i in ids[:2]
-        ],
-        "rationale": "one short sentence",
-    }
-    ex = json.dumps(example).replace("[0, 0], [1, 1]", "[row, col], ...")
+    ids, k, with_fids = _schema_facts(schema)
     lines = [
-        "Answer format:",
-        "Reply with exactly one JSON object and nothing else (no markdown, no code fences).",
-        f"Coordinates are (row, col) on a grid of {h} rows x {w} cols, 0-indexed, row 0 at the "
-        "top, rows increase downward, columns increase to the right.",
-        f"Give one entry per robot with robot_id in {ids}; each robot gets 1 to {k} waypoints "
-        f"as [row, col] integer pairs with 0 <= row <= {h - 1} and 0 <= col <= {w - 1}, "
-        "in the order the robot should visit them.",
+        f"Give every robot ({', '.join(map(str, ids))}) 1 to {k} waypoints, in visiting order."
     ]
     if with_fids:
-        lines.append(
-            "Instead of (or after) coordinates you may list frontier ids in "
-            '"frontier_ids" (null when unused); the robot visits those frontiers after its '
-            "waypoints."
+        example = json.dumps(
+            {"frontier_ids": {str(i): ([0] if n == 0 else None) for n, i in enumerate(ids[:2])}}
         )
-    lines += [
-        'Keep "rationale" to one short sentence (or null).',
-        f"Example shape: {ex}",
-    ]
+        lines.append(
+            'You may also add a key "frontier_ids" mapping each robot id to a list of frontier '
+            "ids (or null); the robot visits those frontiers after its waypoints, so its "
+            f"waypoint list may then be empty. Example: {example}"
+        )
     return "\n".join(lines)
 
 
 def format_answer(
     waypoints: Mapping[int, Sequence[Position]],
     *,
-    rationale: str | None = None,
     frontier_ids: Mapping[int, Sequence[int]] | None = None,
 ) -> str:
     """Serialise a plan as an answer conforming to :func:`answer_schema` (for offline backends).
@@ -203,19 +176,22 @@ def format_answer(
     Parameters
     ----------
     waypoints : mapping robot id -> sequence of (row, col)
-    rationale : str or None
     frontier_ids : mapping robot id -> sequence of frontier ids, or None
-        When given, every assignment carries a ``frontier_ids`` value (null for robots absent
-        from the mapping); use it when the schema was built with ``frontier_ids``.
+        When given, the answer carries ``frontier_ids`` for every robot of ``waypoints`` (null
+        for robots absent from the mapping); use it when the schema was built with
+        ``frontier_ids``.
     """
-    out = []
-    for rid in sorted(waypoints):
-        entry: dict[str, Any] = {
-            "robot_id": int(rid),
-            "waypoints": [[int(r), int(c)] for r, c in waypoints[rid]],
+    out: dict[str, Any] = {
+        "assignments": {
+            str(int(rid)): [[int(r), int(c)] for r, c in waypoints[rid]]
+            for rid in sorted(waypoints)
         }
-        if frontier_ids is not None:
-            f = frontier_ids.get(rid)
-            entry["frontier_ids"] = None if f is None else [int(x) for x in f]
-        out.append(entry)
-    return json.dumps({"assignments": out, "rationale": rationale}, separators=(",", ":"))
+    }
+    if frontier_ids is not None:
+        out["frontier_ids"] = {
+            str(int(rid)): (
+                None if frontier_ids.get(rid) is None else [int(x) for x in frontier_ids[rid]]
+            )
+            for rid in sorted(waypoints)
+        }
+    return json.dumps(out, separators=(",", ":"))

@@ -1,0 +1,450 @@
+"""The ``openai`` backend: any server speaking the OpenAI chat-completions protocol.
+
+One client (the official ``openai`` SDK) covers OpenAI, vLLM, Ollama, llama.cpp server and LM
+Studio through ``base_url``. The request is one user message, image part first (a PNG data URL
+with ``detail``), then the text; on a re-ask the previous answer and a short message naming the
+validation error follow. The SDK's own retries are off (``max_retries=0``): the planner retries
+by failure class.
+
+The API key is read from an environment variable (``OPENAI_API_KEY`` unless ``api_key_env``
+names another), never taken as an argument, and scrubbed from every error message. A missing
+key is a ``ValueError`` saying what to set; servers on a loopback address need none.
+"""
+
+from __future__ import annotations
+
+import base64
+import ipaddress
+import os
+import re
+import time
+from dataclasses import asdict, dataclass
+from typing import Any, Literal
+from urllib.parse import urlsplit, urlunsplit
+
+from comres.reasoning.backend import (
+    Backend,
+    BackendCapabilities,
+    FatalBackendError,
+    ModelRequest,
+    ModelResponse,
+    TransientBackendError,
+    register_backend,
+)
+from comres.reasoning.schema import response_format as schema_response_format
+
+__all__ = ["SERVER_PROFILES", "OpenAIBackend", "ServerProfile", "detect_server", "scrub"]
+
+ResponseFormatMode = Literal["json_schema", "json_object", "none"]
+_DOWNGRADE: dict[str, ResponseFormatMode] = {"json_schema": "json_object", "json_object": "none"}
+
+
+@dataclass(frozen=True)
+class ServerProfile:
+    """What a server kind is documented to do (``comres check-backend`` measures the truth).
+
+    Attributes
+    ----------
+    strict_schema : bool
+        Decoding is constrained to a ``json_schema`` response format.
+    json_mode : bool
+        ``{"type": "json_object"}`` is accepted.
+    images : bool
+        ``image_url`` parts are accepted (with a vision model).
+    token_field : str
+        ``"max_completion_tokens"`` or ``"max_tokens"``.
+    note : str
+    """
+
+    strict_schema: bool
+    json_mode: bool
+    images: bool
+    token_field: str
+    note: str = ""
+
+
+#: Capability table per server kind (vlm-practice.md §3.5). Always validated client-side.
+SERVER_PROFILES: dict[str, ServerProfile] = {
+    "openai": ServerProfile(True, True, True, "max_completion_tokens", "strict json_schema"),
+    "vllm": ServerProfile(True, True, True, "max_tokens", "grammar backend enforces the schema"),
+    "ollama": ServerProfile(True, True, True, "max_tokens", "response_format on /v1; verify"),
+    "llamacpp": ServerProfile(
+        False, True, True, "max_tokens", "nested json_schema form only; may fail open"
+    ),
+    "lmstudio": ServerProfile(True, True, True, "max_tokens", "json_schema; verify"),
+    "generic": ServerProfile(False, False, True, "max_tokens", "unknown server; best effort"),
+}
+
+_KEY_PATTERN = re.compile(r"(sk-[A-Za-z0-9_\-*.]{4,}|Bearer\s+[A-Za-z0-9_\-*.]{8,})")
+
+
+def scrub(text: str, secret: str | None = None) -> str:
+    """``text`` with ``secret`` and anything shaped like an API key replaced by ``***``."""
+    if secret:
+        text = text.replace(secret, "***")
+        if len(secret) > 12:  # masked echoes such as "sk-ab***wxyz" keep both ends
+            text = text.replace(secret[:6], "***").replace(secret[-4:], "***")
+    return _KEY_PATTERN.sub("***", text)
+
+
+def _strip_userinfo(url: str) -> str:
+    parts = urlsplit(url)
+    if "@" not in parts.netloc:
+        return url
+    return urlunsplit(parts._replace(netloc=parts.netloc.rsplit("@", 1)[1]))
+
+
+def _is_loopback(url: str | None) -> bool:
+    if not url:
+        return False
+    host = urlsplit(url).hostname or ""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def detect_server(base_url: str | None) -> str:
+    """Server kind from the base URL: ``openai`` by default, by well-known port otherwise."""
+    if not base_url:
+        return "openai"
+    parts = urlsplit(base_url)
+    if (parts.hostname or "").endswith("openai.com"):
+        return "openai"
+    return {11434: "ollama", 8000: "vllm", 8080: "llamacpp", 1234: "lmstudio"}.get(
+        parts.port or -1, "generic"
+    )
+
+
+def _retry_after(exc: Any) -> float | None:
+    resp = getattr(exc, "response", None)
+    headers = getattr(resp, "headers", None)
+    if headers is None:
+        return None
+    for name, scale in (("retry-after-ms", 1e-3), ("retry-after", 1.0)):
+        value = headers.get(name)
+        if value is None:
+            continue
+        try:
+            return max(0.0, float(value) * scale)
+        except ValueError:
+            continue
+    return None
+
+
+@register_backend("openai")
+class OpenAIBackend(Backend):
+    """OpenAI-compatible chat completions via the official SDK.
+
+    Parameters
+    ----------
+    model : str
+        Model name sent to the server (default ``gpt-4o``, the paper's model).
+    base_url : str or None
+        Server URL ending in ``/v1``; ``None``: ``$OPENAI_BASE_URL`` or OpenAI itself.
+    api_key_env : str
+        Name of the environment variable holding the key.
+    image_detail : {"high", "low", "auto"}
+        ``detail`` of the image part (paper/reference: high).
+    timeout : float
+        Seconds per HTTP request.
+    server : str or None
+        Row of :data:`SERVER_PROFILES`; ``None`` detects it from ``base_url``.
+    response_format : {"auto", "json_schema", "json_object", "none"}
+        ``auto``: strict ``json_schema`` where the profile says it is enforced or harmless,
+        else JSON mode, else prompt-only. A 400 naming the response format downgrades it once
+        per level, recorded in :attr:`downgrades`.
+    token_field : {"auto", "max_tokens", "max_completion_tokens"}
+    require_key : bool or None
+        ``None``: a key is required unless ``base_url`` is a loopback address.
+    seed : int or None
+        Best-effort sampling seed sent to the server.
+    client : object or None
+        An injected SDK-like client (tests); built lazily otherwise.
+    """
+
+    def __init__(
+        self,
+        *,
+        model: str = "gpt-4o",
+        base_url: str | None = None,
+        api_key_env: str = "OPENAI_API_KEY",
+        image_detail: str = "high",
+        timeout: float = 60.0,
+        server: str | None = None,
+        response_format: str = "auto",
+        token_field: str = "auto",
+        require_key: bool | None = None,
+        seed: int | None = None,
+        client: Any = None,
+    ) -> None:
+        if not model:
+            raise ValueError("model must be a non-empty name")
+        if image_detail not in ("high", "low", "auto"):
+            raise ValueError(f"image_detail must be high, low or auto, got {image_detail!r}")
+        if not (timeout > 0):
+            raise ValueError(f"timeout must be > 0 seconds, got {timeout}")
+        if not api_key_env or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", api_key_env):
+            raise ValueError(f"api_key_env must name an environment variable, got {api_key_env!r}")
+        self.model = model
+        self.base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
+        self.server = server or detect_server(self.base_url)
+        if self.server not in SERVER_PROFILES:
+            raise ValueError(
+                f"unknown server kind {self.server!r}; choose one of {', '.join(SERVER_PROFILES)}"
+            )
+        self.profile = SERVER_PROFILES[self.server]
+        if response_format == "auto":
+            mode: str = (
+                "json_schema"
+                if self.profile.strict_schema or self.server == "llamacpp"
+                else ("json_object" if self.profile.json_mode else "none")
+            )
+        else:
+            mode = response_format
+        if mode not in ("json_schema", "json_object", "none"):
+            raise ValueError(
+                f"response_format must be auto, json_schema, json_object or none, got {mode!r}"
+            )
+        self.response_format_mode: ResponseFormatMode = mode  # type: ignore[assignment]
+        tf = self.profile.token_field if token_field == "auto" else token_field
+        if tf not in ("max_tokens", "max_completion_tokens"):
+            raise ValueError(f"token_field must be max_tokens or max_completion_tokens, got {tf!r}")
+        self.token_field = tf
+        self.image_detail = image_detail
+        self.timeout = float(timeout)
+        self.seed = seed
+        self.api_key_env = api_key_env
+        needs_key = (not _is_loopback(self.base_url)) if require_key is None else require_key
+        key = os.environ.get(api_key_env, "").strip()
+        if not key and needs_key and client is None:
+            raise ValueError(
+                f"the openai backend needs an API key: set the environment variable {api_key_env}"
+                " (or name another variable with --api-key-env; local servers on localhost "
+                "need none)"
+            )
+        self._key = key or "not-needed"
+        self._client = client
+        self.downgrades: list[str] = []
+        self._refresh_capabilities()
+
+    def _refresh_capabilities(self) -> None:
+        self.capabilities = BackendCapabilities(
+            schema_enforcement=self.profile.strict_schema
+            and self.response_format_mode == "json_schema",
+            images=self.profile.images,
+            name=self.server,
+        )
+
+    def describe(self) -> dict[str, Any]:
+        """Credential-free description (no key, no user-info in the URL)."""
+        d = super().describe()
+        d.update(
+            model=self.model,
+            base_url=_strip_userinfo(self.base_url) if self.base_url else None,
+            server=self.server,
+            profile=asdict(self.profile),
+            response_format=self.response_format_mode,
+            token_field=self.token_field,
+            image_detail=self.image_detail,
+            timeout=self.timeout,
+            downgrades=list(self.downgrades),
+        )
+        return d
+
+    def _get_client(self) -> Any:
+        if self._client is None:
+            import openai
+
+            self._client = openai.OpenAI(
+                api_key=self._key,
+                base_url=self.base_url,
+                timeout=self.timeout,
+                max_retries=0,
+            )
+        return self._client
+
+    def close(self) -> None:
+        """Close the HTTP client."""
+        if self._client is not None and hasattr(self._client, "close"):
+            self._client.close()
+        self._client = None
+
+    # -- request --------------------------------------------------------------------------
+    def build_messages(self, req: ModelRequest) -> list[dict[str, Any]]:
+        """The chat messages for ``req`` (image part first, then text; re-ask turns after)."""
+        return self._messages(req.text, req.image_png, req.previous_answer, req.feedback)
+
+    def _messages(
+        self, text: str, image_png: bytes | None, previous: str | None, feedback: str | None
+    ) -> list[dict[str, Any]]:
+        content: list[dict[str, Any]] = []
+        if image_png is not None:
+            b64 = base64.b64encode(image_png).decode("ascii")
+            content.append(
+                {
+                    "type": "image_url",
+                    "image_url": {
+                        "url": f"data:image/png;base64,{b64}",
+                        "detail": self.image_detail,
+                    },
+                }
+            )
+        content.append({"type": "text", "text": text})
+        messages: list[dict[str, Any]] = [{"role": "user", "content": content}]
+        if previous is not None:
+            messages.append({"role": "assistant", "content": previous})
+        if feedback:
+            messages.append(
+                {
+                    "role": "user",
+                    "content": f"Your previous answer could not be used: {feedback} "
+                    "Reply again with exactly one JSON object in the required format.",
+                }
+            )
+        return messages
+
+    def request_params(self, req: ModelRequest) -> dict[str, Any]:
+        """Keyword arguments of ``chat.completions.create`` for ``req`` (no credentials)."""
+        return self._params(self.build_messages(req), req.schema, req.max_tokens, req.temperature)
+
+    def _params(
+        self,
+        messages: list[dict[str, Any]],
+        schema: dict[str, Any] | None,
+        max_tokens: int,
+        temperature: float,
+    ) -> dict[str, Any]:
+        params: dict[str, Any] = {
+            "model": self.model,
+            "messages": messages,
+            "temperature": temperature,
+            self.token_field: int(max_tokens),
+        }
+        if schema is not None and self.response_format_mode == "json_schema":
+            params["response_format"] = schema_response_format(schema, strict=True)
+        elif schema is not None and self.response_format_mode == "json_object":
+            params["response_format"] = {"type": "json_object"}
+        if self.seed is not None:
+            params["seed"] = int(self.seed)
+        return params
+
+    def complete(self, req: ModelRequest) -> ModelResponse:
+        """Send ``req``; see :class:`~comres.reasoning.backend.Backend`."""
+        return self.send(self.build_messages(req), req.schema, req.max_tokens, req.temperature)
+
+    def send(
+        self,
+        messages: list[dict[str, Any]],
+        schema: dict[str, Any] | None,
+        max_tokens: int,
+        temperature: float,
+    ) -> ModelResponse:
+        """One chat completion with error classification and response-format downgrade."""
+        import openai
+
+        client = self._get_client()
+        swapped_tokens = False
+        while True:
+            params = self._params(messages, schema, max_tokens, temperature)
+            t0 = time.perf_counter()
+            try:
+                resp = client.chat.completions.create(**params)
+            except openai.BadRequestError as exc:
+                msg = scrub(str(exc), self._key)
+                low = msg.lower()
+                if (
+                    "response_format" in params
+                    and ("response_format" in low or "schema" in low)
+                    and self.response_format_mode in _DOWNGRADE
+                ):
+                    old = self.response_format_mode
+                    self.response_format_mode = _DOWNGRADE[old]
+                    self.downgrades.append(f"{old} -> {self.response_format_mode}: {msg[:160]}")
+                    self._refresh_capabilities()
+                    continue
+                if not swapped_tokens and ("max_tokens" in low or "max_completion_tokens" in low):
+                    swapped_tokens = True
+                    self.token_field = (
+                        "max_tokens"
+                        if self.token_field == "max_completion_tokens"
+                        else "max_completion_tokens"
+                    )
+                    self.downgrades.append(f"token field -> {self.token_field}")
+                    continue
+                raise FatalBackendError(f"bad request (HTTP 400): {msg}") from None
+            except openai.APITimeoutError:
+                raise TransientBackendError(
+                    f"request timed out after {self.timeout:g} s", kind="timeout"
+                ) from None
+            except openai.APIConnectionError as exc:
+                raise TransientBackendError(
+                    f"connection error: {scrub(str(exc), self._key)}", kind="transport"
+                ) from None
+            except (openai.AuthenticationError, openai.PermissionDeniedError) as exc:
+                raise FatalBackendError(
+                    f"the server rejected the credentials (HTTP {exc.status_code}); check the "
+                    f"key in {self.api_key_env}: {scrub(str(exc), self._key)}",
+                    stop_run=True,
+                    kind="auth",
+                ) from None
+            except openai.NotFoundError as exc:
+                raise FatalBackendError(
+                    f"not found (HTTP 404; unknown model {self.model!r} or wrong base URL): "
+                    f"{scrub(str(exc), self._key)}",
+                    stop_run=True,
+                    kind="not_found",
+                ) from None
+            except openai.APIStatusError as exc:
+                code = int(exc.status_code)
+                msg = scrub(str(exc), self._key)
+                if code == 429:
+                    raise TransientBackendError(
+                        f"rate limited (HTTP 429): {msg}",
+                        retry_after=_retry_after(exc),
+                        kind="rate_limit",
+                    ) from None
+                if code >= 500 or code in (408, 409):
+                    raise TransientBackendError(
+                        f"server error (HTTP {code}): {msg}",
+                        retry_after=_retry_after(exc),
+                        kind="server",
+                    ) from None
+                raise FatalBackendError(f"HTTP {code}: {msg}") from None
+            except openai.APIError as exc:  # malformed body and other protocol errors
+                raise TransientBackendError(
+                    f"unusable response: {scrub(str(exc), self._key)}", kind="malformed"
+                ) from None
+            latency = time.perf_counter() - t0
+            return self._to_response(resp, latency)
+
+    @staticmethod
+    def _to_response(resp: Any, latency: float) -> ModelResponse:
+        choices = getattr(resp, "choices", None) or []
+        if not isinstance(choices, list) or not choices:
+            raise TransientBackendError("the server returned no choices", kind="malformed")
+        choice = choices[0]
+        msg = getattr(choice, "message", None)
+        text = getattr(msg, "content", None) or ""
+        if not isinstance(text, str):
+            text = str(text)
+        refusal = getattr(msg, "refusal", None) or None
+        raw_finish = str(getattr(choice, "finish_reason", None) or "stop")
+        if refusal:
+            finish = "refusal"
+        elif raw_finish in ("length", "content_filter"):
+            finish = raw_finish
+        else:
+            finish = "stop"
+        usage = getattr(resp, "usage", None)
+        return ModelResponse(
+            text=text,
+            finish_reason=finish,
+            tokens_in=int(getattr(usage, "prompt_tokens", 0) or 0),
+            tokens_out=int(getattr(usage, "completion_tokens", 0) or 0),
+            latency_seconds=latency,
+            refusal=str(refusal) if refusal else None,
+            model=str(getattr(resp, "model", "") or ""),
+        )

@@ -1,0 +1,310 @@
+"""Record and replay at the backend seam: JSON-lines cassettes keyed by the canonical request.
+
+:class:`RecordingBackend` wraps any backend and appends every exchange (the answer, or the
+error class and message) to a cassette; :class:`ReplayBackend` (registered as ``replay``)
+answers from a cassette with no network, so an episode re-runs identically, failures included.
+
+Cassette lines (UTF-8 JSON, one object per line)::
+
+    {"type": "header", "format": "comres-cassette", "version": 1, "backend": {...}}
+    {"type": "image", "sha256": "...", "png_base64": "..."}          # once per distinct image
+    {"type": "exchange", "key": "...", "image_sha256": "..." | null, "request": {...},
+     "response": {...}}                                               # or "error": {...}
+
+The request key is the SHA-256 of a canonical JSON of the prompt text, the schema, the sampling
+parameters, the attempt number, the re-ask feedback and previous answer, and a digest of the
+*render inputs* (fused map, robot poses, view switches, prior weights, image size) rather than
+the PNG bytes, so a font or library change does not break replay; the PNG's own hash is stored
+beside it for audit. Backend name and model are in the header, not in the key. A key recorded
+several times is replayed in recording order. Nothing credential-like is ever written: backends
+describe themselves without keys and every message passes through
+:func:`comres.reasoning.openai_backend.scrub`.
+"""
+
+from __future__ import annotations
+
+import base64
+import hashlib
+import json
+import struct
+from collections import defaultdict, deque
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from comres.reasoning.backend import (
+    Backend,
+    BackendCapabilities,
+    BackendError,
+    FatalBackendError,
+    ModelRequest,
+    ModelResponse,
+    TransientBackendError,
+    register_backend,
+)
+
+__all__ = ["CASSETTE_VERSION", "RecordingBackend", "ReplayBackend", "request_key"]
+
+CASSETTE_VERSION = 1
+_FORMAT = "comres-cassette"
+
+
+def _png_size(png: bytes) -> tuple[int, int] | None:
+    if len(png) >= 24 and png[:8] == b"\x89PNG\r\n\x1a\n" and png[12:16] == b"IHDR":
+        w, h = struct.unpack(">II", png[16:24])
+        return int(w), int(h)
+    return None
+
+
+def _digest(arr: np.ndarray) -> str:
+    a = np.ascontiguousarray(arr)
+    h = hashlib.sha256(f"{a.dtype.str}{a.shape}".encode())
+    h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def _canonical_request(req: ModelRequest) -> dict[str, Any]:
+    inp = req.inp
+    sw = req.switches
+    render: dict[str, Any] = {
+        "map": _digest(inp.global_map),
+        "robots": [[r.id, list(r.position), round(float(r.heading), 6)] for r in inp.robots],
+        "switches": [bool(sw.vision), bool(sw.skeleton), bool(sw.prior), bool(sw.frontiers)],
+        "prior_weights": None if req.prior_weights is None else _digest(req.prior_weights),
+        "image": None if req.image_png is None else _png_size(req.image_png) or "unknown",
+    }
+    return {
+        "text": req.text,
+        "schema": req.schema,
+        "max_tokens": int(req.max_tokens),
+        "temperature": float(req.temperature),
+        "attempt": int(req.attempt),
+        "feedback": req.feedback,
+        "previous_answer": req.previous_answer,
+        "render": render,
+    }
+
+
+def request_key(req: ModelRequest) -> str:
+    """SHA-256 hex digest of the canonical form of ``req`` (see the module docstring)."""
+    canon = json.dumps(_canonical_request(req), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(canon.encode("utf-8")).hexdigest()
+
+
+def _clean(text: str) -> str:
+    from comres.reasoning.openai_backend import scrub
+
+    return scrub(text)
+
+
+def _error_record(exc: BackendError) -> dict[str, Any]:
+    rec: dict[str, Any] = {"message": _clean(str(exc))}
+    if isinstance(exc, TransientBackendError):
+        rec.update({"class": "transient", "kind": exc.kind, "retry_after": exc.retry_after})
+    elif isinstance(exc, FatalBackendError):
+        rec.update({"class": "fatal", "kind": exc.kind, "stop_run": exc.stop_run})
+    else:
+        rec.update({"class": "error"})
+    return rec
+
+
+def _raise_recorded(rec: dict[str, Any]) -> None:
+    msg = str(rec.get("message", "recorded backend error"))
+    cls = rec.get("class")
+    if cls == "transient":
+        raise TransientBackendError(
+            msg, retry_after=rec.get("retry_after"), kind=str(rec.get("kind", "transport"))
+        )
+    if cls == "fatal":
+        raise FatalBackendError(
+            msg, stop_run=bool(rec.get("stop_run", False)), kind=str(rec.get("kind", "bad_request"))
+        )
+    raise BackendError(msg)
+
+
+class RecordingBackend(Backend):
+    """Wrap ``inner`` and append every exchange to the cassette at ``path``.
+
+    Parameters
+    ----------
+    inner : Backend
+    path : str or Path
+        Cassette file; created with a header when missing or empty, appended to otherwise.
+    """
+
+    name = "recording"
+
+    def __init__(self, inner: Backend, path: str | Path) -> None:
+        self.inner = inner
+        self.path = Path(path)
+        self.capabilities = inner.capabilities
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        new = not self.path.exists() or self.path.stat().st_size == 0
+        self._images: set[str] = set()
+        if not new:
+            for rec in _read_lines(self.path):
+                if rec.get("type") == "image":
+                    self._images.add(str(rec.get("sha256")))
+        self._fh = self.path.open("a", encoding="utf-8")
+        if new:
+            self._write(
+                {
+                    "type": "header",
+                    "format": _FORMAT,
+                    "version": CASSETTE_VERSION,
+                    "backend": _scrub_obj(inner.describe()),
+                }
+            )
+
+    def _write(self, rec: dict[str, Any]) -> None:
+        self._fh.write(json.dumps(rec, sort_keys=True, ensure_ascii=False) + "\n")
+        self._fh.flush()
+
+    def describe(self) -> dict[str, Any]:
+        """The inner backend's description plus the cassette path."""
+        d = self.inner.describe()
+        d["recording_to"] = str(self.path)
+        return d
+
+    def complete(self, req: ModelRequest) -> ModelResponse:
+        """Forward to the inner backend and record the answer or the error."""
+        key = request_key(req)
+        img_hash = None
+        if req.image_png is not None:
+            img_hash = hashlib.sha256(req.image_png).hexdigest()
+            if img_hash not in self._images:
+                self._images.add(img_hash)
+                self._write(
+                    {
+                        "type": "image",
+                        "sha256": img_hash,
+                        "png_base64": base64.b64encode(req.image_png).decode("ascii"),
+                    }
+                )
+        canon = _canonical_request(req)
+        rec: dict[str, Any] = {
+            "type": "exchange",
+            "key": key,
+            "step": int(req.inp.step),
+            "image_sha256": img_hash,
+            "request": canon,
+        }
+        try:
+            resp = self.inner.complete(req)
+        except BackendError as exc:
+            rec["error"] = _error_record(exc)
+            self._write(rec)
+            raise
+        out = resp.to_dict()
+        out["text"] = _clean(out["text"])
+        if out.get("refusal"):
+            out["refusal"] = _clean(str(out["refusal"]))
+        rec["response"] = out
+        self._write(rec)
+        return resp
+
+    def close(self) -> None:
+        """Close the cassette and the inner backend."""
+        if not self._fh.closed:
+            self._fh.close()
+        self.inner.close()
+
+
+def _scrub_obj(obj: Any) -> Any:
+    if isinstance(obj, str):
+        return _clean(obj)
+    if isinstance(obj, dict):
+        return {
+            k: _scrub_obj(v) for k, v in obj.items() if "key" not in str(k).lower() or k == "key"
+        }
+    if isinstance(obj, list | tuple):
+        return [_scrub_obj(v) for v in obj]
+    return obj
+
+
+def _read_lines(path: Path) -> list[dict[str, Any]]:
+    out = []
+    with path.open(encoding="utf-8") as fh:
+        for n, line in enumerate(fh, 1):
+            if not line.strip():
+                continue
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError as exc:
+                raise ValueError(f"cassette {path} line {n} is not JSON: {exc.msg}") from None
+            if not isinstance(rec, dict):
+                raise ValueError(f"cassette {path} line {n} is not a JSON object")
+            out.append(rec)
+    return out
+
+
+@register_backend("replay")
+class ReplayBackend(Backend):
+    """Answer from a cassette; no network.
+
+    Parameters
+    ----------
+    cassette : str or Path
+        A cassette written by :class:`RecordingBackend`.
+    """
+
+    def __init__(self, cassette: str | Path | None = None, **_ignored: Any) -> None:
+        if cassette is None:
+            raise ValueError("the replay backend needs a cassette path (--cassette FILE)")
+        self.path = Path(cassette)
+        if not self.path.is_file():
+            raise FileNotFoundError(f"cassette not found: {self.path}")
+        records = _read_lines(self.path)
+        if not records or records[0].get("format") != _FORMAT:
+            raise ValueError(f"{self.path} is not a comres cassette (no header line)")
+        if int(records[0].get("version", 0)) != CASSETTE_VERSION:
+            raise ValueError(
+                f"cassette {self.path} has version {records[0].get('version')}, "
+                f"this comres reads version {CASSETTE_VERSION}"
+            )
+        self.header = records[0]
+        self._queue: dict[str, deque[dict[str, Any]]] = defaultdict(deque)
+        for rec in records[1:]:
+            if rec.get("type") == "exchange":
+                self._queue[str(rec["key"])].append(rec)
+        caps = self.header.get("backend", {}).get("capabilities", {})
+        self.capabilities = BackendCapabilities(
+            schema_enforcement=bool(caps.get("schema_enforcement", False)),
+            images=bool(caps.get("images", True)),
+            name="replay",
+        )
+
+    def describe(self) -> dict[str, Any]:
+        """The recorded backend's description and the cassette path."""
+        d = super().describe()
+        d["cassette"] = str(self.path)
+        d["recorded_backend"] = self.header.get("backend")
+        return d
+
+    def remaining(self) -> int:
+        """Exchanges not replayed yet."""
+        return sum(len(q) for q in self._queue.values())
+
+    def complete(self, req: ModelRequest) -> ModelResponse:
+        """The recorded answer (or error) for ``req``.
+
+        Raises
+        ------
+        FatalBackendError
+            (``stop_run``) when the cassette holds no (more) exchange for this request.
+        """
+        key = request_key(req)
+        q = self._queue.get(key)
+        if not q:
+            raise FatalBackendError(
+                f"replay miss: cassette {self.path} has no recorded answer for request key "
+                f"{key[:16]}... (step {req.inp.step}, attempt {req.attempt}); the prompt, the "
+                "map or the settings differ from the recorded run",
+                stop_run=True,
+                kind="replay_miss",
+            )
+        rec = q.popleft()
+        if "error" in rec:
+            _raise_recorded(rec["error"])
+        return ModelResponse.from_dict(rec["response"])
