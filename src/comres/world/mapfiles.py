@@ -1,0 +1,820 @@
+"""Load building maps from files into a :class:`~comres.world.world.World`.
+
+Supported inputs (see ``docs/maps.md`` for the rules and pitfalls):
+
+* ROS ``map_server`` pairs: a YAML sidecar (``image``, ``resolution``, ``origin``, ``negate``,
+  ``occupied_thresh``, ``free_thresh``, optional ``mode`` trinary / scale / raw) and its image;
+* plain images (PNG, PGM, BMP, ...) with black walls and white free space;
+* ``.npy`` arrays (0 free, anything else wall), already at the cell size unless told otherwise;
+* HouseExpo JSON floor plans (one closed contour of free space in metres).
+
+Every loader turns pixels into occupancy with the map's own thresholds, treats everything that
+is not clearly free (walls, unknown, the outside of the building, pixels beyond the image) as
+wall, resamples to ``cell_size`` metres per cell with a rule that keeps thin walls, keeps the
+largest 8-connected free region and reports in ``World.meta`` how much free space was dropped.
+
+Grid convention: ``grid[row, col]`` with row 0 = the image's **top** row. A map_server image is
+therefore the vertical flip of the ROS ``OccupancyGrid.data`` array (see
+:func:`to_occupancy_grid_data`). With yaw 0 the centre of cell ``(row, col)`` lies at
+``x = origin_x + (col + 0.5) * res``, ``y = origin_y + (H - 1 - row + 0.5) * res``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, cast
+
+import numpy as np
+from PIL import Image, UnidentifiedImageError
+from scipy import ndimage
+
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
+from comres.world.world import World
+
+__all__ = [
+    "DEFAULT_CELL_SIZE",
+    "IMAGE_SUFFIXES",
+    "MapYaml",
+    "cell_center_xy",
+    "from_occupancy_grid_data",
+    "load_houseexpo",
+    "load_image_map",
+    "load_map",
+    "load_map_server",
+    "load_npy_map",
+    "pixels_to_occupancy",
+    "read_image_grey",
+    "read_map_yaml",
+    "resample_blocked",
+    "save_map_server",
+    "to_occupancy_grid_data",
+    "world_from_blocked",
+]
+
+MapMode = Literal["trinary", "scale", "raw"]
+#: Default planning cell size in metres.
+DEFAULT_CELL_SIZE = 0.4
+#: Suffixes read as plain images.
+IMAGE_SUFFIXES = (".png", ".pgm", ".ppm", ".pbm", ".bmp", ".gif", ".tif", ".tiff", ".jpg", ".jpeg")
+#: Default limit on the resampled grid side (cells); larger maps raise ``ValueError``.
+MAX_SIDE = 1024
+_MODES = ("trinary", "scale", "raw")
+
+
+@dataclass(frozen=True, slots=True)
+class MapYaml:
+    """The fields of a map_server YAML sidecar (``image`` resolved against the YAML's folder)."""
+
+    image: Path
+    resolution: float
+    origin: tuple[float, float, float]
+    negate: bool
+    occupied_thresh: float
+    free_thresh: float
+    mode: MapMode = "trinary"
+
+
+# --------------------------------------------------------------------------------------------
+# reading
+# --------------------------------------------------------------------------------------------
+def read_map_yaml(path: str | Path) -> MapYaml:
+    """Parse and check a map_server YAML file.
+
+    Raises
+    ------
+    ValueError
+        Unreadable file, missing or malformed field, unknown mode, thresholds out of order.
+    """
+    import yaml
+
+    p = Path(path)
+    try:
+        doc = yaml.safe_load(p.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise ValueError(f"cannot read map YAML {p}: {_one_line(exc)}") from exc
+    if not isinstance(doc, dict):
+        raise ValueError(f"map YAML {p} is not a mapping of fields")
+    missing = [k for k in ("image", "resolution") if k not in doc]
+    if missing:
+        raise ValueError(f"map YAML {p} lacks the field(s) {', '.join(missing)}")
+    image = Path(str(doc["image"]))
+    if not image.is_absolute():
+        image = p.parent / image
+    res = _number(doc["resolution"], "resolution", p)
+    if not res > 0:
+        raise ValueError(f"map YAML {p}: resolution must be > 0 m/pixel, got {res}")
+    origin_raw = doc.get("origin", [0.0, 0.0, 0.0])
+    if not isinstance(origin_raw, list | tuple) or len(origin_raw) != 3:
+        raise ValueError(f"map YAML {p}: origin must be [x, y, yaw], got {origin_raw!r}")
+    ox, oy, oyaw = (_number(v, "origin", p) for v in origin_raw)
+    negate_raw = doc.get("negate", 0)
+    if negate_raw in (0, 1, True, False):
+        negate = bool(negate_raw)
+    else:
+        raise ValueError(f"map YAML {p}: negate must be 0 or 1, got {negate_raw!r}")
+    occ = _number(doc.get("occupied_thresh", 0.65), "occupied_thresh", p)
+    free = _number(doc.get("free_thresh", 0.196), "free_thresh", p)
+    if not (0.0 <= free <= occ <= 1.0):
+        raise ValueError(
+            f"map YAML {p}: need 0 <= free_thresh <= occupied_thresh <= 1, got {free} / {occ}"
+        )
+    mode = str(doc.get("mode", "trinary")).strip().lower()
+    if mode not in _MODES:
+        raise ValueError(f"map YAML {p}: unknown mode {mode!r} (use trinary, scale or raw)")
+    return MapYaml(image, res, (ox, oy, oyaw), negate, occ, free, mode)  # type: ignore[arg-type]
+
+
+def read_image_grey(path: str | Path) -> tuple[np.ndarray, np.ndarray | None]:
+    """Read an image as grey values.
+
+    Returns
+    -------
+    grey : (H, W) ndarray of float64
+        Mean of the colour channels (R, G, B, or the single grey channel), 0..255.
+    alpha : (H, W) ndarray of uint8 or None
+        The alpha channel when the image has one.
+    """
+    p = Path(path)
+    try:
+        with Image.open(p) as im:
+            im.load()
+            img = im.copy()
+    except (OSError, UnidentifiedImageError, ValueError) as exc:
+        raise ValueError(f"cannot read map image {p}: {_one_line(exc)}") from exc
+    if img.mode == "P":
+        img = img.convert("RGBA" if "transparency" in img.info else "RGB")
+    elif img.mode == "1":
+        img = img.convert("L")
+    elif img.mode in ("I;16", "I;16B", "I;16L", "I", "F"):
+        arr16 = np.asarray(img, dtype=np.float64)
+        top = 65535.0 if arr16.max(initial=0) > 255 else 255.0
+        return arr16 * (255.0 / top), None
+    arr = np.asarray(img)
+    if arr.ndim == 2:
+        return arr.astype(np.float64), None
+    if img.mode in ("LA", "RGBA", "PA"):
+        colour, alpha = arr[..., :-1], arr[..., -1].astype(np.uint8)
+    else:
+        colour, alpha = arr, None
+    return colour.astype(np.float64).mean(axis=2), alpha
+
+
+def pixels_to_occupancy(
+    grey: np.ndarray,
+    *,
+    alpha: np.ndarray | None = None,
+    mode: str = "trinary",
+    negate: bool = False,
+    occupied_thresh: float = 0.65,
+    free_thresh: float = 0.196,
+    inclusive: bool = False,
+) -> np.ndarray:
+    """Turn grey pixel values into ROS occupancy values, as map_server does.
+
+    Parameters
+    ----------
+    grey : (H, W) ndarray
+        Grey value x per pixel, 0..255.
+    alpha : (H, W) ndarray of uint8, optional
+        Alpha channel. Strict (ROS 1) rules: only ``scale`` mode marks transparent pixels
+        (alpha 0) unknown; inclusive (current nav2) rules: any alpha < 255 is unknown.
+    mode : {"trinary", "scale", "raw"}
+    negate : bool
+        ``p = x / 255`` instead of ``(255 - x) / 255``; in raw mode ``x`` becomes ``255 - x``.
+    occupied_thresh, free_thresh : float
+        Thresholds on p (0..1).
+    inclusive : bool
+        ``p >= occ`` / ``p <= free`` (current nav2) instead of the strict ``>`` / ``<`` of ROS 1
+        and the classic nav2 loader. Inclusive comparisons are made in float32 as nav2 does.
+
+    Returns
+    -------
+    (H, W) ndarray of int8
+        -1 unknown, 0 free, 100 occupied; scale mode gives 1..99 between the thresholds, raw
+        mode gives x where 0 <= x <= 100.
+    """
+    if mode not in _MODES:
+        raise ValueError(f"unknown map mode {mode!r} (use trinary, scale or raw)")
+    x = np.asarray(grey, dtype=np.float64)
+    if negate:
+        x = 255.0 - x
+    out = np.full(x.shape, UNKNOWN, dtype=np.int8)
+    if mode == "raw":
+        xr = np.rint(x)
+        ok = (xr >= 0) & (xr <= 100)
+        out[ok] = xr[ok].astype(np.int8)
+        return out
+    p = (255.0 - x) / 255.0
+    if inclusive:
+        p32 = p.astype(np.float32)
+        occ = p32 >= np.float32(occupied_thresh)
+        free = (p32 <= np.float32(free_thresh)) & ~occ
+    else:
+        occ = p > occupied_thresh
+        free = (p < free_thresh) & ~occ
+    out[occ] = OCCUPIED
+    out[free] = FREE
+    if mode == "scale":
+        mid = ~occ & ~free
+        span = max(occupied_thresh - free_thresh, 1e-12)
+        ratio = (p[mid] - free_thresh) / span
+        vals = np.rint(100.0 * ratio) if inclusive else np.rint(99.0 * ratio)
+        out[mid] = np.clip(vals, 1, 99).astype(np.int8)
+    if alpha is not None:
+        a = np.asarray(alpha)
+        if inclusive:
+            out[a < 255] = UNKNOWN
+        elif mode == "scale":
+            out[a == 0] = UNKNOWN
+    return out
+
+
+def load_map_server(path: str | Path, *, inclusive: bool = False) -> tuple[np.ndarray, MapYaml]:
+    """Read a map_server YAML + image pair into an occupancy grid (row 0 = image top).
+
+    Returns
+    -------
+    grid : (H, W) ndarray of int8
+        ROS values (see :func:`pixels_to_occupancy`), image orientation.
+    info : MapYaml
+    """
+    info = read_map_yaml(path)
+    if not info.image.is_file():
+        raise ValueError(f"map image {info.image} named by {path} does not exist")
+    grey, alpha = read_image_grey(info.image)
+    grid = pixels_to_occupancy(
+        grey,
+        alpha=alpha,
+        mode=info.mode,
+        negate=info.negate,
+        occupied_thresh=info.occupied_thresh,
+        free_thresh=info.free_thresh,
+        inclusive=inclusive,
+    )
+    return grid, info
+
+
+def save_map_server(
+    grid: np.ndarray,
+    yaml_path: str | Path,
+    *,
+    resolution: float,
+    origin: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    occupied_thresh: float = 0.65,
+    free_thresh: float = 0.196,
+) -> Path:
+    """Write ``grid`` (row 0 = top) as a trinary map_server pair, the way nav2 saves.
+
+    Unknown becomes 205, values ``<= free_thresh * 100`` become 254, values
+    ``>= occupied_thresh * 100`` become 0, everything else 205. The image is a PGM next to the
+    YAML with the same stem. Returns the YAML path.
+    """
+    g = np.asarray(grid)
+    if g.ndim != 2:
+        raise ValueError(f"grid must be 2-D, got shape {g.shape}")
+    yp = Path(yaml_path)
+    img = np.full(g.shape, 205, dtype=np.uint8)
+    known = g >= 0
+    img[known & (g <= free_thresh * 100)] = 254
+    img[known & (g >= occupied_thresh * 100)] = 0
+    img_path = yp.with_suffix(".pgm")
+    Image.fromarray(img, mode="L").save(img_path)
+    text = (
+        f"image: {img_path.name}\nmode: trinary\nresolution: {resolution}\n"
+        f"origin: [{origin[0]}, {origin[1]}, {origin[2]}]\nnegate: 0\n"
+        f"occupied_thresh: {occupied_thresh}\nfree_thresh: {free_thresh}\n"
+    )
+    yp.write_text(text, encoding="utf-8")
+    return yp
+
+
+def to_occupancy_grid_data(grid: np.ndarray) -> np.ndarray:
+    """Flatten a grid (row 0 = top) into ROS ``OccupancyGrid.data`` order (row 0 = bottom)."""
+    return np.ascontiguousarray(np.flipud(np.asarray(grid, dtype=np.int8))).ravel()
+
+
+def from_occupancy_grid_data(data: np.ndarray, width: int, height: int) -> np.ndarray:
+    """Inverse of :func:`to_occupancy_grid_data`: ``(height, width)`` int8 with row 0 = top."""
+    arr = np.asarray(data, dtype=np.int8)
+    if arr.size != width * height:
+        raise ValueError(f"OccupancyGrid data has {arr.size} cells, expected {width}x{height}")
+    return np.flipud(arr.reshape(height, width)).copy()
+
+
+# --------------------------------------------------------------------------------------------
+# resampling and cleaning
+# --------------------------------------------------------------------------------------------
+def resample_blocked(
+    occupied: np.ndarray,
+    factor: float,
+    *,
+    free: np.ndarray | None = None,
+    blocked_fraction: float | None = None,
+    min_free_fraction: float = 0.5,
+    close_diagonals: bool = True,
+) -> np.ndarray:
+    """Downsample fine occupancy by ``factor`` pixels per cell, keeping thin walls.
+
+    The coarse grid is anchored at the image's top-left corner and has
+    ``ceil(H / factor) x ceil(W / factor)`` cells; pixels beyond the image count as unknown.
+    A coarse cell is **blocked** when
+
+    * at least ``k`` of its pixels are occupied (walls), with ``k = max(1, ceil(factor / 2))``
+      by default (a 1-pixel wall crossing at least half of the cell blocks it; a few noise
+      pixels do not) or ``k = max(1, ceil(blocked_fraction * n))`` for a cell of ``n`` pixels
+      (``blocked_fraction=0`` means "any occupied pixel"); or
+    * fewer than ``min_free_fraction * n`` of its pixels are free (mostly unknown: the outside
+      of the building, unscanned space).
+
+    With ``close_diagonals`` every 2x2 block whose only blocked cells are one diagonal pair gets
+    one of its open cells closed (the one with more occupied pixels), so a diagonal wall stays a
+    barrier for 8-connected motion. At ``factor == 1`` the input is returned unchanged
+    (blocked = not free).
+
+    Parameters
+    ----------
+    occupied : (H, W) ndarray of bool
+        Wall pixels.
+    factor : float
+        Pixels per coarse cell side (``cell_size / resolution``), >= 1.
+    free : (H, W) ndarray of bool, optional
+        Free pixels (default: every pixel that is not occupied).
+
+    Returns
+    -------
+    (ceil(H/factor), ceil(W/factor)) ndarray of bool
+    """
+    occ = np.asarray(occupied, dtype=bool)
+    if occ.ndim != 2:
+        raise ValueError(f"occupancy mask must be 2-D, got shape {occ.shape}")
+    fr = ~occ if free is None else np.asarray(free, dtype=bool) & ~occ
+    if fr.shape != occ.shape:
+        raise ValueError(f"free mask shape {fr.shape} differs from occupied mask {occ.shape}")
+    if not (factor >= 1.0 and math.isfinite(factor)):
+        raise ValueError(f"resampling factor must be >= 1 pixel per cell, got {factor}")
+    if blocked_fraction is not None and not (0.0 <= blocked_fraction <= 1.0):
+        raise ValueError(f"blocked_fraction must lie in [0, 1], got {blocked_fraction}")
+    if not (0.0 <= min_free_fraction <= 1.0):
+        raise ValueError(f"min_free_fraction must lie in [0, 1], got {min_free_fraction}")
+    if abs(factor - 1.0) < 1e-9:
+        out1: np.ndarray = ~fr
+        return out1
+    h, w = occ.shape
+    nh, nw = math.ceil(h / factor - 1e-9), math.ceil(w / factor - 1e-9)
+    r_edges = np.floor(np.arange(nh) * factor + 1e-9).astype(np.int64)
+    c_edges = np.floor(np.arange(nw) * factor + 1e-9).astype(np.int64)
+
+    def _count(mask: np.ndarray) -> np.ndarray:
+        m = mask.astype(np.int32)
+        return np.add.reduceat(np.add.reduceat(m, r_edges, axis=0), c_edges, axis=1)
+
+    occ_n = _count(occ)
+    free_n = _count(fr)
+    # nominal cell extents (the last row / column may reach beyond the image)
+    r_nom = np.floor((np.arange(nh) + 1) * factor + 1e-9).astype(np.int64) - r_edges
+    c_nom = np.floor((np.arange(nw) + 1) * factor + 1e-9).astype(np.int64) - c_edges
+    n_all = np.outer(r_nom, c_nom)
+    if blocked_fraction is None:
+        k = np.full(occ_n.shape, max(1, math.ceil(factor / 2 - 1e-9)), dtype=np.int64)
+    else:
+        k = np.maximum(1, np.ceil(blocked_fraction * n_all - 1e-9)).astype(np.int64)
+    out: np.ndarray = (occ_n >= k) | (free_n < min_free_fraction * n_all)
+    if close_diagonals:
+        out = _close_diagonal_gaps(out, occ_n)
+    return out
+
+
+def _close_diagonal_gaps(blocked: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """Close 2x2 checkerboard gaps (see :func:`resample_blocked`); a few passes settle it."""
+    b = blocked.copy()
+    for _ in range(4):
+        a, bb = b[:-1, :-1], b[:-1, 1:]
+        c, d = b[1:, :-1], b[1:, 1:]
+        main = a & d & ~bb & ~c  # blocked on the main diagonal, open on the anti-diagonal
+        anti = bb & c & ~a & ~d
+        if not (main.any() or anti.any()):
+            break
+        wb, wc = weight[:-1, 1:], weight[1:, :-1]
+        wa, wd = weight[:-1, :-1], weight[1:, 1:]
+        r, cc = np.nonzero(main)
+        pick_b = wb[r, cc] >= wc[r, cc]
+        b[r[pick_b], cc[pick_b] + 1] = True
+        b[r[~pick_b] + 1, cc[~pick_b]] = True
+        r, cc = np.nonzero(anti)
+        pick_a = wa[r, cc] >= wd[r, cc]
+        b[r[pick_a], cc[pick_a]] = True
+        b[r[~pick_a] + 1, cc[~pick_a] + 1] = True
+    return b
+
+
+def world_from_blocked(
+    blocked: np.ndarray,
+    *,
+    name: str,
+    cell_size: float,
+    meta: dict[str, Any],
+    crop: bool = True,
+    max_side: int = MAX_SIDE,
+) -> World:
+    """Keep the largest 8-connected free region of a coarse mask and build the World.
+
+    Other free components become wall; ``meta`` gains ``free_cells``, ``dropped_free_cells``,
+    ``dropped_fraction``, ``free_components``, ``crop_offset`` (row, col of the kept window in the
+    uncropped grid) and ``shape``. With ``crop`` the grid is cut to the kept region's bounding
+    box plus a one-cell wall frame.
+    """
+    free = ~np.asarray(blocked, dtype=bool)
+    h0, w0 = free.shape
+    if max(h0, w0) > max_side:
+        raise ValueError(
+            f"map is too large for the cell size: {h0}x{w0} cells at {cell_size:g} m per cell "
+            f"exceeds {max_side} cells per side; choose a larger cell size"
+        )
+    labels, n = ndimage.label(free, structure=np.ones((3, 3), bool))
+    if n == 0:
+        raise ValueError(f"map {name} has no free cells at {cell_size:g} m per cell")
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    keep = labels == int(np.argmax(sizes))
+    total = int(free.sum())
+    kept = int(keep.sum())
+    r0, c0 = 0, 0
+    if crop:
+        rows = np.flatnonzero(keep.any(axis=1))
+        cols = np.flatnonzero(keep.any(axis=0))
+        r0, r1 = int(rows[0]) - 1, int(rows[-1]) + 2
+        c0, c1 = int(cols[0]) - 1, int(cols[-1]) + 2
+        keep = np.pad(keep, 1)[r0 + 1 : r1 + 1, c0 + 1 : c1 + 1]
+    gt = np.where(keep, FREE, OCCUPIED).astype(np.int8)
+    meta = dict(meta)
+    meta.update(
+        free_cells=kept,
+        dropped_free_cells=total - kept,
+        dropped_fraction=(total - kept) / total,
+        free_components=int(n),
+        crop_offset=[r0, c0],
+        uncropped_shape=[h0, w0],
+        shape=[int(gt.shape[0]), int(gt.shape[1])],
+    )
+    if "origin" in meta and "source_resolution" in meta:
+        # origin of the coarse grid's lower-left corner after anchoring at the image top-left
+        ox, oy, yaw = (float(v) for v in meta["origin"])
+        img_h = float(meta.get("image_height_m", 0.0))
+        top_y = oy + img_h
+        meta["grid_origin"] = [ox + c0 * cell_size, top_y - (r0 + gt.shape[0]) * cell_size, yaw]
+    return World(gt, name=name, resolution=float(cell_size), meta=meta)
+
+
+def cell_center_xy(world: World, cell: Position) -> tuple[float, float]:
+    """Map-frame ``(x, y)`` in metres of a cell centre of a loaded map (yaw ignored)."""
+    origin = world.meta.get("grid_origin")
+    if not isinstance(origin, list | tuple):
+        raise ValueError(f"world {world.name} has no map-frame origin (not loaded from a map file)")
+    h = world.shape[0]
+    res = world.resolution
+    return (
+        float(origin[0]) + (cell[1] + 0.5) * res,
+        float(origin[1]) + (h - 1 - cell[0] + 0.5) * res,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# loaders
+# --------------------------------------------------------------------------------------------
+def _check_cell_size(cell_size: float, resolution: float, source: Path) -> float:
+    if not (cell_size > 0 and math.isfinite(cell_size)):
+        raise ValueError(f"cell size must be a positive number of metres, got {cell_size}")
+    if not (resolution > 0 and math.isfinite(resolution)):
+        raise ValueError(f"map resolution must be a positive number of metres, got {resolution}")
+    factor = cell_size / resolution
+    if factor < 1.0 - 1e-9:
+        raise ValueError(
+            f"cell size {cell_size:g} m is finer than the resolution of {source} "
+            f"({resolution:g} m per pixel); choose a cell size >= {resolution:g}"
+        )
+    return max(factor, 1.0)
+
+
+def _finish(
+    grid_free: np.ndarray,
+    grid_occ: np.ndarray,
+    *,
+    source: Path,
+    fmt: str,
+    resolution: float,
+    meta: dict[str, Any],
+    cell_size: float = DEFAULT_CELL_SIZE,
+    blocked_fraction: float | None = None,
+    min_free_fraction: float = 0.5,
+    close_diagonals: bool = True,
+    crop: bool = True,
+    max_side: int = MAX_SIDE,
+) -> World:
+    factor = _check_cell_size(cell_size, resolution, source)
+    h, w = grid_free.shape
+    nh, nw = math.ceil(h / factor - 1e-9), math.ceil(w / factor - 1e-9)
+    if max(nh, nw) > max_side:
+        raise ValueError(
+            f"map {source.name} is too large for the cell size: {nh}x{nw} cells at "
+            f"{cell_size:g} m per cell exceeds {max_side} cells per side; choose a larger cell size"
+        )
+    if not grid_free.any():
+        raise ValueError(f"map {source} has no free cells")
+    coarse = resample_blocked(
+        grid_occ,
+        factor,
+        free=grid_free,
+        blocked_fraction=blocked_fraction,
+        min_free_fraction=min_free_fraction,
+        close_diagonals=close_diagonals,
+    )
+    meta = {
+        "source": str(source),
+        "format": fmt,
+        "source_resolution": float(resolution),
+        "cell_size": float(cell_size),
+        "image_shape": [int(h), int(w)],
+        "image_height_m": float(h * resolution),
+        "blocked_fraction": blocked_fraction,
+        "min_free_fraction": min_free_fraction,
+        "close_diagonals": close_diagonals,
+        **meta,
+    }
+    return world_from_blocked(
+        coarse, name=source.stem, cell_size=cell_size, meta=meta, crop=crop, max_side=max_side
+    )
+
+
+def load_map(
+    path: str | Path,
+    *,
+    cell_size: float = DEFAULT_CELL_SIZE,
+    resolution: float | None = None,
+    inclusive: bool = False,
+    blocked_fraction: float | None = None,
+    min_free_fraction: float = 0.5,
+    close_diagonals: bool = True,
+    crop: bool | None = None,
+    max_side: int = MAX_SIDE,
+) -> World:
+    """Load any supported map file into a World at ``cell_size`` metres per cell.
+
+    Parameters
+    ----------
+    path : str or Path
+        ``.yaml``/``.yml`` (map_server), ``.npy``, ``.json`` (HouseExpo) or an image.
+    cell_size : float
+        Metres per planning cell (default 0.4).
+    resolution : float, optional
+        Metres per pixel for plain images (default 0.05) and ``.npy`` arrays (default: the
+        array is already at ``cell_size``); ignored for map_server and HouseExpo files.
+    inclusive : bool
+        map_server thresholds with ``>=``/``<=`` (current nav2) instead of ``>``/``<`` (ROS 1).
+    blocked_fraction, min_free_fraction, close_diagonals : see :func:`resample_blocked`.
+    crop : bool, optional
+        Cut the grid to the kept free region plus a one-cell wall frame. Default: crop,
+        except a ``.npy`` array loaded at its own cell size (its coordinates are kept).
+    max_side : int
+        Largest allowed grid side in cells.
+
+    Returns
+    -------
+    World
+        ``resolution`` = ``cell_size``; ``meta`` describes the source and what was dropped.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"cannot read map {p}: no such file")
+    suffix = p.suffix.lower()
+    opts: dict[str, Any] = dict(
+        cell_size=cell_size,
+        blocked_fraction=blocked_fraction,
+        min_free_fraction=min_free_fraction,
+        close_diagonals=close_diagonals,
+        crop=crop,
+        max_side=max_side,
+    )
+    if crop is None:
+        at_own_size = suffix == ".npy" and (
+            resolution is None or abs(resolution - cell_size) <= 1e-12
+        )
+        opts["crop"] = not at_own_size
+    if suffix in (".yaml", ".yml"):
+        return _load_map_server_world(p, inclusive=inclusive, **opts)
+    if suffix == ".npy":
+        return load_npy_map(p, resolution=resolution, **opts)
+    if suffix == ".json":
+        return load_houseexpo(p, **opts)
+    if suffix in IMAGE_SUFFIXES:
+        return load_image_map(p, resolution=0.05 if resolution is None else resolution, **opts)
+    raise ValueError(
+        f"cannot read map {p}: unknown file type {suffix!r} "
+        "(use a map_server .yaml, an image, .npy or HouseExpo .json)"
+    )
+
+
+def _load_map_server_world(p: Path, *, inclusive: bool, **opts: Any) -> World:
+    grid, info = load_map_server(p, inclusive=inclusive)
+    free = grid == FREE
+    meta = {
+        "origin": list(info.origin),
+        "mode": info.mode,
+        "negate": info.negate,
+        "occupied_thresh": info.occupied_thresh,
+        "free_thresh": info.free_thresh,
+        "inclusive": inclusive,
+        "image": str(info.image),
+    }
+    return _finish(
+        free,
+        grid == OCCUPIED,
+        source=p,
+        fmt="map_server",
+        resolution=info.resolution,
+        meta=meta,
+        **opts,
+    )
+
+
+def load_image_map(
+    path: str | Path,
+    *,
+    resolution: float = 0.05,
+    occupied_thresh: float = 0.65,
+    free_thresh: float = 0.196,
+    negate: bool = False,
+    **opts: Any,
+) -> World:
+    """Load a plain image (black walls, white free) at ``resolution`` metres per pixel.
+
+    Pixels follow the map_server trinary rule with the ROS defaults (0.65 / 0.196): only grey
+    values above about 205 are free; unknown greys and transparent pixels are walls.
+    """
+    p = Path(path)
+    grey, alpha = read_image_grey(p)
+    grid = pixels_to_occupancy(
+        grey, negate=negate, occupied_thresh=occupied_thresh, free_thresh=free_thresh
+    )
+    if alpha is not None:
+        grid[alpha < 255] = UNKNOWN
+    meta = {"origin": [0.0, 0.0, 0.0], "free_thresh": free_thresh, "negate": negate}
+    return _finish(
+        grid == FREE,
+        grid == OCCUPIED,
+        source=p,
+        fmt="image",
+        resolution=resolution,
+        meta=meta,
+        **opts,
+    )
+
+
+def load_npy_map(
+    path: str | Path,
+    *,
+    resolution: float | None = None,
+    cell_size: float | None = None,
+    crop: bool = False,
+    **opts: Any,
+) -> World:
+    """Load a ``.npy`` array (0 free, anything else wall; a 3-D array uses channel 0).
+
+    Without ``resolution`` the array is taken to be at the cell size already (no resampling).
+    Not cropped by default, so cell coordinates match the array's.
+    """
+    p = Path(path)
+    try:
+        arr = np.load(p, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"cannot read map array {p}: {_one_line(exc)}") from exc
+    if arr.ndim == 3:
+        arr = arr[..., 0]
+    if arr.ndim != 2 or arr.size == 0:
+        raise ValueError(f"map array {p} must be 2-D and non-empty, got shape {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.number) and arr.dtype != np.bool_:
+        raise ValueError(f"map array {p} must be numeric, got dtype {arr.dtype}")
+    if resolution is None:
+        resolution = DEFAULT_CELL_SIZE if cell_size is None else cell_size
+    if cell_size is None:
+        cell_size = resolution
+    meta = {"origin": [0.0, 0.0, 0.0]}
+    arr_free = np.asarray(arr) == 0
+    return _finish(
+        arr_free,
+        ~arr_free,
+        source=p,
+        fmt="npy",
+        resolution=resolution,
+        cell_size=cell_size,
+        crop=crop,
+        meta=meta,
+        **opts,
+    )
+
+
+def load_houseexpo(path: str | Path, *, pixel_size: float = 0.0625, **opts: Any) -> World:
+    """Load a HouseExpo JSON floor plan.
+
+    The contour ``verts`` (metres) is filled at ``pixel_size`` m per pixel (the official reader's
+    16 px/m), its edges are drawn as walls so that folded-back contours become thin walls, the
+    outside is wall, and a one-pixel wall border is added; then the mask is resampled like any
+    other map. Image x = column, y = row, no flip (as the official reader). Room boxes are kept as
+    labels in ``meta["room_boxes"]`` (cell coordinates ``[row0, col0, row1, col1]``, exclusive
+    ends, clipped to the grid).
+    """
+    from skimage.draw import line, polygon
+
+    p = Path(path)
+    try:
+        doc = json.loads(p.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ValueError(f"cannot read HouseExpo file {p}: {_one_line(exc)}") from exc
+    verts_raw = doc.get("verts") if isinstance(doc, dict) else None
+    try:
+        verts = np.asarray(verts_raw, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"HouseExpo file {p}: verts must be a list of [x, y] pairs") from exc
+    if verts.ndim != 2 or verts.shape[1] != 2 or len(verts) < 3 or not np.isfinite(verts).all():
+        raise ValueError(f"HouseExpo file {p}: verts must hold at least 3 finite [x, y] pairs")
+    if not pixel_size > 0:
+        raise ValueError(f"pixel_size must be > 0 m, got {pixel_size}")
+    lo = verts.min(axis=0)
+    pix = np.floor((verts - lo) / pixel_size).astype(np.int64) + 1
+    w = int(pix[:, 0].max()) + 2
+    h = int(pix[:, 1].max()) + 2
+    cell_size = float(opts.get("cell_size", DEFAULT_CELL_SIZE))
+    max_side = int(opts.get("max_side", MAX_SIDE))
+    if max(h, w) * pixel_size / cell_size > max_side:
+        raise ValueError(
+            f"map {p.name} is too large for the cell size: {h * pixel_size:.1f} x "
+            f"{w * pixel_size:.1f} m at {cell_size:g} m per cell exceeds {max_side} cells per side"
+        )
+    free = np.zeros((h, w), dtype=bool)
+    wall = np.zeros((h, w), dtype=bool)
+    rr, cc = polygon(pix[:, 1], pix[:, 0], shape=(h, w))
+    free[rr, cc] = True
+    nxt = np.roll(pix, -1, axis=0)
+    for (x0, y0), (x1, y1) in zip(pix.tolist(), nxt.tolist(), strict=True):
+        lr, lc = line(y0, x0, y1, x1)
+        wall[lr, lc] = True
+    free &= ~wall
+    boxes: list[dict[str, Any]] = []
+    rooms = doc.get("room_category", {})
+    factor = cell_size / pixel_size
+    if isinstance(rooms, dict):
+        for cat, items in rooms.items():
+            for box in items if isinstance(items, list) else []:
+                if not (isinstance(box, list | tuple) and len(box) == 4):
+                    continue
+                x1, y1, x2, y2 = (float(v) for v in box)
+                boxes.append(
+                    {
+                        "category": str(cat).lower(),
+                        "box_px": [
+                            (y1 - lo[1]) / pixel_size + 1,
+                            (x1 - lo[0]) / pixel_size + 1,
+                            (y2 - lo[1]) / pixel_size + 1,
+                            (x2 - lo[0]) / pixel_size + 1,
+                        ],
+                    }
+                )
+    meta = {
+        "origin": [float(lo[0]) - pixel_size, float(lo[1]) - pixel_size, 0.0],
+        "house_id": str(doc.get("id", p.stem)),
+        "room_num": doc.get("room_num"),
+        "flip": "none (HouseExpo y = row)",
+    }
+    world = _finish(free, wall, source=p, fmt="houseexpo", resolution=pixel_size, meta=meta, **opts)
+    offset = cast(list[int], world.meta["crop_offset"])
+    r0, c0 = int(offset[0]), int(offset[1])
+    hh, ww = world.shape
+    out_boxes = []
+    for b in boxes:
+        br0, bc0, br1, bc1 = (v / factor for v in b["box_px"])
+        box = [
+            max(0, math.floor(br0) - r0),
+            max(0, math.floor(bc0) - c0),
+            min(hh, math.ceil(br1) - r0),
+            min(ww, math.ceil(bc1) - c0),
+        ]
+        if box[0] < box[2] and box[1] < box[3]:
+            out_boxes.append({"category": b["category"], "box": box})
+    world.meta["room_boxes"] = out_boxes
+    return world
+
+
+# --------------------------------------------------------------------------------------------
+def _number(v: object, field_name: str, p: Path) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        raise ValueError(f"map YAML {p}: {field_name} must be a number, got {v!r}")
+    f = float(v)
+    if not math.isfinite(f):
+        raise ValueError(f"map YAML {p}: {field_name} must be finite, got {v!r}")
+    return f
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
