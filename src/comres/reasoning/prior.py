@@ -1,0 +1,553 @@
+"""Prior grounding: turn the Key Initial Information into a spatial weight map over the grid.
+
+The paper says only that the natural-language prior "is converted into spatial guidance". comres
+grounds it with a small deterministic parser (no model) into an ``(H, W)`` weight map in
+``[0, 1]`` (1 = the target is likely here), named regions and a short guidance text for VLM
+prompts. A prior that cannot be understood gives a warning and a uniform map: nothing is lost.
+
+Conventions (stated the same way in the guidance text): positions are ``(row, col)``, row 0 is
+the top row, rows grow downward; **north = top = low rows**, south = bottom = high rows, west =
+left = low columns, east = right = high columns.
+
+Layout. The corridor is the long free band through the robots' starts: its axis is read from the
+known map (the free run across the start that is closed by walls on both sides is the corridor's
+width) or, while the map is still unknown, from geometry (the corridor runs towards the farther
+grid border). *Depth* is the distance along that axis from the starts, scaled to ``[0, 1]`` by
+the farthest grid border (both directions count, so starts in the middle make both ends deep).
+Rooms are everything off the band; sides across the axis mean "beyond the band on that side"
+(half of the band for the corridor itself), sides along the axis mean that half of the grid.
+
+Grammar (case-insensitive, punctuation ignored; a leading subject such as "the red mug is" is
+skipped)::
+
+    prior   := and_grp (("or" | ",") and_grp)*
+    and_grp := item (("and" | "but" | "," | "." | "except" | "but not") item)*
+    item    := ["not" | "outside" | "away from" | "far from" | "anywhere but"] term+
+    term    := side | depth | type | "near"/"at" the entrance
+    side    := top | upper | north | above | bottom | lower | south | below | left | west | right
+               | east | northeast | ...
+    depth   := deep | far | far end | end of | middle | center | halfway | near the entrance
+    type    := corridor | hallway | rooms | offices | corners | dead ends
+
+Inside one "and" group, terms of the same kind list alternatives (the top **and** bottom rooms:
+both sides) and terms of different kinds restrict each other (bottom rooms deep along the
+corridor). A corridor named only as the frame of a depth or relative phrase ("deep in the
+corridor", "rooms along the corridor") does not restrict the region when the group names another
+type: "deep in the corridor and within the bottom rooms" is the bottom rooms far from the starts.
+
+Structured form: a sequence of dicts ``{"box": [r0, c0, r1, c1]}`` (rows ``r0..r1-1``, cols
+``c0..c1-1``), ``{"polygon": [[r, c], ...]}`` or ``{"text": "..."}``, each with optional
+``"weight"`` in ``[0, 1]`` (default 1) and ``"name"``; combined by maximum. Or an image heat map:
+an ndarray (2-D, or 3-D image averaged over channels), resized to the grid if needed and scaled
+to ``[0, 1]`` by its maximum.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal, cast
+
+import numpy as np
+
+from comres.reasoning.prior_layout import Layout, infer_layout, type_field
+from comres.world.cells import Position
+
+__all__ = ["GroundedPrior", "Layout", "PriorRegion", "ground_prior", "ground_task_prior"]
+
+CONVENTION = (
+    "(row, col) with row 0 at the top; north = top = low rows, south = bottom = high rows, "
+    "west = left = low cols, east = right = high cols"
+)
+
+
+@dataclass(frozen=True, eq=False)
+class PriorRegion:
+    """One named part of a grounded prior.
+
+    Attributes
+    ----------
+    name : str
+    weight : float
+        Peak weight of the part.
+    mask : (H, W) ndarray of bool
+        Cells where the part's weight is at least half its peak.
+    box : (r0, c0, r1, c1) or None
+        Bounding box of ``mask``, rows ``r0..r1-1``, cols ``c0..c1-1``; None when empty.
+    """
+
+    name: str
+    weight: float
+    mask: np.ndarray
+    box: tuple[int, int, int, int] | None
+
+
+@dataclass(frozen=True, eq=False)
+class GroundedPrior:
+    """A prior grounded on one grid.
+
+    Attributes
+    ----------
+    weights : (H, W) ndarray of float32 in [0, 1]
+        All ones when there is no prior or it could not be understood.
+    regions : tuple of PriorRegion
+    guidance_text : str
+        Short text for a VLM prompt ("" when uniform).
+    warnings : list of str
+    source : {"none", "text", "structured", "heatmap", "rejected"}
+    layout : Layout or None
+    """
+
+    weights: np.ndarray
+    regions: tuple[PriorRegion, ...] = ()
+    guidance_text: str = ""
+    warnings: list[str] = field(default_factory=list)
+    source: Literal["none", "text", "structured", "heatmap", "rejected"] = "none"
+    layout: Layout | None = None
+
+    @property
+    def informative(self) -> bool:
+        """Whether the weights are not uniform."""
+        return bool(self.weights.min() < self.weights.max())
+
+
+# ----------------------------------------------------------------------------- lexicon
+_PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
+
+
+def _add(symbols: tuple[str, ...], phrases: str) -> None:
+    """Register ``|``-separated phrases as ``symbols``."""
+    for p in phrases.split("|"):
+        _PHRASES[tuple(p.split())] = symbols
+
+
+_add(("S:top",), "top|upper|uppermost|topmost|north|northern|northward")
+_add(("S:bottom",), "bottom|lower|lowest|bottommost|south|southern|southward")
+_add(("S:left",), "left|leftmost|west|western|westward|left hand")
+_add(("S:right",), "right|rightmost|east|eastern|eastward|right hand")
+_add(("S:top", "S:right"), "northeast|north east|northeastern")
+_add(("S:top", "S:left"), "northwest|north west|northwestern")
+_add(("S:bottom", "S:right"), "southeast|south east|southeastern")
+_add(("S:bottom", "S:left"), "southwest|south west|southwestern")
+_add(("S:top", "P:rel"), "above|over")
+_add(("S:bottom", "P:rel"), "below|beneath|under|underneath")
+_add(("P:rel",), "along|alongside|beside|off|adjacent to|opposite|lining")
+_add(("P:near",), "near|nearby|close to|next to|near to|by|around|closest to")
+_add(
+    ("D:deep",),
+    "deep|deeper|deepest|deep inside|far|farther|further|farthest|furthest|back|rear|"
+    "remote|distant|far away|far inside",
+)
+_add(
+    ("D:far",),
+    "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus",
+)
+_add(("D:mid",), "middle|center|centre|halfway|half way|midway|midpoint")
+_add(
+    ("L:entrance",),
+    "entrance|entry|entryway|start|starting point|start point|starting position|"
+    "starting positions|start position|start positions|starting area|start area|beginning|"
+    "where the robots start|where the robots started|where robots start|"
+    "where the robots enter|doorway",
+)
+_add(
+    ("T:corridor",),
+    "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
+    "main corridor|central corridor|long corridor|main hallway|central hallway",
+)
+_add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
+_add(("T:corners",), "corner|corners")
+_add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
+_add(("N:not",), "not|never|outside|outside of|anywhere but|nowhere in|no")
+_add(("N:not", "P:near"), "away from|far from|far away from|distant from|not near")
+_add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
+_add(("C:and",), "and|but|while|also|plus|as well as|and also|.|;")
+_add(("C:or",), "or|alternatively|otherwise|and or")
+_add((), "central")
+
+_FILLER_TEXT = (
+    "the a an object target item thing it its is are was be been being likely most very "
+    "probably possibly perhaps maybe definitely certainly surely presumably located placed "
+    "hidden stored kept lies lie sits sitting found find somewhere in inside into within at "
+    "on of to toward towards down up through part parts side sides area areas region regions "
+    "section sections portion portions zone zones half halves one ones there that which this "
+    "those these search look check explore go for first please should could can may might "
+    "will would we you i think believe expect guess building map environment space place "
+    "spot location wing wings all any whole entire either some among robots robot let us "
+    "start from anywhere everywhere"
+)
+_FILLERS = frozenset(_FILLER_TEXT.split())
+_ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
+_ANCHORS = frozenset(_ANCHOR_TEXT.split())
+_MAX_PHRASE = max(len(k) for k in _PHRASES)
+
+
+def _tokens(text: str) -> list[str]:
+    out = []
+    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text.lower())
+    for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
+        w = raw.strip("'")
+        if w.endswith("'s"):
+            w = w[:-2]
+        if w:
+            out.append(w)
+    return out
+
+
+def _lex(words: list[str]) -> list[str]:
+    """Longest-match the phrase table; unknown words stay as ``?word``, fillers vanish."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for n in range(min(_MAX_PHRASE, len(words) - i), 0, -1):
+            key = tuple(words[i : i + n])
+            if key in _PHRASES:
+                out.extend(_PHRASES[key])
+                i += n
+                break
+        else:
+            w = words[i]
+            if w == ",":
+                out.append("C:comma")
+            elif w not in _FILLERS:
+                out.append("?" + w)
+            i += 1
+    return out
+
+
+def _strip_subject(words: list[str]) -> list[str]:
+    """Drop a leading subject ("the red mug is ...") when it holds no spatial term."""
+    for i, w in enumerate(words):
+        if w in _ANCHORS:
+            head = _lex(words[:i])
+            if all(s.startswith("?") for s in head):
+                return words[i + 1 :]
+            break
+    return words
+
+
+@dataclass
+class _Item:
+    negated: bool
+    symbols: list[str]
+    text: str
+
+
+def _split(symbols: list[str]) -> list[list[_Item]]:
+    """Split into OR-groups of AND-items (commas follow the list's final connective)."""
+    has_or = "C:or" in symbols
+    has_and = any(s in ("C:and", "C:except") for s in symbols)
+    comma = "C:or" if has_or and not has_and else "C:and"
+    symbols = [comma if s == "C:comma" else s for s in symbols]
+    groups: list[list[_Item]] = [[]]
+    cur: list[str] = []
+    neg_next = False
+
+    def flush() -> None:
+        nonlocal cur, neg_next
+        if cur:
+            neg = neg_next
+            syms = []
+            for s in cur:
+                if s == "N:not":
+                    neg = not neg
+                else:
+                    syms.append(s)
+            groups[-1].append(_Item(neg, syms, " ".join(cur)))
+        cur = []
+        neg_next = False
+
+    for s in symbols:
+        if s == "C:or":
+            flush()
+            groups.append([])
+        elif s == "C:and":
+            flush()
+        elif s == "C:except":
+            flush()
+            neg_next = True
+        else:
+            cur.append(s)
+    flush()
+    return [g for g in groups if g]
+
+
+def _resolve(item: _Item) -> tuple[list[str], list[str]]:
+    """Turn an item's symbols into terms; return (terms, problems)."""
+    terms: list[str] = []
+    problems = [s[1:] for s in item.symbols if s.startswith("?")]
+    syms = [s for s in item.symbols if not s.startswith("?")]
+    for k, s in enumerate(syms):
+        prev = syms[k - 1] if k else ""
+        nxt = syms[k + 1] if k + 1 < len(syms) else ""
+        if s == "L:entrance":
+            terms.append("D:near")
+        elif s == "P:near":
+            if not nxt.startswith(("L:", "T:", "S:", "D:")):
+                problems.append("near (what?)")
+        elif s == "T:corridor" and prev.startswith(("D:", "L:")):
+            terms.append("F:depth")
+        elif s == "T:corridor" and prev.startswith("P:"):
+            terms.append("F:rel")
+        elif s.startswith(("S:", "D:", "T:")):
+            terms.append(s)
+    if not any(t.startswith(("S:", "D:", "T:", "F:")) for t in terms) and not problems:
+        problems.append("no spatial term")
+    return terms, problems
+
+
+def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
+    """Fuzzy field of one pooled set of terms (see the module docstring)."""
+    base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
+    quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
+    sides = {t[2:] for t in terms if t.startswith("S:")}
+    perp = sides & set(lay.perpendicular_sides)
+    if not base and not quals and ("F:depth" in terms or ("F:rel" in terms and not perp)):
+        base = {"corridor"}
+    out = np.ones(lay.shape, np.float32)
+    if base:
+        out *= np.maximum.reduce([type_field(b, lay) for b in sorted(base)])
+    for q in sorted(quals):
+        out *= type_field(q, lay)
+    in_corr = base == {"corridor"}
+    if perp:
+        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(perp)])
+    par = sides - perp
+    if par:
+        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(par)])
+    depths = sorted({t[2:] for t in terms if t.startswith("D:")})
+    if depths:
+        out *= np.maximum.reduce([lay.depth_field(d) for d in depths])
+    return out
+
+
+def _box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    rows, cols = np.nonzero(mask)
+    if rows.size == 0:
+        return None
+    return (int(rows.min()), int(cols.min()), int(rows.max()) + 1, int(cols.max()) + 1)
+
+
+def _region(name: str, w: np.ndarray) -> PriorRegion:
+    peak = float(w.max()) if w.size else 0.0
+    mask = w >= max(0.5 * peak, 1e-6)
+    return PriorRegion(name=name, weight=peak, mask=mask, box=_box(mask))
+
+
+def _uniform(
+    shape: tuple[int, int], source: Any, warnings: list[str], lay: Layout | None
+) -> GroundedPrior:
+    return GroundedPrior(np.ones(shape, np.float32), (), "", warnings, source, lay)
+
+
+def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
+    warnings: list[str] = []
+    words = _strip_subject(_tokens(text))
+    groups = _split(_lex(words))
+    fields: list[np.ndarray] = []
+    regions: list[PriorRegion] = []
+    for group in groups:
+        pos_terms: list[str] = []
+        negs: list[list[str]] = []
+        names: list[str] = []
+        for item in group:
+            terms, problems = _resolve(item)
+            if problems:
+                what = ", ".join(dict.fromkeys(problems))
+                if len(groups) > 1:
+                    return (
+                        None,
+                        [],
+                        [
+                            f"prior not understood: cannot ground {what!r} in an "
+                            "'or' alternative, so no region can be trusted"
+                        ],
+                    )
+                warnings.append(f"cannot ground {what!r}; that part is ignored (wider region)")
+                continue
+            if item.negated:
+                negs.append(terms)
+            else:
+                pos_terms.extend(terms)
+            names.append(("not " if item.negated else "") + _describe(terms))
+        if not pos_terms and not negs:
+            continue
+        f = _pool_field(pos_terms, lay) if pos_terms else np.ones(lay.shape, np.float32)
+        for nt in negs:
+            f = f * (1.0 - _pool_field(nt, lay))
+        fields.append(f)
+        regions.append(_region(" and ".join(names), f))
+    if not fields:
+        why = "; ".join(warnings) or "no spatial term"
+        return None, [], [f"prior {text!r} not understood ({why}); using uniform weights"]
+    weights = np.maximum.reduce(fields).astype(np.float32)
+    if float(weights.max()) < 0.5:
+        return None, [], [f"prior describes an empty region on this map: {text!r}; uniform"]
+    return weights, regions, warnings
+
+
+def _describe(terms: list[str]) -> str:
+    words = {"F:depth": "(along the corridor)", "F:rel": "(by the corridor)"}
+    return " ".join(words.get(t, t[2:].replace("deadends", "dead ends")) for t in terms)
+
+
+def _ground_structured(
+    entries: Sequence[Mapping[str, Any]], lay: Layout
+) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
+    from skimage.draw import polygon as draw_polygon
+
+    h, w = lay.shape
+    warnings: list[str] = []
+    fields, regions = [], []
+    for k, e in enumerate(entries):
+        if not isinstance(e, Mapping):
+            warnings.append(f"prior region {k} is not a mapping; skipped")
+            continue
+        name = str(e.get("name", f"region {k}"))
+        try:
+            weight = float(e.get("weight", 1.0))
+        except (TypeError, ValueError):
+            weight = float("nan")
+        if not (0.0 <= weight <= 1.0):
+            warnings.append(f"prior region {name!r}: weight must lie in [0, 1]; skipped")
+            continue
+        f = np.zeros((h, w), np.float32)
+        try:
+            if "box" in e:
+                r0, c0, r1, c1 = (int(v) for v in e["box"])
+                f[max(r0, 0) : max(r1, 0), max(c0, 0) : max(c1, 0)] = weight
+            elif "polygon" in e:
+                pts = np.asarray(e["polygon"], dtype=float)
+                if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 3:
+                    raise ValueError("a polygon needs at least 3 [row, col] vertices")
+                rr, cc = draw_polygon(pts[:, 0], pts[:, 1], shape=(h, w))
+                f[rr, cc] = weight
+            elif "text" in e:
+                tw, _, tw_warn = _ground_text(str(e["text"]), lay)
+                warnings += [f"prior region {name!r}: {m}" for m in tw_warn]
+                if tw is None:
+                    continue
+                f = (tw * weight).astype(np.float32)
+            else:
+                raise ValueError("needs one of 'box', 'polygon' or 'text'")
+        except (TypeError, ValueError) as exc:
+            warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
+            continue
+        if not f.any():
+            warnings.append(f"prior region {name!r} lies outside the {h}x{w} grid or is empty")
+            continue
+        fields.append(f)
+        regions.append(_region(name, f))
+    if not fields:
+        return None, [], [*warnings, "no usable prior region; using uniform weights"]
+    return np.maximum.reduce(fields).astype(np.float32), regions, warnings
+
+
+def _ground_heatmap(arr: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray | None, list[str]]:
+    a = np.asarray(arr, dtype=np.float64)
+    if a.ndim == 3:
+        a = a[..., :3].mean(axis=2)
+    if a.ndim != 2 or a.size == 0:
+        return None, [f"a heat-map prior must be a 2-D array (or an image), got shape {arr.shape}"]
+    if not np.isfinite(a).all():
+        return None, ["heat-map prior contains NaN or infinite values; using uniform weights"]
+    warnings = []
+    if (a < 0).any():
+        warnings.append("heat-map prior has negative values; clipped to 0")
+        a = np.clip(a, 0, None)
+    if a.shape != shape:
+        from skimage.transform import resize
+
+        a = resize(a, shape, order=1, mode="edge", anti_aliasing=False)
+    peak = float(a.max())
+    if peak <= 0:
+        return None, [*warnings, "heat-map prior is all zero; using uniform weights"]
+    return (a / peak).astype(np.float32), warnings
+
+
+def _guidance(lay: Layout, regions: Sequence[PriorRegion]) -> str:
+    lines = [f"Grounded prior (coordinates {CONVENTION}): {lay.describe()}."]
+    for reg in regions:
+        if reg.box is not None:
+            r0, c0, r1, c1 = reg.box
+            lines.append(
+                f"Likely region '{reg.name}': rows {r0}-{r1 - 1}, cols {c0}-{c1 - 1} "
+                f"(weight up to {reg.weight:.2f})."
+            )
+    lines.append("Send robots to the unknown space of the likely region first, then sweep outward.")
+    return "\n".join(lines)
+
+
+def ground_prior(
+    prior: str | Sequence[Mapping[str, Any]] | np.ndarray | None,
+    grid: np.ndarray,
+    start_positions: Sequence[Position],
+    *,
+    corridor_hint: Any = None,
+) -> GroundedPrior:
+    """Ground a prior on a (partially known) belief grid.
+
+    Parameters
+    ----------
+    prior : str, sequence of dict, (h, w[, c]) ndarray or None
+        Natural-language Key Initial Information, structured regions, or a heat map.
+    grid : (H, W) ndarray of int8
+        Belief map with ROS codes (the ground truth works too: it has no unknown cells).
+    start_positions : sequence of (row, col)
+        Where the robots started (the origin of "deep" and "near the entrance").
+    corridor_hint : (row0, row1), or (axis, lo, hi) with axis "horizontal"/"vertical", or None
+        A known corridor band (e.g. ``World.corridor_rows``) instead of inferring it.
+
+    Returns
+    -------
+    GroundedPrior
+        Uniform weights with a warning when the prior cannot be understood.
+    """
+    grid = np.asarray(grid)
+    if grid.ndim != 2 or grid.size == 0:
+        raise ValueError(f"grid must be a non-empty 2-D array, got shape {grid.shape}")
+    shape = (int(grid.shape[0]), int(grid.shape[1]))
+    starts = [(int(r), int(c)) for r, c in start_positions]
+    lay = infer_layout(grid, starts, corridor_hint)
+    warnings = list(lay.notes)
+    if prior is None or (isinstance(prior, str) and not prior.strip()):
+        return _uniform(shape, "none", [], lay)
+    if isinstance(prior, np.ndarray):
+        w, hw = _ground_heatmap(prior, shape)
+        warnings += hw
+        if w is None:
+            return _uniform(shape, "rejected", warnings, lay)
+        regions = (_region("heat map", w),)
+        return GroundedPrior(w, regions, _guidance(lay, regions), warnings, "heatmap", lay)
+    if isinstance(prior, str):
+        wt, regs, tw = _ground_text(prior, lay)
+        source: Literal["text", "structured"] = "text"
+    elif isinstance(prior, Sequence):
+        wt, regs, tw = _ground_structured(cast(Sequence[Mapping[str, Any]], prior), lay)
+        source = "structured"
+    else:
+        raise ValueError(
+            f"prior must be a string, a sequence of region dicts, an ndarray or None, "
+            f"got {type(prior).__name__}"
+        )
+    warnings += tw
+    if wt is None:
+        return _uniform(shape, "rejected", warnings, lay)
+    weights = np.clip(wt, 0.0, 1.0).astype(np.float32)
+    return GroundedPrior(weights, tuple(regs), _guidance(lay, regs), warnings, source, lay)
+
+
+def ground_task_prior(
+    task: Any, grid: np.ndarray, start_positions: Sequence[Position], *, corridor_hint: Any = None
+) -> GroundedPrior:
+    """Ground a :class:`~comres.planners.base.TaskSpec`'s prior (text and/or regions).
+
+    Both forms together are one structured prior: the regions plus ``{"text": task.prior}``.
+    """
+    entries: list[Mapping[str, Any]] = list(getattr(task, "prior_regions", ()) or ())
+    text = getattr(task, "prior", None)
+    if entries:
+        if text and text.strip():
+            entries.append({"text": text, "name": "text prior"})
+        return ground_prior(entries, grid, start_positions, corridor_hint=corridor_hint)
+    return ground_prior(text, grid, start_positions, corridor_hint=corridor_hint)

@@ -1,0 +1,285 @@
+"""The building layout a prior is grounded against: corridor band, depth, sides, region types.
+
+See :mod:`comres.reasoning.prior` for the conventions. Everything here is derived from the
+(partially known) belief grid and the robots' start cells, never from the ground truth, unless a
+caller passes a known corridor band as a hint (the target sampler does, from ``World``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any, Literal
+
+import numpy as np
+from scipy import ndimage
+
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
+
+__all__ = ["Layout", "infer_layout", "ramp", "type_field"]
+
+Axis = Literal["horizontal", "vertical"]
+
+
+def ramp(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """0 below ``lo``, 1 above ``hi``, linear in between (float32)."""
+    out: np.ndarray = np.clip((np.asarray(x, np.float32) - lo) / (hi - lo), 0.0, 1.0)
+    return out.astype(np.float32)
+
+
+@dataclass(frozen=True, eq=False)
+class Layout:
+    """Corridor axis and band, depth origin and the grid they were read from.
+
+    Attributes
+    ----------
+    grid : (H, W) ndarray of int8
+    axis : {"horizontal", "vertical"}
+        Direction the corridor runs in ("horizontal" = along the columns).
+    band : (lo, hi)
+        Cross-axis extent of the corridor: rows ``lo..hi-1`` (horizontal) or cols (vertical).
+    origin : float
+        Along-axis coordinate of the starts' centroid (col for horizontal).
+    source : {"hint", "map", "geometry"}
+    notes : tuple of str
+        Warnings about how the layout was guessed.
+    """
+
+    grid: np.ndarray
+    axis: Axis
+    band: tuple[int, int]
+    origin: float
+    source: str
+    notes: tuple[str, ...] = ()
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(H, W)``."""
+        return (int(self.grid.shape[0]), int(self.grid.shape[1]))
+
+    @property
+    def perpendicular_sides(self) -> tuple[str, str]:
+        """The sides across the corridor (rooms lie there)."""
+        return ("top", "bottom") if self.axis == "horizontal" else ("left", "right")
+
+    @cached_property
+    def along(self) -> np.ndarray:
+        """``(H, W)`` along-axis coordinate (col for a horizontal corridor)."""
+        rows, cols = np.indices(self.shape, dtype=np.float32)
+        return cols if self.axis == "horizontal" else rows
+
+    @cached_property
+    def cross(self) -> np.ndarray:
+        """``(H, W)`` cross-axis coordinate (row for a horizontal corridor)."""
+        rows, cols = np.indices(self.shape, dtype=np.float32)
+        return rows if self.axis == "horizontal" else cols
+
+    @property
+    def length(self) -> int:
+        """Number of cells along the axis."""
+        return self.shape[1] if self.axis == "horizontal" else self.shape[0]
+
+    @cached_property
+    def depth(self) -> np.ndarray:
+        """``(H, W)`` float32 in [0, 1]: distance along the axis from the starts, scaled by the
+        farther grid border."""
+        reach = max(self.origin, self.length - 1 - self.origin, 1.0)
+        out: np.ndarray = np.clip(np.abs(self.along - self.origin) / reach, 0, 1)
+        return out.astype(np.float32)
+
+    @cached_property
+    def corridor(self) -> np.ndarray:
+        """``(H, W)`` bool: the corridor band."""
+        lo, hi = self.band
+        out: np.ndarray = (self.cross >= lo) & (self.cross < hi)
+        return out
+
+    def depth_field(self, word: str) -> np.ndarray:
+        """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance)."""
+        d = self.depth
+        if word == "deep":
+            return ramp(d, 0.45, 0.65)
+        if word == "far":
+            return ramp(d, 0.7, 0.85)
+        if word == "mid":
+            return 1.0 - ramp(np.abs(d - 0.5), 0.15, 0.3)
+        if word == "near":
+            return 1.0 - ramp(d, 0.2, 0.4)
+        raise ValueError(f"unknown depth word {word!r}")
+
+    def side_field(self, side: str, *, in_corridor: bool = False) -> np.ndarray:
+        """Membership of a side; across the axis: beyond the band (its half when
+        ``in_corridor``); along the axis: that half of the grid."""
+        if side in self.perpendicular_sides:
+            lo, hi = self.band
+            low_side = side in ("top", "left")
+            cut = (lo + hi) / 2.0 if in_corridor else (lo if low_side else hi)
+            m = self.cross < cut if low_side else self.cross >= cut
+            return m.astype(np.float32)
+        if side not in ("top", "bottom", "left", "right"):
+            raise ValueError(f"unknown side {side!r}")
+        n = self.shape[0] if side in ("top", "bottom") else self.shape[1]
+        rows, cols = np.indices(self.shape, dtype=np.float32)
+        coord = (rows if side in ("top", "bottom") else cols) / max(n - 1, 1)
+        high = ramp(coord, 0.45, 0.55)
+        return high if side in ("bottom", "right") else 1.0 - high
+
+    def describe(self) -> str:
+        """One line in (row, col) words."""
+        lo, hi = self.band
+        how = {"hint": "given", "map": "read from the map", "geometry": "guessed from geometry"}
+        if self.axis == "horizontal":
+            return (
+                f"corridor = rows {lo}-{hi - 1} running left-right ({how[self.source]}); depth "
+                f"grows along the columns away from the robots' start near col {self.origin:.0f}"
+            )
+        return (
+            f"corridor = cols {lo}-{hi - 1} running top-bottom ({how[self.source]}); depth "
+            f"grows along the rows away from the robots' start near row {self.origin:.0f}"
+        )
+
+
+def _run(line: np.ndarray, i: int) -> tuple[int, int, bool]:
+    """Free run of a 1-D belief line containing index ``i``: (lo, hi, closed by walls/border)."""
+    blocked = np.flatnonzero(line != FREE)
+    before = blocked[blocked < i]
+    after = blocked[blocked > i]
+    lo = int(before[-1]) + 1 if before.size else 0
+    hi = int(after[0]) if after.size else len(line)
+    closed_lo = lo == 0 or line[lo - 1] == OCCUPIED
+    closed_hi = hi == len(line) or line[hi] == OCCUPIED
+    return lo, hi, bool(closed_lo and closed_hi)
+
+
+def _parse_hint(hint: Any) -> tuple[Axis, int, int]:
+    if isinstance(hint, Mapping):
+        axis = hint.get("axis", "horizontal")
+        lo, hi = hint.get("band", hint.get("rows", (None, None)))
+        vals = (axis, lo, hi)
+    elif isinstance(hint, Sequence) and len(hint) == 2:
+        vals = ("horizontal", hint[0], hint[1])
+    elif isinstance(hint, Sequence) and len(hint) == 3:
+        vals = (hint[0], hint[1], hint[2])
+    else:
+        raise ValueError(f"corridor_hint must be (row0, row1) or (axis, lo, hi), got {hint!r}")
+    axis, lo, hi = vals
+    if axis not in ("horizontal", "vertical") or lo is None or hi is None or int(hi) <= int(lo):
+        raise ValueError(f"corridor_hint must be (row0, row1) or (axis, lo, hi), got {hint!r}")
+    return axis, int(lo), int(hi)
+
+
+def _band_from_map(grid: np.ndarray, axis: Axis, rs: int, cs: int) -> tuple[int, int] | None:
+    g = grid if axis == "horizontal" else grid.T
+    r, c = (rs, cs) if axis == "horizontal" else (cs, rs)
+    if g[r, c] != FREE:
+        return None
+    c_lo, c_hi, _ = _run(g[r, :], c)
+    runs = [_run(g[:, k], r) for k in range(c_lo, c_hi)]
+    closed = [(lo, hi) for lo, hi, ok in runs if ok]
+    if closed:
+        arr = np.array(closed)
+        return int(np.median(arr[:, 0])), int(np.median(arr[:, 1]))
+    return None
+
+
+def _axis_from_map(grid: np.ndarray, rs: int, cs: int) -> Axis | None:
+    if grid[rs, cs] != FREE:
+        return None
+    v_lo, v_hi, v_ok = _run(grid[:, cs], rs)
+    h_lo, h_hi, h_ok = _run(grid[rs, :], cs)
+    v_len, h_len = v_hi - v_lo, h_hi - h_lo
+    if v_ok and (not h_ok or h_len > 2 * v_len):
+        return "horizontal"
+    if h_ok and (not v_ok or v_len > 2 * h_len):
+        return "vertical"
+    return None
+
+
+def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: Any = None) -> Layout:
+    """Corridor axis and band through the starts (see the module docstring of ``prior``).
+
+    Raises
+    ------
+    ValueError
+        A start outside the grid or a malformed ``corridor_hint``.
+    """
+    h, w = int(grid.shape[0]), int(grid.shape[1])
+    notes: list[str] = []
+    pts = np.array(starts, dtype=float).reshape(-1, 2)
+    if pts.size and ((pts < 0).any() or (pts[:, 0] >= h).any() or (pts[:, 1] >= w).any()):
+        raise ValueError(f"start positions {list(starts)} lie outside the {h}x{w} grid")
+    if not pts.size:
+        notes.append("no start positions given: depth is measured from the grid centre")
+        pts = np.array([[(h - 1) / 2.0, (w - 1) / 2.0]])
+    rs, cs = round(float(np.median(pts[:, 0]))), round(float(np.median(pts[:, 1])))
+    cen_r, cen_c = float(pts[:, 0].mean()), float(pts[:, 1].mean())
+    axis: Axis
+    if corridor_hint is not None:
+        axis, lo, hi = _parse_hint(corridor_hint)
+        origin = cen_c if axis == "horizontal" else cen_r
+        return Layout(grid, axis, (lo, hi), origin, "hint", tuple(notes))
+    axis_m = _axis_from_map(grid, rs, cs)
+    if axis_m is None:
+        reach_c = max(cen_c, w - 1 - cen_c)
+        reach_r = max(cen_r, h - 1 - cen_r)
+        axis = "horizontal" if reach_c >= reach_r else "vertical"
+    else:
+        axis = axis_m
+    band = _band_from_map(grid, axis, rs, cs)
+    source = "map" if (band is not None and axis_m is not None) else "geometry"
+    cross_pts = pts[:, 0] if axis == "horizontal" else pts[:, 1]
+    if band is None:
+        # Nothing closed by walls yet: the known free run across the starts, at least +-2.
+        g = grid if axis == "horizontal" else grid.T
+        r, c = (rs, cs) if axis == "horizontal" else (cs, rs)
+        lo, hi = (r - 2, r + 3)
+        if g[r, c] == FREE:
+            run_lo, run_hi, _ = _run(g[:, c], r)
+            lo, hi = min(lo, run_lo), max(hi, run_hi)
+        band = (lo, hi)
+    n_cross = h if axis == "horizontal" else w
+    lo = max(0, min(band[0], int(cross_pts.min())))
+    hi = min(n_cross, max(band[1], int(cross_pts.max()) + 1))
+    origin = cen_c if axis == "horizontal" else cen_r
+    return Layout(grid, axis, (lo, hi), origin, source, tuple(notes))
+
+
+def _dead_ends(lay: Layout) -> np.ndarray:
+    """1 on known dead-end areas (off-corridor free components with one opening to the
+    corridor and no frontier), 0.5 on unknown off-corridor cells (possible dead ends)."""
+    grid = lay.grid
+    free = grid == FREE
+    unknown = grid == UNKNOWN
+    off = free & ~lay.corridor
+    out = np.where(unknown & ~lay.corridor, 0.5, 0.0).astype(np.float32)
+    labels, n = ndimage.label(off)
+    if n == 0:
+        return out
+    cross4 = ndimage.generate_binary_structure(2, 1)
+    near_unknown = ndimage.binary_dilation(unknown, structure=cross4)
+    has_frontier = np.bincount(labels[near_unknown & off], minlength=n + 1) > 0
+    contact = free & lay.corridor & ndimage.binary_dilation(off, structure=cross4)
+    seg, n_seg = ndimage.label(contact, structure=np.ones((3, 3), bool))
+    owner = ndimage.maximum_filter(labels, size=3)
+    pairs = np.unique(np.stack([seg[contact], owner[contact]], axis=1), axis=0)
+    openings = np.bincount(pairs[:, 1], minlength=n + 1) if n_seg else np.zeros(n + 1, int)
+    dead = (openings == 1) & ~has_frontier
+    dead[0] = False
+    out[dead[labels]] = 1.0
+    return out
+
+
+def type_field(name: str, lay: Layout) -> np.ndarray:
+    """Membership of a region type: corridor, rooms, corners, deadends."""
+    if name == "corridor":
+        return lay.corridor.astype(np.float32)
+    if name == "rooms":
+        return (~lay.corridor).astype(np.float32)
+    if name == "corners":
+        a = lay.along / max(lay.length - 1, 1)
+        ends = np.maximum(1.0 - ramp(a, 0.15, 0.25), ramp(a, 0.75, 0.85))
+        return (ends * (~lay.corridor)).astype(np.float32)
+    if name == "deadends":
+        return _dead_ends(lay)
+    raise ValueError(f"unknown region type {name!r}")

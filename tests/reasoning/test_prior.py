@@ -1,0 +1,306 @@
+"""Prior grounding: phrasings that must ground, ones that must be rejected, structured forms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from comres.planners.base import TaskSpec
+from comres.reasoning.prior import ground_prior, ground_task_prior
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN
+
+H, W = 60, 80
+CORR = (27, 33)
+STARTS = [(29, 2), (31, 2)]
+PAPER = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+def building() -> np.ndarray:
+    """Horizontal corridor rows 27-32 open at both ends, 6 rooms per side with one door each;
+    the first two top rooms are joined by an inner opening (so they are not dead ends)."""
+    g = np.full((H, W), OCCUPIED, np.int8)
+    g[CORR[0] : CORR[1], :] = FREE
+    for c0 in range(2, 74, 12):
+        g[17:26, c0 : c0 + 9] = FREE
+        g[26, c0 + 3 : c0 + 5] = FREE
+        g[34:43, c0 : c0 + 9] = FREE
+        g[33, c0 + 3 : c0 + 5] = FREE
+    g[20:22, 11:14] = FREE  # opening between the first two top rooms
+    return g
+
+
+GT = building()
+
+
+def mean_in(w: np.ndarray, rows: slice, cols: slice) -> float:
+    return float(w[rows, cols].mean())
+
+
+def grounded(text: str, grid: np.ndarray = GT):
+    g = ground_prior(text, grid, STARTS)
+    assert g.weights.shape == (H, W)
+    assert g.weights.dtype == np.float32
+    assert float(g.weights.min()) >= 0.0 and float(g.weights.max()) <= 1.0
+    return g
+
+
+def test_paper_prior_is_bottom_rooms_far_from_the_start():
+    g = grounded(PAPER)
+    assert g.source == "text" and not g.warnings and g.informative
+    w = g.weights
+    assert mean_in(w, slice(34, 43), slice(62, 71)) == 1.0  # deep bottom room
+    assert mean_in(w, slice(34, 43), slice(2, 11)) == 0.0  # bottom room at the entrance
+    assert mean_in(w, slice(17, 26), slice(62, 71)) == 0.0  # deep top room
+    assert mean_in(w, slice(*CORR), slice(60, 80)) == 0.0  # the corridor itself is a frame
+    assert g.layout is not None and g.layout.band == CORR and g.layout.axis == "horizontal"
+    assert "rows 33-59" in g.guidance_text and "row 0 at the top" in g.guidance_text
+
+
+def test_paper_prior_on_a_mostly_unknown_map_at_step_zero():
+    grid = np.full((H, W), UNKNOWN, np.int8)
+    grid[27:32, 0:8] = FREE
+    g = grounded(PAPER, grid)
+    assert g.informative and g.layout is not None
+    assert g.layout.axis == "horizontal" and g.layout.source == "geometry"
+    assert mean_in(g.weights, slice(40, 55), slice(65, 80)) == 1.0
+    assert mean_in(g.weights, slice(0, 25), slice(0, 80)) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("text", "hot", "cold"),
+    [
+        ("deep in the corridor", (slice(28, 32), slice(60, 80)), (slice(34, 43), slice(60, 80))),
+        (
+            "at the far end of the hallway",
+            (slice(28, 32), slice(72, 80)),
+            (slice(28, 32), slice(40, 55)),
+        ),
+        ("near the entrance", (slice(20, 40), slice(0, 10)), (slice(20, 40), slice(40, 80))),
+        ("in the top rooms", (slice(17, 26), slice(2, 70)), (slice(34, 43), slice(2, 70))),
+        ("upper rooms", (slice(17, 26), slice(2, 70)), (slice(34, 43), slice(2, 70))),
+        ("in the northern offices", (slice(17, 26), slice(2, 70)), (slice(34, 43), slice(2, 70))),
+        ("south side", (slice(34, 43), slice(2, 70)), (slice(17, 26), slice(2, 70))),
+        ("rooms below the corridor", (slice(34, 43), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+        (
+            "the rooms above the corridor",
+            (slice(17, 26), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        ("in the corridor", (slice(27, 33), slice(0, 80)), (slice(34, 43), slice(0, 80))),
+        ("not in the corridor", (slice(34, 43), slice(0, 80)), (slice(27, 33), slice(0, 80))),
+        (
+            "anywhere except the corridor",
+            (slice(17, 26), slice(0, 80)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        ("away from the entrance", (slice(20, 40), slice(50, 80)), (slice(20, 40), slice(0, 8))),
+        (
+            "in the middle of the corridor",
+            (slice(28, 32), slice(36, 44)),
+            (slice(28, 32), slice(70, 80)),
+        ),
+        ("halfway down the hall", (slice(28, 32), slice(36, 44)), (slice(28, 32), slice(0, 10))),
+        ("east", (slice(0, 60), slice(50, 80)), (slice(0, 60), slice(0, 30))),
+        (
+            "the left half of the building",
+            (slice(0, 60), slice(0, 30)),
+            (slice(0, 60), slice(50, 80)),
+        ),
+        ("top right corner", (slice(17, 26), slice(68, 80)), (slice(34, 43), slice(68, 80))),
+        (
+            "in the north-east corner room",
+            (slice(17, 26), slice(68, 80)),
+            (slice(17, 26), slice(20, 50)),
+        ),
+        (
+            "bottom rooms deep along the corridor",
+            (slice(34, 43), slice(62, 71)),
+            (slice(34, 43), slice(2, 11)),
+        ),
+        (
+            "The target is probably in one of the lower rooms, far from the start.",
+            (slice(34, 43), slice(62, 71)),
+            (slice(34, 43), slice(2, 11)),
+        ),
+        (
+            "top rooms or the far end of the corridor",
+            (slice(17, 26), slice(2, 70)),
+            (slice(34, 43), slice(2, 70)),
+        ),
+        (
+            "in the top rooms, the bottom rooms or the corridor's far end",
+            (slice(34, 43), slice(2, 70)),
+            (slice(28, 32), slice(10, 40)),
+        ),
+        (
+            "the bottom rooms but not near the entrance",
+            (slice(34, 43), slice(50, 71)),
+            (slice(34, 43), slice(2, 11)),
+        ),
+        (
+            "the southern rooms away from where the robots start",
+            (slice(34, 43), slice(50, 71)),
+            (slice(34, 43), slice(2, 11)),
+        ),
+        (
+            "the red mug is hidden in the top rooms",
+            (slice(17, 26), slice(2, 70)),
+            (slice(34, 43), slice(2, 70)),
+        ),
+        (
+            "search the bottom rooms first",
+            (slice(34, 43), slice(2, 70)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        ("top and bottom rooms", (slice(34, 43), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+    ],
+)
+def test_phrasings_ground_where_they_say(text, hot, cold):
+    g = grounded(text)
+    assert g.source == "text" and not g.warnings, g.warnings
+    assert mean_in(g.weights, *hot) > 0.9
+    assert mean_in(g.weights, *cold) < 0.1
+
+
+def test_dead_ends_come_from_the_known_map():
+    g = grounded("the object is in a dead end")
+    w = g.weights
+    assert mean_in(w, slice(34, 43), slice(2, 11)) == 1.0  # single-door room
+    assert mean_in(w, slice(17, 26), slice(2, 11)) == 0.0  # joined to its neighbour: two exits
+    assert mean_in(w, slice(*CORR), slice(0, 80)) == 0.0
+
+
+def test_dead_ends_on_an_unknown_map_are_only_possible():
+    grid = np.full((H, W), UNKNOWN, np.int8)
+    grid[27:32, 0:8] = FREE
+    g = grounded("dead ends", grid)
+    assert float(g.weights.max()) == pytest.approx(0.5) or g.source == "rejected"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the object is red",
+        "somewhere",
+        "near the kitchen",
+        "north of the elevator",
+        "on the third floor",
+        "in the top rooms or near the kitchen",
+        "in the corridor and not in the corridor",
+        "not",
+        "the top rooms and away from the top rooms",
+        "xyzzy plugh",
+    ],
+)
+def test_not_understood_gives_warning_and_uniform(text):
+    g = grounded(text)
+    assert g.source == "rejected"
+    assert g.warnings and any(repr(text) in m or "not understood" in m for m in g.warnings)
+    assert (g.weights == 1.0).all() and not g.informative and g.guidance_text == ""
+
+
+def test_unknown_conjunct_is_dropped_with_a_warning():
+    g = grounded("in the bottom rooms and next to the vending machine")
+    assert g.source == "text" and g.warnings
+    assert "vending" in g.warnings[0]
+    assert mean_in(g.weights, slice(34, 43), slice(2, 70)) > 0.9
+
+
+@pytest.mark.parametrize("prior", [None, "", "   "])
+def test_no_prior_is_uniform_without_warning(prior):
+    g = ground_prior(prior, GT, STARTS)
+    assert g.source == "none" and not g.warnings and (g.weights == 1).all()
+
+
+def test_starts_in_the_middle_make_both_ends_deep():
+    g = ground_prior("deep in the corridor", GT, [(29, 40), (31, 40)])
+    assert mean_in(g.weights, slice(28, 32), slice(0, 8)) == 1.0
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0
+    assert mean_in(g.weights, slice(28, 32), slice(36, 44)) == 0.0
+
+
+def test_vertical_corridor_is_found_on_the_transposed_map():
+    g = ground_prior(PAPER.replace("bottom", "right"), GT.T.copy(), [(2, 29), (2, 31)])
+    assert g.layout is not None and g.layout.axis == "vertical" and g.layout.band == CORR
+    assert mean_in(g.weights, slice(62, 71), slice(34, 43)) == 1.0
+    assert mean_in(g.weights, slice(62, 71), slice(17, 26)) == 0.0
+
+
+def test_corridor_hint_overrides_inference():
+    g = ground_prior("in the corridor", GT, STARTS, corridor_hint=(10, 12))
+    assert g.layout is not None and g.layout.source == "hint"
+    assert mean_in(g.weights, slice(10, 12), slice(0, 80)) == 1.0
+    with pytest.raises(ValueError, match="corridor_hint"):
+        ground_prior("in the corridor", GT, STARTS, corridor_hint=(12, 10))
+
+
+def test_structured_boxes_polygons_and_text_combine_by_max():
+    regions = [
+        {"box": [0, 0, 10, 10], "weight": 0.5, "name": "a"},
+        {"polygon": [[50, 50], [50, 70], [59, 70]], "weight": 1.0},
+        {"text": "near the entrance", "weight": 0.25},
+    ]
+    g = ground_prior(regions, GT, STARTS)
+    assert g.source == "structured" and not g.warnings
+    assert g.weights[5, 5] == pytest.approx(0.5)
+    assert g.weights[51, 65] == pytest.approx(1.0)
+    assert g.weights[30, 2] == pytest.approx(0.25)
+    assert g.weights[30, 40] == 0.0
+    assert next(r.name for r in g.regions) == "a" and g.regions[0].box == (0, 0, 10, 10)
+
+
+@pytest.mark.parametrize(
+    "regions",
+    [
+        [{"box": [100, 100, 120, 120]}],
+        [{"weight": 0.5}],
+        [{"box": [0, 0, 5, 5], "weight": 3}],
+        [{"polygon": [[0, 0], [1, 1]]}],
+        ["not a dict"],
+        [{"text": "the kitchen"}],
+    ],
+)
+def test_bad_structured_regions_warn_and_fall_back_to_uniform(regions):
+    g = ground_prior(regions, GT, STARTS)
+    assert g.source == "rejected" and g.warnings and (g.weights == 1).all()
+
+
+def test_heat_map_is_resized_and_normalised():
+    heat = np.zeros((30, 40), np.uint8)
+    heat[20:30, 30:40] = 255
+    g = ground_prior(heat, GT, STARTS)
+    assert g.source == "heatmap" and g.weights.shape == (H, W)
+    assert g.weights[55, 75] == pytest.approx(1.0) and g.weights[5, 5] == 0.0
+    rgb = np.stack([np.ones((H, W))] * 3, axis=2)
+    assert ground_prior(rgb, GT, STARTS).weights.max() == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("heat", [np.zeros((H, W)), np.full((H, W), np.nan), np.zeros(5)])
+def test_bad_heat_maps_are_rejected(heat):
+    g = ground_prior(heat, GT, STARTS)
+    assert g.source == "rejected" and g.warnings and (g.weights == 1).all()
+
+
+def test_task_prior_uses_regions_and_text():
+    task = TaskSpec(
+        kind="search", prior="near the entrance", prior_regions=({"box": [0, 70, 5, 80]},)
+    )
+    g = ground_task_prior(task, GT, STARTS)
+    assert g.weights[2, 75] == 1.0 and g.weights[30, 2] == 1.0 and g.weights[30, 50] == 0.0
+    g2 = ground_task_prior(TaskSpec(kind="search", prior=PAPER), GT, STARTS)
+    assert np.array_equal(g2.weights, ground_prior(PAPER, GT, STARTS).weights)
+
+
+def test_bad_arguments_raise():
+    with pytest.raises(ValueError, match="outside"):
+        ground_prior(PAPER, GT, [(100, 2)])
+    with pytest.raises(ValueError, match="2-D"):
+        ground_prior(PAPER, np.zeros(5, np.int8), STARTS)
+    with pytest.raises(ValueError, match="prior must be"):
+        ground_prior(42, GT, STARTS)  # type: ignore[arg-type]
+
+
+def test_deterministic():
+    a = ground_prior(PAPER, GT, STARTS)
+    b = ground_prior(PAPER, GT, STARTS)
+    assert np.array_equal(a.weights, b.weights) and a.guidance_text == b.guidance_text
