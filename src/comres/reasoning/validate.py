@@ -13,7 +13,7 @@ occupied           snapped to the nearest cell within ``snap_radius`` (Euclidean
                    occupied and is reachable, preferring unknown cells; none: dropped
 unreachable        (on the fused map with unknown passable, 8-connected from the robot's cell)
                    snapped like an occupied cell; none: dropped
-at the robot       dropped (it would count as reached at once)
+at the robot       leading waypoints closer than 1.5 cells dropped (reached at once)
 repeated           consecutive repeats within a robot's list dropped
 over K             the list is cut to ``max_waypoints``
 across robots      an exact duplicate is removed from the higher-id robot's list
@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from scipy import ndimage
 
+from comres.planners.base import REACHED_DISTANCE
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
 
 if TYPE_CHECKING:
@@ -42,6 +43,7 @@ if TYPE_CHECKING:
 __all__ = ["RepairCounts", "ValidatedPlan", "nearest_frontier_fallback", "summary", "validate_plan"]
 
 _EIGHT = np.ones((3, 3), dtype=bool)
+_REACHED = REACHED_DISTANCE
 
 
 @dataclass
@@ -195,8 +197,8 @@ def _check_robot(
             else:
                 counts.unreachable_snapped += 1
             r, c = snapped
-        if (r, c) == tuple(pos):
-            counts.at_robot += 1
+        if not out and (r - pos[0]) ** 2 + (c - pos[1]) ** 2 < _REACHED**2:
+            counts.at_robot += 1  # would count as reached at once
             continue
         if out and out[-1] == (r, c):
             counts.repeated += 1
@@ -210,7 +212,8 @@ def nearest_frontier_fallback(
 ) -> dict[int, list[Position]]:
     """Per robot the nearest reachable frontier representative of the fused map.
 
-    Robots are served in id order; a representative already ``claimed`` (by another robot's
+    Representatives closer than 1.5 cells (reached at once) are skipped. Robots are served in
+    id order; a representative already ``claimed`` (by another robot's
     plan or an earlier fallback) is used only when no unclaimed one is reachable. ``claimed``
     is updated in place. A robot with no reachable frontier gets ``[]``.
     """
@@ -229,6 +232,10 @@ def nearest_frontier_fallback(
             out[rid] = []
             continue
         d2 = ((reps - np.asarray(pos)) ** 2).sum(axis=1).astype(float)
+        reach &= d2 >= _REACHED**2
+        if not reach.any():
+            out[rid] = []
+            continue
         d2[~reach] = np.inf
         free = np.array([tuple(p) not in claimed for p in reps.tolist()])
         pick_from = d2.copy()
