@@ -89,6 +89,27 @@ def round_robin_pairs(n: int) -> list[list[tuple[int, int]]]:
     return rounds
 
 
+def _viewpoints(clusters: Any, here: Position) -> list[Position]:
+    """One goal cell per frontier cluster, none within the reached distance of ``here``.
+
+    The representative, or when it lies within :data:`REACHED_DISTANCE` (going there would not
+    move the robot, and a robot that stands still never turns to see) the member cell farthest
+    from ``here`` that is not. Clusters without such a cell are left out.
+    """
+    out: list[Position] = []
+    lim = REACHED_DISTANCE**2
+    for c in clusters:
+        rep = (int(c.representative[0]), int(c.representative[1]))
+        if (rep[0] - here[0]) ** 2 + (rep[1] - here[1]) ** 2 >= lim:
+            out.append(rep)
+            continue
+        d2 = ((c.cells - np.asarray(here)) ** 2).sum(axis=1)
+        k = int(np.argmax(d2))
+        if d2[k] >= lim:
+            out.append((int(c.cells[k, 0]), int(c.cells[k, 1])))
+    return out
+
+
 @dataclass
 class _Table:
     """Geodesic step counts between a fixed set of points of one map."""
@@ -303,7 +324,8 @@ class RacerCoordinator(Coordinator):
         missed = [c for c in cells if c not in owned]
         anch = {c: hg.anchor(stats, c) for c in cells}
         pos = {r.id: (int(r.position[0]), int(r.position[1])) for r in inp.robots}
-        table = self._table(stats.passable, [*pos.values(), *anch.values(), *reps])
+        views = [v for k in range(n) for v in _viewpoints(clusters, pos[k])]
+        table = self._table(stats.passable, [*pos.values(), *anch.values(), *reps, *views])
         pairs = solved = accepted = 0
         for rnd in round_robin_pairs(n):
             for i, j in rnd:
@@ -400,14 +422,7 @@ class RacerCoordinator(Coordinator):
     ) -> list[Position]:
         """Order robot ``r``'s cells, pick its frontier set and order it (RACER §4–5)."""
         order = self._lists.get(r, [])
-        # representatives within the reached distance would not move the robot (and a robot
-        # that stands still never turns to see), as in the shared backup rule
-        reps = [
-            (int(c.representative[0]), int(c.representative[1]))
-            for c in clusters
-            if (c.representative[0] - here[0]) ** 2 + (c.representative[1] - here[1]) ** 2
-            >= REACHED_DISTANCE**2
-        ]
+        reps = _viewpoints(clusters, here)
         if not reps:
             return []
         if not order:  # the shared nearest-frontier rule (Euclidean), not RACER's idling
@@ -470,5 +485,6 @@ class RacerCoordinator(Coordinator):
             return nearest_frontier_waypoint(inp)
         anch = {c: hg.anchor(stats, c) for c in self._lists[r]}
         here = (int(inp.robot.position[0]), int(inp.robot.position[1]))
-        table = self._table(stats.passable, [here, *anch.values(), *reps])
+        views = _viewpoints(clusters, here)
+        table = self._table(stats.passable, [here, *anch.values(), *views])
         return self._plan_robot(r, here, clusters, anch, table)
