@@ -213,7 +213,7 @@ def compute_layout(shape: tuple[int, int], long_side_px: int = 768) -> MapLayout
 def _text_masks(text: str, size: int) -> tuple[Image.Image, Image.Image, int, int]:
     """Cached ``(glyph mask, halo mask, width, height)`` of ``text`` (mode "1" masks)."""
     font = _font(size)
-    x0, y0, x1, y1 = font.getbbox(text)
+    x0, y0, x1, y1 = font.getbbox(text, mode="1")  # the mode the mask is drawn in
     tw, th = int(x1 - x0) + 2, int(y1 - y0) + 2
     glyph = Image.new("1", (tw, th), 0)
     ImageDraw.Draw(glyph).text((1 - x0, 1 - y0), text, fill=1, font=font)
@@ -432,12 +432,15 @@ def render_map_png(
     rr = max(3, round(1.2 * s))
     for robot in inp.robots:
         x, y = layout.cell_center(*robot.position)
-        colour = _robot_index(robot.id)
         hx = x + round(2 * rr * math.cos(robot.heading))
         hy = y + round(2 * rr * math.sin(robot.heading))
         draw.line((x, y, hx, hy), fill=_I_INK, width=max(1, s // 3))
-        draw.ellipse((x - rr, y - rr, x + rr, y + rr), fill=colour, outline=_I_HALO)
+    for robot in inp.robots:
+        x, y = layout.cell_center(*robot.position)
         _stamp_text(img, f"R{robot.id}", x + rr + 1, y + 1, _I_INK, halo=True)
+    for robot in inp.robots:  # discs last: no label hides where a robot is
+        x, y = layout.cell_center(*robot.position)
+        draw.ellipse((x - rr, y - rr, x + rr, y + rr), fill=_robot_index(robot.id), outline=_I_HALO)
 
     buf = io.BytesIO()
     img.save(buf, format="PNG", compress_level=3)

@@ -1,0 +1,184 @@
+"""``comres render``: write exactly what the model sees (map.png and prompt.txt) for a state.
+
+The state at step N is reached by running the simulator with the ``greedy`` planner (or
+``--planner``) for N steps from the seeded start; step 0 is the initial state after the first
+sensing. The last plan issued before step N is drawn as waypoints unless ``--no-plan``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from comres.perception.view import ABLATIONS, ViewSwitches
+from comres.planners.base import CoordinationInput, Plan, TaskSpec
+from comres.world.world import World
+
+__all__ = ["load_world", "register", "simulate_to_step", "state_at_step"]
+
+
+def register(sub: Any) -> None:
+    """Add the ``render`` sub-command."""
+    p = sub.add_parser(
+        "render",
+        help="write the planner's view (map.png + prompt.txt) for a map, seed and step",
+        description=__doc__,
+    )
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--scale", choices=("small", "medium", "large"), default=None)
+    src.add_argument("--map", type=Path, default=None, help="map file (.yaml, .npy, image, .json)")
+    p.add_argument("--preset", choices=("reference", "paper"), default="reference")
+    p.add_argument("--seed", type=int, default=0, help="map and start seed (default 0)")
+    p.add_argument("--step", type=int, default=0, help="simulation step to show (default 0)")
+    p.add_argument("--view", choices=tuple(ABLATIONS), default="full", help="ablation preset")
+    p.add_argument("--task", choices=("explore", "search"), default="explore")
+    p.add_argument("--prior", default=None, help="natural-language prior (Key Initial Information)")
+    p.add_argument("--robots", type=int, default=None, help="team size (default: the scale's)")
+    p.add_argument("--planner", default="greedy", help="planner that drives the run to --step")
+    p.add_argument("--t-h", type=int, default=50, help="replanning horizon")
+    p.add_argument("--long-side", type=int, default=768, help="map long side in pixels")
+    p.add_argument("--palette", choices=("paper", "reference"), default="paper")
+    p.add_argument("--no-plan", action="store_true", help="do not draw the last plan")
+    p.add_argument("--out", type=Path, default=Path("render-out"), help="output directory")
+    p.set_defaults(func=_run)
+
+
+def load_world(scale: str | None, map_path: Path | None, seed: int, preset: str) -> World:
+    """A generated building of ``scale`` (default small) or the world in ``map_path``."""
+    if map_path is not None:
+        from comres.world.mapfiles import load_map
+
+        return load_map(map_path)
+    from comres.world.generator import generate_building
+
+    return generate_building(scale or "small", seed, preset=preset)
+
+
+class _LastPlan:
+    def __init__(self) -> None:
+        self.plan: Plan | None = None
+
+    def on_plan(self, sim: Any, inp: CoordinationInput, plan: Plan) -> None:
+        self.plan = Plan({k: list(v) for k, v in plan.waypoints.items()})
+
+
+def simulate_to_step(
+    world: World,
+    step: int,
+    *,
+    task: TaskSpec | None = None,
+    seed: int = 0,
+    n_robots: int | None = None,
+    planner: str = "greedy",
+    t_h: int = 50,
+) -> tuple[Any, Plan | None]:
+    """Run the simulator for ``step`` steps (fewer if the task completes first).
+
+    Returns
+    -------
+    (Simulator, Plan or None)
+        The simulator after the run and the last plan it issued (None before the first).
+    """
+    if step < 0:
+        raise ValueError(f"--step must be >= 0, got {step}")
+    from comres.planners.registry import make_planner
+    from comres.simulation.episode import EpisodeConfig, Simulator
+
+    task = task or TaskSpec()
+    if n_robots is None:
+        meta_n = world.meta.get("robots") if world.meta else None
+        n_robots = int(meta_n) if isinstance(meta_n, int) else None
+    cfg = EpisodeConfig(task=task, n_robots=n_robots, seed=seed, t_h=t_h, max_steps=max(step, 1))
+    sim = Simulator(world, make_planner(planner), cfg)
+    last = _LastPlan()
+    while sim.step < step and not sim.done():
+        sim.advance(last)
+    return sim, last.plan
+
+
+def state_at_step(
+    world: World,
+    step: int,
+    *,
+    task: TaskSpec | None = None,
+    seed: int = 0,
+    n_robots: int | None = None,
+    planner: str = "greedy",
+    t_h: int = 50,
+) -> tuple[CoordinationInput, Plan | None]:
+    """Run the simulator for ``step`` steps and return the planner input at that step.
+
+    Returns
+    -------
+    (CoordinationInput, Plan or None)
+        The input a coordinator would get at ``step`` (fused map, robot snapshots), and the
+        last plan issued before it (None at step 0). Stops early when the task completes.
+    """
+    task = task or TaskSpec()
+    sim, plan = simulate_to_step(
+        world, step, task=task, seed=seed, n_robots=n_robots, planner=planner, t_h=t_h
+    )
+    fused = sim.fused_map()
+    fused.setflags(write=False)
+    inp = CoordinationInput(
+        step=sim.step,
+        global_map=fused,
+        robots=tuple(r.snapshot() for r in sim.robots),
+        task=task,
+        t_h=t_h,
+        c_max=sim.config.c_max,
+        start_positions=tuple(sim.starts),
+    )
+    return inp, plan
+
+
+def _run(args: argparse.Namespace) -> int:
+    from comres.perception.prompt_text import build_prompt_text
+    from comres.perception.render import compute_layout, estimate_image_tokens, render_map_png
+
+    if args.long_side < 16:
+        raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
+    world = load_world(args.scale, args.map, args.seed, args.preset)
+    task = TaskSpec(kind=args.task, prior=args.prior)
+    inp, plan = state_at_step(
+        world,
+        args.step,
+        task=task,
+        seed=args.seed,
+        n_robots=args.robots,
+        planner=args.planner,
+        t_h=args.t_h,
+    )
+    switches: ViewSwitches = ABLATIONS[args.view]
+    png = render_map_png(
+        inp,
+        switches,
+        long_side_px=args.long_side,
+        plan=None if args.no_plan else plan,
+        palette=args.palette,
+    )
+    text = build_prompt_text(inp, switches)
+    out: Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "map.png").write_bytes(png)
+    (out / "prompt.txt").write_text(text, encoding="utf-8")
+    lay = compute_layout(inp.shape, args.long_side)
+    info = {
+        "world": world.name,
+        "step": inp.step,
+        "view": args.view,
+        "image_px": [lay.width, lay.height],
+        "image_bytes": len(png),
+        "image_tokens_high": estimate_image_tokens(lay.width, lay.height, "high"),
+        "frontier_clusters": len(inp.frontiers),
+    }
+    (out / "view.json").write_text(json.dumps(info, indent=2) + "\n", encoding="utf-8")
+    if inp.step < args.step:
+        print(f"note: the task completed at step {inp.step}, before step {args.step}")
+    print(
+        f"wrote {out / 'map.png'} ({lay.width}x{lay.height} px, {len(png)} bytes, "
+        f"~{info['image_tokens_high']} image tokens at detail high) and {out / 'prompt.txt'}"
+    )
+    return 0
