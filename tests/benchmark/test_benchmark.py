@@ -1,0 +1,297 @@
+"""Benchmark: config validation, scenarios, store/resume, executors, report, oracle."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from comres.benchmark.config import load_experiment, parse_experiment
+from comres.benchmark.executor import make_jobs, resolve_planners, run_experiment
+from comres.benchmark.oracle import geodesic_steps, oracle_search_steps, target_visibility_mask
+from comres.benchmark.protocols import PROTOCOLS, builtin_protocol
+from comres.benchmark.report import write_report
+from comres.benchmark.scenarios import build_scenarios, load_maps, prior_region_mask
+from comres.benchmark.store import ResultStore, deterministic_view
+from comres.world.world import World
+
+PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+def tiny(name: str = "tiny", planners: list[str] | None = None, starts: int = 2) -> dict:
+    return {
+        "name": name,
+        "maps": [{"scale": "small", "generated": {"seeds": [3]}, "horizon": 300}],
+        "scenarios": {"starts_per_map": starts},
+        "tasks": [
+            {"kind": "explore"},
+            {"kind": "search", "prior": PRIOR, "target_region": "prior"},
+        ],
+        "planners": planners or ["greedy", "racer"],
+        "baseline": "greedy",
+    }
+
+
+def table(out: Path, name: str) -> str:
+    write_report(out, out, plots=False)
+    return (out / f"{name}.md").read_text()
+
+
+# ------------------------------------------------------------------------------ config
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"maps": []}, "maps"),
+        ({"maps": [{"scale": "small"}]}, "exactly one of"),
+        ({"maps": [{"scale": "small", "generated": {}, "files": ["a.npy"]}]}, "exactly one of"),
+        ({"maps": [{"scale": "office", "files": ["a.npy"]}]}, "set 'robots'"),
+        ({"planners": ["greedy", "greedy"]}, "unique"),
+        ({"tasks": [{"kind": "search", "target_region": "prior"}]}, "needs a 'prior'"),
+        ({"tasks": [{"kind": "fly"}]}, "tasks.0.kind"),
+        ({"colour": "red"}, "colour"),
+        ({"scenarios": {"starts_per_map": 0}}, "starts_per_map"),
+        ({"horizon": {"small": 0}}, "horizon"),
+    ],
+)
+def test_config_errors_name_the_field(change: dict, message: str) -> None:
+    data = {**tiny(), **change}
+    with pytest.raises(ValueError, match=message):
+        parse_experiment(data)
+
+
+def test_yaml_and_toml_files_load_the_same(tmp_path: Path) -> None:
+    (tmp_path / "e.yaml").write_text(
+        textwrap.dedent(
+            """
+            name: e
+            maps: [{scale: small, generated: {count: 2}}]
+            tasks: [{kind: explore}]
+            planners: [greedy]
+            """
+        )
+    )
+    (tmp_path / "e.toml").write_text(
+        textwrap.dedent(
+            """
+            name = "e"
+            planners = ["greedy"]
+            [[maps]]
+            scale = "small"
+            generated = {count = 2}
+            [[tasks]]
+            kind = "explore"
+            """
+        )
+    )
+    a, b = load_experiment(tmp_path / "e.yaml"), load_experiment(tmp_path / "e.toml")
+    assert a.config_hash() == b.config_hash()
+    (tmp_path / "e.json").write_text("{}")
+    with pytest.raises(ValueError, match="must end in"):
+        load_experiment(tmp_path / "e.json")
+
+
+def test_builtin_protocols_validate() -> None:
+    for name in PROTOCOLS:
+        cfg = builtin_protocol(name)
+        assert cfg.name == name
+    paper = builtin_protocol("paper")
+    assert [g.scale for g in paper.maps] == ["small", "medium", "large"]
+    assert paper.scenarios.starts_per_map == 10
+    assert {t.kind for t in paper.tasks} == {"explore", "search"}
+    with pytest.raises(ValueError, match="unknown protocol"):
+        builtin_protocol("nope")
+
+
+def test_missing_planner_is_a_clear_error() -> None:
+    cfg = parse_experiment(tiny(planners=["greedy", "no-such-planner"]))
+    with pytest.raises(ValueError, match="no-such-planner"):
+        resolve_planners(cfg)
+    ok, skipped = resolve_planners(cfg.model_copy(update={"skip_missing_planners": True}))
+    assert [e.name for e in ok] == ["greedy"] and skipped == ["no-such-planner"]
+
+
+# --------------------------------------------------------------------------- scenarios
+def test_scenarios_are_shared_valid_and_seeded() -> None:
+    cfg = parse_experiment(tiny(starts=4))
+    maps = load_maps(cfg)
+    sc = build_scenarios(cfg, maps)
+    assert sc == build_scenarios(cfg, load_maps(cfg))  # deterministic
+    world = maps[0].world
+    region = prior_region_mask(world, PRIOR, sc[0].starts)
+    for s in sc:
+        assert s.target is not None and world.reachable[s.target]
+        assert all(world.reachable[p] for p in s.starts)
+        assert len(set(s.starts)) == len(s.starts) == 2
+        assert s.oracle_steps is not None and s.oracle_steps > 0
+    # targets lie in the bottom rooms (rows below the corridor), deep along the corridor
+    c1 = world.corridor_rows[1]
+    assert all(s.target[0] >= c1 for s in sc)
+    assert region[:, : world.shape[1] // 3].sum() == 0
+    entries, _ = resolve_planners(cfg)
+    jobs = make_jobs(cfg, maps, sc, entries)
+    by_scn: dict = {}
+    for j in jobs:
+        if j.task["kind"] == "search":
+            by_scn.setdefault((j.map_id, j.start), set()).add((j.starts, j.headings, j.target, j.seed))
+    assert all(len(v) == 1 for v in by_scn.values())  # every planner sees the same inputs
+
+
+def test_paper_directory_layout(tmp_path: Path) -> None:
+    d = tmp_path / "small_map"
+    d.mkdir()
+    arr = np.ones((12, 20), dtype=np.int64)
+    arr[4:8, :] = 0
+    arr[8:11, 12:18] = 0
+    arr[8, 14] = 0
+    for i in range(2):
+        np.save(d / f"generated_small_map_{i}.npy", arr)
+    (d / "initial_pos.csv").write_text("y,x\n5,1\n6,3\n")
+    (d / "interested_points.csv").write_text("y,x\n9,15\n0,0\n")
+    cfg = parse_experiment({
+        **tiny(),
+        "maps": [{"scale": "small", "paper_dir": {"path": str(d), "starts": "reference",
+                                                   "targets": "reference"}}],
+    })
+    maps = load_maps(cfg)
+    assert [m.map_id for m in maps] == ["generated_small_map_0", "generated_small_map_1"]
+    sc = build_scenarios(cfg, maps)
+    assert all(s.starts == ((5, 1), (6, 3)) for s in sc)
+    assert all(s.target == (9, 15) for s in sc)  # (0, 0) is never observable: skipped
+    bad = {**tiny(), "maps": [{"scale": "small", "paper_dir": str(tmp_path / "none")}]}
+    with pytest.raises(ValueError, match="does not exist"):
+        load_maps(parse_experiment(bad))
+
+
+# ------------------------------------------------------------------------------ oracle
+def test_oracle_open_room_and_wall() -> None:
+    arr = np.zeros((21, 41), dtype=np.int64)
+    arr[:, 20] = 1  # a wall splitting the room, with one gap at the top
+    arr[0, 20] = 0
+    world = World.from_array(arr)
+    assert oracle_search_steps(world, [(10, 5)], (10, 12), sensor_range=10) == 0
+    assert oracle_search_steps(world, [(10, 0)], (10, 15), sensor_range=10) == 5
+    vis = target_visibility_mask(world, (10, 30), sensor_range=10)
+    assert not vis[:, :20].any()  # never through the wall
+    steps = oracle_search_steps(world, [(10, 0)], (10, 30), sensor_range=10)
+    d = geodesic_steps(world.free, [(10, 0)])
+    assert steps == int(d[vis].min()) and steps > 20
+
+
+# -------------------------------------------------------------- running, resume, report
+@pytest.fixture(scope="module")
+def serial_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("serial")
+    run_experiment(parse_experiment(tiny()), out, workers=1, progress=False)
+    return out
+
+
+def test_rows_and_oracle_bound(serial_run: Path) -> None:
+    with ResultStore.open_existing(serial_run) as st:
+        eps = st.episodes("tiny")
+        scn = {(s["map"], s["start"]): s["oracle_steps"] for s in st.scenarios("tiny")}
+    assert len(eps) == 2 * 2 * 2  # planners x tasks x starts
+    for e in eps:
+        if e["task"] == "search":
+            assert e["steps"] >= scn[(e["map"], e["start"])]
+
+
+def test_pool_gives_identical_rows(serial_run: Path, tmp_path: Path) -> None:
+    run_experiment(parse_experiment(tiny()), tmp_path, workers=2, progress=False)
+    with ResultStore.open_existing(serial_run) as a, ResultStore.open_existing(tmp_path) as b:
+        ra = [deterministic_view(r) for r in a.episodes("tiny", with_result=True)]
+        rb = [deterministic_view(r) for r in b.episodes("tiny", with_result=True)]
+    assert ra == rb
+
+
+def test_interrupted_then_resumed_matches(serial_run: Path, tmp_path: Path) -> None:
+    cfg = parse_experiment(tiny())
+    s1 = run_experiment(cfg, tmp_path, workers=1, progress=False, max_episodes=3)
+    assert s1.done == 3
+    with pytest.raises(ValueError, match="--resume"):
+        run_experiment(cfg, tmp_path, workers=1, progress=False)
+    s2 = run_experiment(cfg, tmp_path, workers=2, progress=False, resume=True)
+    assert (s2.skipped, s2.done) == (3, 5)
+    assert table(tmp_path, "tiny") == table(serial_run, "tiny")
+    s3 = run_experiment(cfg, tmp_path, workers=1, progress=False, resume=True)
+    assert s3.done == 0
+    with ResultStore.open_existing(tmp_path) as st:
+        assert st.count_episodes() == 8
+    changed = parse_experiment({**tiny(), "seed": 5})
+    with pytest.raises(ValueError, match="another configuration"):
+        run_experiment(changed, tmp_path, workers=1, progress=False, resume=True)
+
+
+def test_killed_process_resumes_without_duplicates(serial_run: Path, tmp_path: Path) -> None:
+    exp = tmp_path / "tiny.json"
+    exp.write_text(json.dumps(tiny()))
+    cfg_file = tmp_path / "tiny.yaml"  # the CLI takes YAML/TOML; JSON is valid YAML
+    cfg_file.write_text(exp.read_text())
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "comres.cli.main", "bench", str(cfg_file), "--out", str(out),
+           "--workers", "2", "--no-progress", "--no-report"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    db = out / "results.sqlite"
+    deadline = time.monotonic() + 60
+    n = 0
+    while time.monotonic() < deadline and proc.poll() is None:
+        if db.exists():
+            try:
+                with sqlite3.connect(db) as con:
+                    n = con.execute("SELECT COUNT(*) FROM episodes").fetchone()[0]
+            except sqlite3.OperationalError:
+                n = 0
+            if n >= 2:
+                break
+        time.sleep(0.02)
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    res = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, check=False)
+    assert res.returncode == 0, res.stderr
+    with sqlite3.connect(db) as con:
+        keys = con.execute("SELECT planner, task, map, start, repeat FROM episodes").fetchall()
+    assert len(keys) == len(set(keys)) == 8
+    assert table(out, "tiny") == table(serial_run, "tiny")
+
+
+def test_report_files(serial_run: Path, tmp_path: Path) -> None:
+    files = write_report(serial_run, tmp_path, html_page=True)
+    names = {f.name for f in files}
+    for want in ("report.md", "tiny.md", "tiny.tex", "tiny.csv", "tiny_summary.csv",
+                 "tiny_episodes.csv", "tiny_coverage_explore.png", "tiny_steps_search.png",
+                 "report.html"):
+        assert want in names and (tmp_path / want).stat().st_size > 0
+    md = (tmp_path / "tiny.md").read_text()
+    assert "oracle (lower bound)" in md and "greedy" in md and "±" in md
+    assert r"\pm" in (tmp_path / "tiny.tex").read_text()
+    with pytest.raises(ValueError, match="baseline"):
+        write_report(serial_run, tmp_path, baseline="nobody", plots=False)
+
+
+def test_ray_missing_is_a_clear_error(tmp_path: Path) -> None:
+    try:
+        import ray  # noqa: F401
+    except ImportError:
+        with pytest.raises(ValueError, match=r"comres\[ray\]"):
+            run_experiment(parse_experiment(tiny()), tmp_path, executor="ray", progress=False)
+    else:
+        pytest.skip("ray is installed")
+
+
+def test_cli_bench_and_report(tmp_path: Path, serial_run: Path) -> None:
+    from comres.cli.main import main
+
+    assert main(["bench", "nope", "--out", str(tmp_path)]) == 2
+    assert main(["bench", "quick", "--dump-config"]) == 0
+    assert main(["report", str(serial_run), "--out", str(tmp_path / "r"), "--no-plots"]) == 0
+    assert (tmp_path / "r" / "tiny.md").exists()
