@@ -8,7 +8,8 @@ Order of one step ``t``:
    ``perf_counter``), validate the plan and hand each robot its queue.
 2. Each robot, in an order rotating with ``t``: if its queue is empty it asks the planner's
    local rule on its own map (the backup controller); then it moves (see
-   :mod:`comres.simulation.motion`) and senses after every move.
+   :mod:`comres.simulation.motion`) and senses after every move. A robot left with nothing
+   to do turns in place by one field of view and senses.
 3. ``t += 1``; coverage is recorded; the task is checked on the union of all robots' knowledge.
 """
 
@@ -80,7 +81,6 @@ class Simulator:
         self.plan_totals = {k: 0 for k in ("model_calls", "tokens_in", "tokens_out", "retries")}
         self.plan_totals |= {"repairs": 0, "plan_fallbacks": 0, "dropped": 0}
         self._pending: list[tuple[int, Plan]] = []
-        self._idle_until: dict[int, int] = {}
         self.mover = Mover(self.walls, self._sense)
         planner.reset(
             n_robots=len(self.robots), shape=world.shape, rng=np.random.default_rng(seeds[2])
@@ -235,11 +235,10 @@ class Simulator:
         for plan in due:
             for rid, wps in plan.waypoints.items():
                 self.robots[rid].set_waypoints(list(wps))
-                self._idle_until.pop(rid, None)
 
     # -- stepping -------------------------------------------------------------------------
     def _ensure_queue(self, robot: Robot) -> None:
-        if robot.waypoints or self._idle_until.get(robot.id, -1) > self.step:
+        if robot.waypoints:
             return
         others = tuple(o.position for o in self.robots if o is not robot)
         wps = self.planner.local_plan(
@@ -255,8 +254,11 @@ class Simulator:
         if wps:
             robot.set_waypoints([(int(r), int(c)) for r, c in wps], fallback=True)
             self.fallbacks += 1
-        else:  # nothing to do: ask again after a while rather than every step
-            self._idle_until[robot.id] = self.step + 5
+
+    def _look_around(self, robot: Robot) -> None:
+        """An idle robot turns in place by one field of view and senses (deviation D4)."""
+        robot.heading = (robot.heading + robot.spec.fov + math.pi) % (2 * math.pi) - math.pi
+        self._sense(robot)
 
     def advance(self, observer: Any = None) -> None:
         """Run one step."""
@@ -269,7 +271,10 @@ class Simulator:
             robot = self.robots[(self.step + k) % n]
             self._ensure_queue(robot)
             others = [o for o in self.robots if o is not robot]
+            before = robot.position
             self.mover.advance(robot, others)
+            if robot.position == before and not robot.waypoints:
+                self._look_around(robot)
         self.step += 1
         self.coverage_curve.append(self.coverage)
 

@@ -1,0 +1,296 @@
+"""``comres run``: one episode on a generated building or a map file."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from comres.planners.base import TaskSpec
+from comres.planners.registry import available_planners, make_planner
+from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
+from comres.world.generator import SCALE_ROBOTS, SCALES, generate_building
+from comres.world.world import World
+
+__all__ = ["load_world", "parse_cell", "register"]
+
+DEFAULT_PLANNER = "comres"
+DEFAULT_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+def parse_cell(text: str) -> tuple[int, int]:
+    """Parse ``"ROW,COL"`` into ``(row, col)``."""
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected ROW,COL, got {text!r}")
+    try:
+        return (int(parts[0]), int(parts[1]))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected two integers ROW,COL, got {text!r}") from None
+
+
+def _planner_option(text: str) -> tuple[str, Any]:
+    if "=" not in text:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
+    key, value = text.split("=", 1)
+    try:
+        parsed: Any = json.loads(value)
+    except json.JSONDecodeError:
+        parsed = value
+    return key.strip().replace("-", "_"), parsed
+
+
+def register(sub: Any) -> None:
+    """Add the ``run`` sub-command."""
+    p = sub.add_parser(
+        "run",
+        help="run one exploration or search episode",
+        description="Run one episode and print a one-line summary (or --json). Positions are "
+        "(row, col) with row 0 at the top of the map.",
+    )
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scale", choices=sorted(SCALE_ROBOTS), default="small")
+    where.add_argument(
+        "--map",
+        type=Path,
+        help="map file: .npy (0 free / 1 wall), map_server .yaml, PNG/PGM image or HouseExpo .json",
+    )
+    p.add_argument(
+        "--preset",
+        choices=sorted(SCALES),
+        default="reference",
+        help="generated array sizes: the reference code's or the paper's",
+    )
+    p.add_argument(
+        "--map-seed",
+        type=int,
+        default=None,
+        help="seed of the generated building (default: --seed)",
+    )
+    p.add_argument("--cell-size", type=float, default=0.4, help="metres per cell for map files")
+    p.add_argument("--robots", type=int, default=None, help="team size (default: 2/4/6 by scale)")
+    p.add_argument("--task", choices=("explore", "search"), default="explore")
+    p.add_argument(
+        "--planner",
+        default=DEFAULT_PLANNER,
+        help="registered planner name (see `comres run --list-planners`)",
+    )
+    p.add_argument("--list-planners", action="store_true", help="print planner names and exit")
+    p.add_argument("--backend", default=None, help="comres planner: offline | openai | replay")
+    p.add_argument("--model", default=None, help="comres planner: model name (default gpt-4o)")
+    p.add_argument("--base-url", default=None, help="comres planner: OpenAI-compatible base URL")
+    p.add_argument(
+        "--view",
+        default=None,
+        help="comres planner: vision | vision+skeleton | vision+skeleton+prior | full",
+    )
+    p.add_argument(
+        "--cassette",
+        type=Path,
+        default=None,
+        help="comres planner: record to / replay from this JSON-lines cassette",
+    )
+    p.add_argument(
+        "--planner-opt",
+        action="append",
+        type=_planner_option,
+        default=[],
+        metavar="KEY=VALUE",
+        help="extra planner option (JSON values), repeatable",
+    )
+    p.add_argument(
+        "--prior",
+        default=None,
+        help=f"natural-language prior (Key Initial Information); 'paper' uses {DEFAULT_PRIOR!r}",
+    )
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--t-h", type=int, default=50, help="replanning horizon in steps")
+    p.add_argument(
+        "--max-steps",
+        type=int,
+        default=None,
+        help="step limit (default 1000 / 1500 / 2000 by scale)",
+    )
+    p.add_argument(
+        "--start",
+        type=parse_cell,
+        action="append",
+        default=None,
+        metavar="ROW,COL",
+        help="start cell, repeatable (default: at the entrance)",
+    )
+    p.add_argument(
+        "--target",
+        type=parse_cell,
+        default=None,
+        metavar="ROW,COL",
+        help="search target (default: a seeded free cell in a room)",
+    )
+    p.add_argument("--coverage", choices=("paper", "reference"), default="paper")
+    p.add_argument(
+        "--plan-latency",
+        choices=("none", "wall"),
+        default="none",
+        help="'wall': plans arrive after their wall time while robots keep moving",
+    )
+    p.add_argument("--step-seconds", type=float, default=1.0)
+    p.add_argument(
+        "--out", type=Path, default=None, help="folder for result.json and episode.jsonl"
+    )
+    p.add_argument(
+        "--replay",
+        type=Path,
+        default=None,
+        help="folder for the replay (GIF and self-contained HTML)",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=run)
+
+
+def load_world(args: argparse.Namespace) -> tuple[World, str]:
+    """The world named by ``--map`` or ``--scale`` and a label for it."""
+    if args.map is not None:
+        if not args.map.exists():
+            raise ValueError(f"map file {args.map} does not exist")
+        if args.map.suffix.lower() == ".npy" and args.cell_size == 0.4:
+            return World.from_npy(args.map), args.map.stem
+        from comres.world.mapfiles import load_map
+
+        return load_map(args.map, cell_size=args.cell_size), args.map.stem
+    seed = args.seed if args.map_seed is None else args.map_seed
+    return generate_building(args.scale, seed, preset=args.preset), args.scale
+
+
+def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
+    opts: dict[str, Any] = dict(args.planner_opt)
+    for key in ("backend", "model", "base_url", "view", "cassette"):
+        value = getattr(args, key)
+        if value is not None:
+            if args.planner != "comres":
+                raise ValueError(f"--{key.replace('_', '-')} applies to the comres planner only")
+            opts[key] = str(value) if isinstance(value, Path) else value
+    return opts
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the episode; exit 0 on success, 1 when the step limit was reached."""
+    if args.list_planners:
+        print("\n".join(available_planners()))
+        return 0
+    world, label = load_world(args)
+    names = available_planners()
+    if args.planner not in names:
+        raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
+    planner = make_planner(args.planner, **_planner_options(args))
+    prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
+    n = args.robots or (len(args.start) if args.start else None)
+    if n is None:
+        n = SCALE_ROBOTS.get(label, int(world.meta.get("robots", 2)))  # type: ignore[call-overload]
+    max_steps = args.max_steps or DEFAULT_MAX_STEPS.get(label, 2000)
+    starts = tuple(args.start) if args.start else None
+    if starts is None and world.entrance is None:
+        from comres.world.sampling import sample_starts
+
+        starts = tuple(sample_starts(world, int(n), args.seed))
+    config = EpisodeConfig(
+        task=TaskSpec(kind=args.task, prior=prior),
+        n_robots=n,
+        t_h=args.t_h,
+        max_steps=max_steps,
+        starts=starts,
+        target=args.target,
+        seed=args.seed,
+        coverage=args.coverage,
+        plan_latency=args.plan_latency,
+        step_seconds=args.step_seconds,
+    )
+    from comres.simulation.episode import run_episode
+
+    observer = None
+    if args.replay is not None:
+        from comres.viz.replay import EpisodeRecorder
+
+        observer = EpisodeRecorder()
+    log_path = None
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        log_path = args.out / "episode.jsonl"
+    bar = None
+    if not args.no_progress and sys.stderr.isatty():
+        from tqdm import tqdm
+
+        bar = tqdm(
+            total=max_steps,
+            desc=f"{args.planner} {args.task}",
+            unit="step",
+            file=sys.stderr,
+            leave=False,
+        )
+
+    def progress(sim: Any) -> None:
+        if bar is not None:
+            bar.update(1)
+            bar.set_postfix(coverage=f"{sim.coverage:.2f}")
+
+    try:
+        result = run_episode(
+            world, planner, config, observer=observer, log_path=log_path, progress=progress
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = result.to_dict()
+    summary.update(
+        {
+            "scale": label if args.map is None else None,
+            "map": str(args.map or ""),
+            "robots": result.n_robots,
+        }
+    )
+    if args.out is not None:
+        (args.out / "result.json").write_text(json.dumps(summary, indent=1) + "\n")
+    if observer is not None:
+        from comres.viz.replay import write_replay
+
+        for path in write_replay(observer, args.replay):
+            print(f"replay written: {path}", file=sys.stderr)
+    if args.json:
+        keys = (
+            "task",
+            "planner",
+            "scale",
+            "map",
+            "robots",
+            "seed",
+            "success",
+            "steps",
+            "coverage",
+            "coverage_reference",
+            "coordination_seconds_mean",
+            "fallbacks",
+            "plan_fallbacks",
+            "model_calls",
+            "tokens_in",
+            "tokens_out",
+            "retries",
+            "repairs",
+            "dropped_waypoints",
+            "path_lengths",
+            "target",
+            "starts",
+            "wall_seconds",
+        )
+        print(json.dumps({k: summary[k] for k in keys}))
+    else:
+        state = "done" if result.success else "NOT done (step limit)"
+        what = "found the target" if args.task == "search" else f"explored {result.coverage:.1%}"
+        print(
+            f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
+            f"{state} in {result.steps} steps, {what}; coordination "
+            f"{result.coordination_seconds_mean * 1000:.1f} ms/call, "
+            f"{result.fallbacks} backup-controller waypoints"
+        )
+    return 0 if result.success else 1

@@ -1,0 +1,91 @@
+"""``comres run`` end to end, in process."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from comres.cli.main import main
+
+
+def test_json_summary_has_the_documented_keys(capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["run", "--planner", "greedy", "--json", "--seed", "1"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0
+    for key in (
+        "task",
+        "planner",
+        "scale",
+        "robots",
+        "seed",
+        "success",
+        "steps",
+        "coverage",
+        "coordination_seconds_mean",
+        "fallbacks",
+    ):
+        assert key in out
+    assert out["success"] and out["coverage"] >= 0.95 and out["robots"] == 2
+
+
+def test_search_with_start_and_target(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(
+        [
+            "run",
+            "--planner",
+            "greedy",
+            "--task",
+            "search",
+            "--start",
+            "30,2",
+            "--start",
+            "28,2",
+            "--target",
+            "30,40",
+            "--out",
+            str(tmp_path),
+            "--json",
+        ]
+    )
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["target"] == [30, 40] and out["starts"] == [[30, 2], [28, 2]]
+    lines = (tmp_path / "episode.jsonl").read_text().splitlines()
+    events = [json.loads(x)["event"] for x in lines]
+    assert events[0] == "start" and events[-1] == "end" and "plan" in events
+    assert json.loads((tmp_path / "result.json").read_text())["steps"] == out["steps"]
+
+
+def test_map_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    walls = np.ones((12, 20), int)
+    walls[1:11, 1:19] = 0
+    path = tmp_path / "box.npy"
+    np.save(path, walls)
+    code = main(
+        ["run", "--planner", "greedy", "--map", str(path), "--robots", "1", "--start", "5,5"]
+    )
+    assert code == 0
+    assert "done" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["run", "--planner", "nope"], "unknown planner"),
+        (["run", "--planner", "greedy", "--start", "0,0"], "inside a wall"),
+        (["run", "--planner", "greedy", "--map", "/no/such.npy"], "does not exist"),
+        (
+            ["run", "--planner", "greedy", "--task", "search", "--target", "0,0"],
+            "never be observed",
+        ),
+        (["run", "--planner", "greedy", "--t-h", "0"], "t_h"),
+    ],
+)
+def test_bad_input_is_one_line(
+    argv: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err and "Traceback" not in err
