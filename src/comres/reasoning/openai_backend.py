@@ -153,9 +153,9 @@ class OpenAIBackend(Backend):
     server : str or None
         Row of :data:`SERVER_PROFILES`; ``None`` detects it from ``base_url``.
     response_format : {"auto", "json_schema", "json_object", "none"}
-        ``auto``: strict ``json_schema`` where the profile says it is enforced or harmless,
-        else JSON mode, else prompt-only. A 400 naming the response format downgrades it once
-        per level, recorded in :attr:`downgrades`.
+        ``auto``: strict ``json_schema`` (nested form). A 400 naming the response format or the
+        schema downgrades it one level (``json_schema`` -> ``json_object`` -> ``none``) and the
+        request is resent at once; each downgrade is recorded in :attr:`downgrades`.
     token_field : {"auto", "max_tokens", "max_completion_tokens"}
     require_key : bool or None
         ``None``: a key is required unless ``base_url`` is a loopback address.
@@ -196,14 +196,9 @@ class OpenAIBackend(Backend):
                 f"unknown server kind {self.server!r}; choose one of {', '.join(SERVER_PROFILES)}"
             )
         self.profile = SERVER_PROFILES[self.server]
-        if response_format == "auto":
-            mode: str = (
-                "json_schema"
-                if self.profile.strict_schema or self.server == "llamacpp"
-                else ("json_object" if self.profile.json_mode else "none")
-            )
-        else:
-            mode = response_format
+        # auto: always ask for the strict schema; a server that rejects it with a 400 is
+        # downgraded (json_schema -> json_object -> none) and the downgrade recorded.
+        mode = "json_schema" if response_format == "auto" else response_format
         if mode not in ("json_schema", "json_object", "none"):
             raise ValueError(
                 f"response_format must be auto, json_schema, json_object or none, got {mode!r}"
