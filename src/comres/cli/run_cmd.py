@@ -186,15 +186,15 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
     planner = make_planner(args.planner, **_planner_options(args))
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
-    n = args.robots or (len(args.start) if args.start else None)
-    if n is None:
+    n: int = args.robots or (len(args.start) if args.start else 0)
+    if not n:
         n = SCALE_ROBOTS.get(label, int(world.meta.get("robots", 2)))  # type: ignore[call-overload]
     max_steps = args.max_steps or DEFAULT_MAX_STEPS.get(label, 2000)
     starts = tuple(args.start) if args.start else None
     if starts is None and world.entrance is None:
         from comres.world.sampling import sample_starts
 
-        starts = tuple(sample_starts(world, int(n), args.seed))
+        starts = tuple(sample_starts(world, n, args.seed))
     config = EpisodeConfig(
         task=TaskSpec(kind=args.task, prior=prior),
         n_robots=n,
