@@ -188,7 +188,8 @@ def run(args: argparse.Namespace) -> int:
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
     n: int = args.robots or (len(args.start) if args.start else 0)
     if not n:
-        n = SCALE_ROBOTS.get(label, int(world.meta.get("robots", 2)))  # type: ignore[call-overload]
+        default = int(world.meta.get("robots", 2))  # type: ignore[call-overload]
+        n = SCALE_ROBOTS.get(label, default)
     max_steps = args.max_steps or DEFAULT_MAX_STEPS.get(label, 2000)
     starts = tuple(args.start) if args.start else None
     if starts is None and world.entrance is None:
