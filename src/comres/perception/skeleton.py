@@ -23,10 +23,13 @@ already joins them; this keeps staircase lines from looking like junctions).
 - **Room entrances**: junctions that contain a door cell or that end a branch passing through a
   door (the junction where the way into a room, or between rooms, leaves the skeleton).
 - **Frontier attachment**: each frontier cluster hangs off the branch nearest its representative
-  by geodesic distance (4-connected steps through FREE cells, multi-source BFS from every branch
-  cell; equal distances go to the first source reached in the fixed order up, down, left,
-  right); clusters not connected to any branch fall back to the nearest branch cell by Euclidean
-  distance.
+  by geodesic distance (4-connected unit steps through FREE cells, one multi-source Dijkstra
+  search from every branch cell; ties go to whichever source the solver settles first,
+  deterministically); clusters not connected to any branch fall back to the nearest branch cell
+  by Euclidean distance.
+
+Everything is computed on the bounding box of the known cells plus one cell (exact, because all
+other cells are unknown); :attr:`SkeletonGraph.clearance` is ``inf`` outside that box.
 
 Ids: nodes are numbered junctions first, then end points, then isolated cells, each in
 row-major order of their first cell; branches in row-major order of their first cell.
@@ -42,10 +45,10 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 from scipy import ndimage
 from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
+from scipy.sparse.csgraph import connected_components, dijkstra
 from skimage.morphology import skeletonize
 
-from comres.world.cells import FREE, OCCUPIED, Position
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
 if TYPE_CHECKING:
     from comres.perception.frontiers import FrontierCluster
@@ -350,9 +353,20 @@ def build_skeleton_graph(
         )
     if door_width < 1 or neighbourhood < 1 or not (0 < narrow_ratio <= 1):
         raise ValueError("door_width and neighbourhood must be >= 1 and narrow_ratio in (0, 1]")
+    full_h, full_w = grid.shape
+    known = grid != UNKNOWN
+    if not known.any():
+        return _empty_graph(grid.shape, frontiers)
+    # Work on the bounding box of the known cells plus one cell: every occupied, free and
+    # skeleton cell lies inside, and cells outside are unknown, so the results are exact.
+    k_rows = np.flatnonzero(known.any(axis=1))
+    k_cols = np.flatnonzero(known.any(axis=0))
+    r0, r1 = max(0, int(k_rows[0]) - 1), min(full_h, int(k_rows[-1]) + 2)
+    c0, c1 = max(0, int(k_cols[0]) - 1), min(full_w, int(k_cols[-1]) + 2)
+    grid = grid[r0:r1, c0:c1]
     h, w = grid.shape
     free = grid == FREE
-    skel = np.asarray(skeleton, dtype=bool) & free
+    skel = np.asarray(skeleton, dtype=bool)[r0:r1, c0:c1] & free
     clearance = _clearance(grid)
     node_labels = np.full((h, w), -1, dtype=np.int32)
     branch_labels = np.full((h, w), -1, dtype=np.int32)
@@ -448,7 +462,8 @@ def build_skeleton_graph(
         cl = clearance[dr_, dc_]
         order = np.lexsort((dr_ * w + dc_, cl, dl))
         door_first = order[np.r_[True, np.diff(dl[order]) != 0]]
-        door_of_label = [(int(dr_[k]), int(dc_[k])) for k in door_first]  # by label 1..n_d
+        # by label 1..n_d, in full-grid coordinates
+        door_of_label = [(int(dr_[k]) + r0, int(dc_[k]) + c0) for k in door_first]
     doors_sorted = tuple(sorted(door_of_label))
     branch_doors: list[set[Position]] = [set() for _ in range(n_b)]
     node_doors: list[set[Position]] = [set() for _ in node_cells]
@@ -470,8 +485,9 @@ def build_skeleton_graph(
 
     # Frontier attachment.
     frontier_branch, frontier_distance, branch_fronts = _attach_frontiers(
-        frontiers, branch_labels, free, n_b
+        frontiers, (r0, c0), branch_labels, free, n_b
     )
+    off = np.array([r0, c0], dtype=np.int64)
 
     b_rows, b_cols = np.nonzero(branch_labels >= 0)
     b_ids = branch_labels[b_rows, b_cols]
@@ -484,7 +500,7 @@ def build_skeleton_graph(
     branches = tuple(
         SkeletonBranch(
             id=b,
-            cells=b_groups[b],
+            cells=b_groups[b] + off,
             nodes=tuple(sorted(branch_nodes[b])),
             length=float(lengths[b]),
             min_clearance=float(min_clear[b]),
@@ -500,34 +516,59 @@ def build_skeleton_graph(
             SkeletonNode(
                 id=i,
                 kind=node_kinds[i],
-                cells=cells,
-                position=pos,
+                cells=cells + off,
+                position=(pos[0] + r0, pos[1] + c0),
                 clearance=float(clearance[pos]),
                 branches=tuple(sorted(node_branches[i])),
                 is_entrance=bool(node_doors[i]),
                 doors=tuple(sorted(node_doors[i])),
             )
         )
+
+    def full(a: np.ndarray, fill: Any) -> np.ndarray:
+        out = np.full((full_h, full_w), fill, dtype=a.dtype)
+        out[r0:r1, c0:c1] = a
+        return out
+
     return SkeletonGraph(
-        skeleton=skel,
+        skeleton=full(skel, False),
         nodes=tuple(nodes),
         branches=branches,
-        node_labels=node_labels,
-        branch_labels=branch_labels,
-        clearance=clearance,
+        node_labels=full(node_labels, -1),
+        branch_labels=full(branch_labels, -1),
+        clearance=full(clearance, np.inf),
         doors=doors_sorted,
         frontier_branch=frontier_branch,
         frontier_distance=frontier_distance,
     )
 
 
+def _empty_graph(shape: tuple[int, ...], frontiers: Sequence[FrontierCluster]) -> SkeletonGraph:
+    h, w = int(shape[0]), int(shape[1])
+    return SkeletonGraph(
+        skeleton=np.zeros((h, w), dtype=bool),
+        nodes=(),
+        branches=(),
+        node_labels=np.full((h, w), -1, dtype=np.int32),
+        branch_labels=np.full((h, w), -1, dtype=np.int32),
+        clearance=np.full((h, w), np.inf),
+        doors=(),
+        frontier_branch={fc.id: -1 for fc in frontiers},
+        frontier_distance={fc.id: math.inf for fc in frontiers},
+    )
+
+
 def _attach_frontiers(
     frontiers: Sequence[FrontierCluster],
+    offset: tuple[int, int],
     branch_labels: np.ndarray,
     free: np.ndarray,
     n_b: int,
 ) -> tuple[dict[int, int], dict[int, float], list[list[int]]]:
-    """Geodesic multi-source BFS from branch cells; Euclidean fallback."""
+    """Nearest branch of each representative: multi-source geodesic search, Euclidean fallback.
+
+    ``branch_labels`` and ``free`` are the cropped arrays; ``offset`` is the crop's corner.
+    """
     fb: dict[int, int] = {}
     fd: dict[int, float] = {}
     per_branch: list[list[int]] = [[] for _ in range(n_b)]
@@ -538,40 +579,39 @@ def _attach_frontiers(
             fb[fc.id] = -1
             fd[fc.id] = math.inf
         return fb, fd, per_branch
-    reps = np.array([fc.representative for fc in frontiers], dtype=np.int64)
     h, w = free.shape
-    lab = np.where(free, branch_labels, -1).astype(np.int32)
-    dist = np.where(lab >= 0, 0, -1).astype(np.int32)
-    step = 0
-    pending = lab[reps[:, 0], reps[:, 1]] < 0
-    while pending.any():
-        step += 1
-        new = lab.copy()
-        grew = False
-        for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
-            src = np.full((h, w), -1, dtype=np.int32)
-            # src[r, c] = lab[r + dr, c + dc] (the neighbour in direction (dr, dc))
-            rs = slice(max(0, -dr), h - max(0, dr))
-            rt = slice(max(0, dr), h - max(0, -dr))
-            cs = slice(max(0, -dc), w - max(0, dc))
-            ct = slice(max(0, dc), w - max(0, -dc))
-            src[rs, cs] = lab[rt, ct]
-            take = (new < 0) & free & (src >= 0)
-            if take.any():
-                new[take] = src[take]
-                dist[take] = step
-                grew = True
-        lab = new
-        if not grew:
-            break
-        pending = lab[reps[:, 0], reps[:, 1]] < 0
-    got = lab[reps[:, 0], reps[:, 1]]
-    if (got < 0).any():
+    reps = np.array([fc.representative for fc in frontiers], dtype=np.int64) - np.array(offset)
+    if (reps < 0).any() or (reps[:, 0] >= h).any() or (reps[:, 1] >= w).any():
+        raise ValueError("a frontier representative lies outside the known part of the grid")
+    # 4-connected graph over free cells, unit weights.
+    flat_free = np.flatnonzero(free.ravel())
+    local = np.full(h * w, -1, dtype=np.int64)
+    local[flat_free] = np.arange(flat_free.size)
+    rr, cc = np.nonzero(free[:, :-1] & free[:, 1:])
+    dr, dc = np.nonzero(free[:-1, :] & free[1:, :])
+    ea = local[np.concatenate([rr * w + cc, dr * w + dc])]
+    eb = local[np.concatenate([rr * w + cc + 1, (dr + 1) * w + dc])]
+    n = flat_free.size
+    graph = coo_matrix((np.ones(ea.size), (ea, eb)), shape=(n, n)).tocsr()
+    src_flat = np.flatnonzero((branch_labels >= 0).ravel())
+    dist, _, origin = dijkstra(
+        graph,
+        directed=False,
+        indices=local[src_flat],
+        unweighted=True,
+        min_only=True,
+        return_predecessors=True,
+    )
+    rep_local = local[reps[:, 0] * w + reps[:, 1]]
+    safe = np.maximum(rep_local, 0)
+    got_d = np.where(rep_local >= 0, dist[safe], np.inf)
+    got_o = np.where(rep_local >= 0, origin[safe], -9999)
+    if not np.isfinite(got_d).all():
         _, (ir, ic) = ndimage.distance_transform_edt(branch_labels < 0, return_indices=True)
     for k, fc in enumerate(frontiers):
-        if got[k] >= 0:
-            b = int(got[k])
-            fd[fc.id] = float(dist[reps[k, 0], reps[k, 1]])
+        if np.isfinite(got_d[k]) and got_o[k] >= 0:
+            b = int(branch_labels.ravel()[int(flat_free[int(got_o[k])])])
+            fd[fc.id] = float(got_d[k])
         else:
             r, c = int(reps[k, 0]), int(reps[k, 1])
             nr, nc = int(ir[r, c]), int(ic[r, c])
