@@ -243,8 +243,6 @@ class ComresPlanner(Coordinator):
                     opts["base_url"] = base_url
                 if api_key_env:
                     opts["api_key_env"] = api_key_env
-            elif model:
-                opts.setdefault("model", model)
             inner = make_backend(name, **opts)
         if cassette is not None:
             from comres.reasoning.replay import RecordingBackend

@@ -217,7 +217,7 @@ class OpenAIBackend(Backend):
         if not key and needs_key and client is None:
             raise ValueError(
                 f"the openai backend needs an API key: set the environment variable {api_key_env}"
-                " (or name another variable with --api-key-env; local servers on localhost "
+                " (or name another variable with the api_key_env option; servers on localhost "
                 "need none)"
             )
         self._key = key or "not-needed"

@@ -146,7 +146,6 @@ class RecordingBackend(Backend):
             for rec in _read_lines(self.path):
                 if rec.get("type") == "image":
                     self._images.add(str(rec.get("sha256")))
-        self._fh = self.path.open("a", encoding="utf-8")
         if new:
             self._write(
                 {
@@ -158,8 +157,9 @@ class RecordingBackend(Backend):
             )
 
     def _write(self, rec: dict[str, Any]) -> None:
-        self._fh.write(json.dumps(rec, sort_keys=True, ensure_ascii=False) + "\n")
-        self._fh.flush()
+        # Opened per record: nothing is lost if the run is killed, no handle is left open.
+        with self.path.open("a", encoding="utf-8") as fh:
+            fh.write(json.dumps(rec, sort_keys=True, ensure_ascii=False) + "\n")
 
     def describe(self) -> dict[str, Any]:
         """The inner backend's description plus the cassette path."""
@@ -205,9 +205,7 @@ class RecordingBackend(Backend):
         return resp
 
     def close(self) -> None:
-        """Close the cassette and the inner backend."""
-        if not self._fh.closed:
-            self._fh.close()
+        """Close the inner backend (the cassette is closed after every record)."""
         self.inner.close()
 
 
