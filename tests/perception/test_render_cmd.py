@@ -1,0 +1,59 @@
+"""``comres render`` writes the image and the prompt for a map, seed, step and view."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from comres.cli.main import main
+from comres.cli.render_cmd import state_at_step
+from comres.world.generator import generate_building
+
+
+def test_render_step0_small(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "v"
+    code = main(
+        ["render", "--scale", "small", "--seed", "3", "--view", "vision", "--out", str(out)]
+    )
+    assert code == 0
+    png = (out / "map.png").read_bytes()
+    text = (out / "prompt.txt").read_text(encoding="utf-8")
+    info = json.loads((out / "view.json").read_text(encoding="utf-8"))
+    im = Image.open(io.BytesIO(png))
+    assert list(im.size) == info["image_px"]
+    assert info["image_bytes"] == len(png)
+    assert "Frontier" not in text and "Yellow lines" not in text  # the "vision" preset
+    assert "Robot 1: position" in text
+    assert "wrote" in capsys.readouterr().out
+
+
+def test_render_is_reproducible_and_steps(tmp_path: Path) -> None:
+    args = ["render", "--scale", "small", "--seed", "1", "--step", "12", "--task", "search"]
+    assert main([*args, "--prior", "far end", "--out", str(tmp_path / "a")]) == 0
+    assert main([*args, "--prior", "far end", "--out", str(tmp_path / "b")]) == 0
+    a = (tmp_path / "a" / "map.png").read_bytes()
+    assert a == (tmp_path / "b" / "map.png").read_bytes()
+    text = (tmp_path / "a" / "prompt.txt").read_text(encoding="utf-8")
+    assert "Robots (step 12)" in text
+    assert "Environment description:\nfar end" in text
+
+
+def test_state_at_step_moves_robots() -> None:
+    world = generate_building("small", 0)
+    s0, p0 = state_at_step(world, 0, seed=0)
+    s9, p9 = state_at_step(world, 9, seed=0)
+    assert p0 is None and p9 is not None
+    assert s9.step == 9
+    assert (s9.global_map != -1).sum() > (s0.global_map != -1).sum()
+    assert [r.position for r in s0.robots] != [r.position for r in s9.robots]
+    assert np.array_equal(state_at_step(world, 9, seed=0)[0].global_map, s9.global_map)
+
+
+def test_bad_arguments(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["render", "--step", "-1"]) == 2
+    assert "step" in capsys.readouterr().err
