@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
 
-from comres.planners.base import TaskSpec
+from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
 from comres.world.generator import SCALE_ROBOTS, SCALES, generate_building
@@ -29,6 +30,17 @@ def parse_cell(text: str) -> tuple[int, int]:
         return (int(parts[0]), int(parts[1]))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected two integers ROW,COL, got {text!r}") from None
+
+
+def _robot_spec(text: str) -> RobotSpec:
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 4:
+        raise argparse.ArgumentTypeError(f"expected RANGE,FOV_DEG,VMAX,DSAFE, got {text!r}")
+    try:
+        rng_, fov, vmax, dsafe = float(parts[0]), float(parts[1]), int(parts[2]), float(parts[3])
+        return RobotSpec(sensor_range=rng_, fov=math.radians(fov), v_max=vmax, d_safe=dsafe)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"bad robot spec {text!r}: {exc}") from None
 
 
 def _planner_option(text: str) -> tuple[str, Any]:
@@ -71,6 +83,15 @@ def register(sub: Any) -> None:
     )
     p.add_argument("--cell-size", type=float, default=0.4, help="metres per cell for map files")
     p.add_argument("--robots", type=int, default=None, help="team size (default: 2/4/6 by scale)")
+    p.add_argument(
+        "--spec",
+        type=_robot_spec,
+        action="append",
+        default=None,
+        metavar="RANGE,FOV_DEG,VMAX,DSAFE",
+        help="robot spec (repeat once per robot for a heterogeneous team; one "
+        "value applies to all); default 10,60,1,1",
+    )
     p.add_argument("--task", choices=("explore", "search"), default="explore")
     p.add_argument(
         "--planner",
@@ -187,6 +208,8 @@ def run(args: argparse.Namespace) -> int:
     planner = make_planner(args.planner, **_planner_options(args))
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
     n: int = args.robots or (len(args.start) if args.start else 0)
+    if args.spec and len(args.spec) > 1:
+        n = n or len(args.spec)
     if not n:
         default = int(world.meta.get("robots", 2))  # type: ignore[call-overload]
         n = SCALE_ROBOTS.get(label, default)
@@ -196,9 +219,13 @@ def run(args: argparse.Namespace) -> int:
         from comres.world.sampling import sample_starts
 
         starts = tuple(sample_starts(world, n, args.seed))
+    specs = None
+    if args.spec:
+        specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
     config = EpisodeConfig(
         task=TaskSpec(kind=args.task, prior=prior),
         n_robots=n,
+        specs=specs,
         t_h=args.t_h,
         max_steps=max_steps,
         starts=starts,
