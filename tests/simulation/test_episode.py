@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from comres.planners.base import Coordinator, CoordinationInput, Plan, RobotSpec, TaskSpec
+from comres.planners.base import CoordinationInput, Coordinator, Plan, RobotSpec, TaskSpec
 from comres.simulation.episode import EpisodeConfig, Simulator, run_episode
 from comres.world.generator import generate_building
 
