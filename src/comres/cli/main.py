@@ -56,6 +56,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (CliError, ValueError, FileNotFoundError) as exc:
         print(f"comres {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into `head` and the like
+        return 0
     except KeyboardInterrupt:
         print(f"comres {args.command}: interrupted", file=sys.stderr)
         return 130
