@@ -10,7 +10,7 @@ import pytest
 
 from comres.perception.prompt_text import build_prompt_text, heading_words
 from comres.perception.render import CONVENTION
-from comres.perception.view import ABLATIONS
+from comres.perception.view import ABLATIONS, ViewSwitches
 from comres.planners.base import CoordinationInput
 
 
@@ -70,3 +70,22 @@ def test_heading_words() -> None:
     assert re.match("down-right", heading_words(math.pi / 4))
     with pytest.raises(ValueError, match="finite"):
         heading_words(float("nan"))
+
+
+def test_overlay_and_plan_sentences_follow_switches(house_input: CoordinationInput) -> None:
+    full = build_prompt_text(house_input, ABLATIONS["full"], prior_overlay=True, plan_drawn=True)
+    assert "Red-tinted cells" in full and "Small squares" in full
+    no_prior = build_prompt_text(
+        house_input, ABLATIONS["vision+skeleton"], prior_overlay=True, plan_drawn=True
+    )
+    assert "Red-tinted" not in no_prior and "Small squares" in no_prior
+    plain = build_prompt_text(house_input, ABLATIONS["full"])
+    assert "Red-tinted" not in plain and "Small squares" not in plain
+
+
+def test_text_without_image(house_input: CoordinationInput) -> None:
+    sw = ViewSwitches(vision=False, skeleton=True, prior=True, frontiers=True)
+    text = build_prompt_text(house_input, sw, prior_overlay=True, plan_drawn=True)
+    assert "image" not in text.lower()
+    assert "Frontier 0:" in text  # the text half stays complete
+    assert CONVENTION in text

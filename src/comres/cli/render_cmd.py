@@ -159,7 +159,7 @@ def _run(args: argparse.Namespace) -> int:
         plan=None if args.no_plan else plan,
         palette=args.palette,
     )
-    text = build_prompt_text(inp, switches)
+    text = build_prompt_text(inp, switches, plan_drawn=plan is not None and not args.no_plan)
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     (out / "map.png").write_bytes(png)

@@ -73,6 +73,8 @@ def build_prompt_text(
     switches: ViewSwitches = ViewSwitches(),  # noqa: B008 (frozen, immutable default)
     *,
     prior_guidance: str | None = None,
+    prior_overlay: bool = False,
+    plan_drawn: bool = False,
 ) -> str:
     """Build the prompt text for one coordination step.
 
@@ -85,6 +87,12 @@ def build_prompt_text(
     prior_guidance : str, optional
         Spatial guidance grounded from the prior (e.g. named regions); included under its own
         heading when the prior switch is on and a prior is given.
+    prior_overlay : bool
+        The image carries the prior weight overlay (``render_map_png(prior_weights=...)``);
+        the text then explains the red tint (only with the vision and prior switches).
+    plan_drawn : bool
+        The image shows the last plan's waypoints (``render_map_png(plan=...)``); the text
+        then explains them (only with the vision switch).
 
     Returns
     -------
@@ -117,6 +125,16 @@ def build_prompt_text(
             " The image shows the shared map: white cells are unknown, grey cells are known free "
             "space, black cells are walls; robots are coloured circles labelled R<id> with a "
             "heading tick."
+        )
+    if vision and plan_drawn:
+        mission += (
+            " Small squares joined by a line in a robot's colour are the waypoints it was given "
+            "last time."
+        )
+    if vision and switches.prior and prior_overlay:
+        mission += (
+            " Red-tinted cells are where the environment description suggests looking first "
+            "(darker red = more likely)."
         )
     if skel:
         mission += (
