@@ -270,11 +270,12 @@ class OpenAIBackend(Backend):
     # -- request --------------------------------------------------------------------------
     def build_messages(self, req: ModelRequest) -> list[dict[str, Any]]:
         """The chat messages for ``req`` (image part first, then text; re-ask turns after)."""
-        return self._messages(req.text, req.image_png, req.previous_answer, req.feedback)
+        return self.chat_messages(req.text, req.image_png, req.previous_answer, req.feedback)
 
-    def _messages(
+    def chat_messages(
         self, text: str, image_png: bytes | None, previous: str | None, feedback: str | None
     ) -> list[dict[str, Any]]:
+        """One user message (image part, then text), then the re-ask turns if any."""
         content: list[dict[str, Any]] = []
         if image_png is not None:
             b64 = base64.b64encode(image_png).decode("ascii")
