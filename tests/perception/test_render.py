@@ -186,3 +186,16 @@ def test_realistic_building_renders() -> None:
     inp = make_input(partial(gt, 25), [(20, 3)])
     png = _rgb(render_map_png(inp))
     assert png.ndim == 3
+
+
+@pytest.mark.parametrize(
+    ("shape", "long_side", "tick"),
+    [((30, 30), 768, 5), ((150, 150), 768, 10), ((400, 300), 768, 50), ((100, 100), 100, 20)],
+)
+def test_tick_spacing_fits_labels(shape: tuple[int, int], long_side: int, tick: int) -> None:
+    lay = compute_layout(shape, long_side)
+    assert lay.tick_every == tick
+    grid = np.full(shape, UNKNOWN, dtype=np.int8)
+    inp = CoordinationInput(step=0, global_map=grid, robots=())
+    png = _rgb(render_map_png(inp, ABLATIONS["vision"], long_side_px=long_side))
+    assert png.shape[:2] == (lay.height, lay.width)

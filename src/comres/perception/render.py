@@ -8,7 +8,8 @@ Cell ``(row, col)`` covers the pixel block ``x in [x0 + col*s, x0 + (col+1)*s)``
 marker of that cell is centred on. Row 0 is at the top, rows increase downward, columns increase
 to the right (the title states :data:`CONVENTION`, the prompt uses the same words). The map area's
 long side is ``long_side_px // max(H, W) * max(H, W)`` pixels (about ``long_side_px``); the
-border adds row / column tick labels (every 10 cells, or 5 on maps below 40 cells) and the title.
+border adds row / column tick labels (every 10 cells, or 5 on maps below 40 cells, spaced wider
+when cells are too small for the labels to fit) and the title.
 
 Drawing is palette-mode Pillow plus numpy (no matplotlib), all sizes derived from the layout and
 one bundled font, so identical inputs give identical bytes for a given Pillow version (no PNG
@@ -95,6 +96,7 @@ PALETTES: dict[str, dict[str, tuple[int, int, int]]] = {
 }
 
 _PRIOR_TINT = (230, 0, 0)
+_TICK_STEPS = (5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000)
 _FONT_PX = 11
 _TITLE_PX = 12
 
@@ -189,8 +191,13 @@ def compute_layout(shape: tuple[int, int], long_side_px: int = 768) -> MapLayout
     if long_side_px < 1:
         raise ValueError(f"long_side_px must be >= 1, got {long_side_px}")
     s = max(1, long_side_px // max(h, w))
-    tick = 5 if max(h, w) < 40 else 10
     label_w = _text_size(str(max(h, w) - 1))[0]
+    # Tick spacing: 5 cells on small maps, else 10, widened until column labels cannot touch.
+    tick = 5 if max(h, w) < 40 else 10
+    for step in _TICK_STEPS:
+        if step >= tick and step * s >= label_w + 6:
+            tick = step
+            break
     left = label_w + 8
     top = 2 * (_TITLE_PX + 4) + _FONT_PX + 8
     right = label_w + 8
