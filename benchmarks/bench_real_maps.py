@@ -1,0 +1,109 @@
+"""Every registered planner explores every real building map in ../shared/maps at 0.4 m.
+
+Usage::
+
+    python benchmarks/bench_real_maps.py [--maps DIR] [--cell-size 0.4] [--robots 2,4]
+        [--planners greedy,racer] [--seeds 0,1,2] [--max-steps 4000]
+
+Prints one line per (map, planner, team size): median steps to the paper's 95 % coverage over
+the seeds, the final coverage, success count and the median wall time per episode. Starts are
+sampled clustered at a seeded entrance (``comres.world.sampling.sample_starts``). The map
+loading time is printed per map (median of 3 loads).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from comres.planners.base import TaskSpec
+from comres.planners.registry import available_planners, make_planner
+from comres.simulation.episode import EpisodeConfig, run_episode
+from comres.world.mapfiles import load_map
+from comres.world.sampling import sample_starts
+
+DEFAULT_MAPS = Path(__file__).resolve().parents[2] / "shared" / "maps"
+# offline reasoner for COMRES (no network, no key); other planners take no options
+PLANNER_OPTIONS = {"comres": {"backend": "offline"}}
+
+
+def map_files(root: Path) -> list[Path]:
+    """Every map_server YAML under ``root`` whose image exists (empty folders are skipped)."""
+    out = []
+    for y in sorted(root.rglob("*.yaml")):
+        text = y.read_text(encoding="utf-8", errors="replace")
+        img = next(
+            (ln.split(":", 1)[1].strip() for ln in text.splitlines() if ln.startswith("image:")), ""
+        )
+        if img and (y.parent / img).is_file():
+            out.append(y)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--maps", type=Path, default=DEFAULT_MAPS)
+    ap.add_argument("--cell-size", type=float, default=0.4)
+    ap.add_argument("--robots", default="2,4")
+    ap.add_argument("--planners", default=",".join(available_planners()))
+    ap.add_argument("--seeds", default="0,1,2")
+    ap.add_argument("--max-steps", type=int, default=4000)
+    args = ap.parse_args(argv)
+    files = map_files(args.maps)
+    if not files:
+        print(f"no maps under {args.maps}", file=sys.stderr)
+        return 1
+    planners = [p for p in args.planners.split(",") if p]
+    seeds = [int(s) for s in args.seeds.split(",")]
+    teams = [int(n) for n in args.robots.split(",")]
+    print(
+        f"{'map':28s} {'cells':>9s} {'planner':10s} {'n':>2s} {'steps(med)':>10s} "
+        f"{'coverage':>8s} {'ok':>5s} {'s/episode':>9s}"
+    )
+    for f in files:
+        times = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            world = load_map(f, cell_size=args.cell_size)
+            times.append(time.perf_counter() - t0)
+        name = str(f.relative_to(args.maps))
+        print(
+            f"# {name}: {world.shape[0]}x{world.shape[1]} cells, {world.meta['free_cells']} free, "
+            f"dropped {100 * world.meta['dropped_fraction']:.1f}% of free cells, "
+            f"load {statistics.median(times):.3f} s"
+        )
+        for planner in planners:
+            for n in teams:
+                steps, covs, walls, ok = [], [], [], 0
+                for seed in seeds:
+                    starts = sample_starts(world, n, seed)
+                    cfg = EpisodeConfig(
+                        task=TaskSpec("explore"),
+                        n_robots=n,
+                        starts=starts,
+                        seed=seed,
+                        max_steps=args.max_steps,
+                    )
+                    t0 = time.perf_counter()
+                    res = run_episode(
+                        world, make_planner(planner, **PLANNER_OPTIONS.get(planner, {})), cfg
+                    )
+                    walls.append(time.perf_counter() - t0)
+                    steps.append(res.steps)
+                    covs.append(res.coverage)
+                    ok += int(res.success)
+                print(
+                    f"{name:28s} {world.shape[0]:>4d}x{world.shape[1]:<4d} {planner:10s} {n:>2d} "
+                    f"{statistics.median(steps):>10.0f} {min(covs):>8.3f} "
+                    f"{ok:>2d}/{len(seeds):<2d} "
+                    f"{statistics.median(walls):>9.2f}",
+                    flush=True,
+                )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
