@@ -333,3 +333,20 @@ def test_replay_needs_an_existing_cassette(tmp_path):
         ComresPlanner(backend="replay")
     with pytest.raises(FileNotFoundError):
         ComresPlanner(backend="replay", cassette=tmp_path / "missing.jsonl")
+
+
+def test_image_overlays_are_explained_in_the_text(server, waits):
+    inp = tiny_input(kind="search", prior="the object is in the bottom rooms")
+    p = planner(server, waits, draw_last_plan=True)
+    server.push(completion(GOOD_TEXT), completion(GOOD_TEXT))
+    p.plan(inp)
+    p.plan(inp)
+    first = server.requests[0]["messages"][0]["content"][1]["text"]
+    second = server.requests[1]["messages"][0]["content"][1]["text"]
+    assert "Red-tinted cells" in first and "Red-tinted cells" in second
+    assert "waypoints it was given last time" not in first
+    assert "waypoints it was given last time" in second
+    assert (
+        server.requests[0]["messages"][0]["content"][0]
+        != (server.requests[1]["messages"][0]["content"][0])
+    )  # the second image shows the first plan

@@ -131,6 +131,10 @@ class ComresPlanner(Coordinator):
         Largest repair distance in cells.
     on_config_error : {"raise", "fallback"}
         What an authentication / unknown-model / replay-miss error does.
+    draw_last_plan : bool
+        Ablation (the reference's removed plan memory): draw the previous plan in the image.
+    palette : {"paper", "reference"}
+        Cell colours of the image (paper: greyscale base map).
     backoff_base, backoff_cap : float
         Transient-error wait ``min(cap, base * 2**(k-1))`` seconds unless the server says.
     sleep : callable
@@ -160,6 +164,8 @@ class ComresPlanner(Coordinator):
         frontiers_in_search: bool = False,
         snap_radius: int = 2,
         on_config_error: str = "raise",
+        draw_last_plan: bool = False,
+        palette: str = "paper",
         backoff_base: float = 1.0,
         backoff_cap: float = 8.0,
         sleep: Callable[[float], None] = time.sleep,
@@ -188,6 +194,10 @@ class ComresPlanner(Coordinator):
         self.frontiers_in_search = bool(frontiers_in_search)
         self.snap_radius = int(snap_radius)
         self.on_config_error = on_config_error
+        self.draw_last_plan = bool(draw_last_plan)
+        if palette not in ("paper", "reference"):
+            raise ValueError(f"palette must be paper or reference, got {palette!r}")
+        self.palette = palette
         self.backoff_base = float(backoff_base)
         self.backoff_cap = float(backoff_cap)
         self.sleep = sleep
@@ -268,6 +278,8 @@ class ComresPlanner(Coordinator):
             "retries": self.retries,
             "max_waypoints": self.max_waypoints,
             "frontier_ids": self.frontier_ids,
+            "draw_last_plan": self.draw_last_plan,
+            "palette": self.palette,
         }
 
     def reset(
@@ -316,12 +328,18 @@ class ComresPlanner(Coordinator):
 
         notes = [] if notes is None else notes
         sw = self._view_for(inp)
+        last_plan = self.last_plan if self.draw_last_plan else None
         weights, guidance = self._ground(inp, sw, notes)
         image: bytes | None = None
         if sw.vision:
             try:
                 image = render_map_png(
-                    inp, sw, long_side_px=self.long_side_px, prior_weights=weights
+                    inp,
+                    sw,
+                    long_side_px=self.long_side_px,
+                    prior_weights=weights,
+                    plan=last_plan,
+                    palette=self.palette,
                 )
             except Exception as exc:  # the reference sends the text alone on a render error
                 notes.append(f"render failed, sending text only: {type(exc).__name__}: {exc}")
@@ -332,7 +350,13 @@ class ComresPlanner(Coordinator):
             max_waypoints=self.max_waypoints,
             frontier_ids=fids,
         )
-        text = build_prompt_text(inp, sw, prior_guidance=guidance)
+        text = build_prompt_text(
+            inp,
+            sw,
+            prior_guidance=guidance,
+            prior_overlay=image is not None and weights is not None,
+            plan_drawn=image is not None and last_plan is not None and bool(last_plan.waypoints),
+        )
         text = text.rstrip("\n") + "\n" + answer_instruction(schema) + "\n"
         return ModelRequest(
             text=text,
