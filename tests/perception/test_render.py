@@ -199,3 +199,8 @@ def test_tick_spacing_fits_labels(shape: tuple[int, int], long_side: int, tick: 
     inp = CoordinationInput(step=0, global_map=grid, robots=())
     png = _rgb(render_map_png(inp, ABLATIONS["vision"], long_side_px=long_side))
     assert png.shape[:2] == (lay.height, lay.width)
+
+
+def test_robot_outside_grid_is_an_error() -> None:
+    with pytest.raises(ValueError, match="outside the grid"):
+        render_map_png(_robot_at((20, 3)))

@@ -394,6 +394,10 @@ def render_map_png(
         raise ValueError("switches.vision is off: this view has no image")
     pal = _palette_bytes(palette)
     layout = compute_layout(inp.shape, long_side_px)
+    for robot in inp.robots:
+        r, c = robot.position
+        if not (0 <= r < inp.shape[0] and 0 <= c < inp.shape[1]):
+            raise ValueError(f"robot {robot.id} at {robot.position} lies outside the grid")
     s = layout.cell_px
     canvas = _cells_layer(inp, switches, layout, prior_weights)
     img = Image.fromarray(canvas, "P")
