@@ -36,7 +36,7 @@ def tiny(name: str = "tiny", planners: list[str] | None = None, starts: int = 2)
             {"kind": "explore"},
             {"kind": "search", "prior": PRIOR, "target_region": "prior"},
         ],
-        "planners": planners or ["greedy", "racer"],
+        "planners": planners or ["greedy", "aep-dvc"],
         "baseline": "greedy",
     }
 
@@ -141,7 +141,9 @@ def test_scenarios_are_shared_valid_and_seeded() -> None:
     by_scn: dict = {}
     for j in jobs:
         if j.task["kind"] == "search":
-            by_scn.setdefault((j.map_id, j.start), set()).add((j.starts, j.headings, j.target, j.seed))
+            by_scn.setdefault((j.map_id, j.start), set()).add(
+                (j.starts, j.headings, j.target, j.seed)
+            )
     assert all(len(v) == 1 for v in by_scn.values())  # every planner sees the same inputs
 
 
@@ -156,11 +158,17 @@ def test_paper_directory_layout(tmp_path: Path) -> None:
         np.save(d / f"generated_small_map_{i}.npy", arr)
     (d / "initial_pos.csv").write_text("y,x\n5,1\n6,3\n")
     (d / "interested_points.csv").write_text("y,x\n9,15\n0,0\n")
-    cfg = parse_experiment({
-        **tiny(),
-        "maps": [{"scale": "small", "paper_dir": {"path": str(d), "starts": "reference",
-                                                   "targets": "reference"}}],
-    })
+    cfg = parse_experiment(
+        {
+            **tiny(),
+            "maps": [
+                {
+                    "scale": "small",
+                    "paper_dir": {"path": str(d), "starts": "reference", "targets": "reference"},
+                }
+            ],
+        }
+    )
     maps = load_maps(cfg)
     assert [m.map_id for m in maps] == ["generated_small_map_0", "generated_small_map_1"]
     sc = build_scenarios(cfg, maps)
@@ -236,10 +244,22 @@ def test_killed_process_resumes_without_duplicates(serial_run: Path, tmp_path: P
     cfg_file = tmp_path / "tiny.yaml"  # the CLI takes YAML/TOML; JSON is valid YAML
     cfg_file.write_text(exp.read_text())
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "comres.cli.main", "bench", str(cfg_file), "--out", str(out),
-           "--workers", "2", "--no-progress", "--no-report"]
-    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    cmd = [
+        sys.executable,
+        "-m",
+        "comres.cli.main",
+        "bench",
+        str(cfg_file),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-progress",
+        "--no-report",
+    ]
+    proc = subprocess.Popen(
+        cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
     db = out / "results.sqlite"
     deadline = time.monotonic() + 60
     n = 0
@@ -256,7 +276,8 @@ def test_killed_process_resumes_without_duplicates(serial_run: Path, tmp_path: P
     if proc.poll() is None:
         os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    res = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, check=False)
+    resume = [*cmd[:-4], "--workers", "1", "--no-progress", "--no-report", "--resume"]
+    res = subprocess.run(resume, capture_output=True, text=True, check=False)
     assert res.returncode == 0, res.stderr
     with sqlite3.connect(db) as con:
         keys = con.execute("SELECT planner, task, map, start, repeat FROM episodes").fetchall()
@@ -267,9 +288,17 @@ def test_killed_process_resumes_without_duplicates(serial_run: Path, tmp_path: P
 def test_report_files(serial_run: Path, tmp_path: Path) -> None:
     files = write_report(serial_run, tmp_path, html_page=True)
     names = {f.name for f in files}
-    for want in ("report.md", "tiny.md", "tiny.tex", "tiny.csv", "tiny_summary.csv",
-                 "tiny_episodes.csv", "tiny_coverage_explore.png", "tiny_steps_search.png",
-                 "report.html"):
+    for want in (
+        "report.md",
+        "tiny.md",
+        "tiny.tex",
+        "tiny.csv",
+        "tiny_summary.csv",
+        "tiny_episodes.csv",
+        "tiny_coverage_explore.png",
+        "tiny_steps_search.png",
+        "report.html",
+    ):
         assert want in names and (tmp_path / want).stat().st_size > 0
     md = (tmp_path / "tiny.md").read_text()
     assert "oracle (lower bound)" in md and "greedy" in md and "±" in md

@@ -31,22 +31,22 @@ PAPER_PRIOR = "the object is likely located deep in the corridor and within the 
 #: Planners that run without a network, in the order of the tables.
 OFFLINE_PLANNERS = ("comres", "racer", "aep-dvc", "hungarian", "burgard", "greedy")
 
-#: The paper gives COMRES no frontier annotations in search (and the prior only there).
-COMRES_SEARCH_VIEW = "vision+skeleton+prior"
 
 PROTOCOLS = ("paper", "fixed", "ablation", "quick")
 
 
 def _comres_entry(label: str = "comres", view: str | None = None) -> dict[str, Any]:
-    entry: dict[str, Any] = {"name": label, "planner": "comres", "options": {"backend": "offline"}}
-    if view is None:
-        entry["task_options"] = {
-            "explore": {"view": "full"},
-            "search": {"view": COMRES_SEARCH_VIEW},
-        }
-    else:
-        entry["options"]["view"] = view
-    return entry
+    """The comres planner on the offline backend.
+
+    Without ``view`` it uses the planner's defaults: the full view, frontier annotations
+    dropped in search (as the paper). With ``view`` (the ablation) the preset applies to both
+    tasks, frontiers included in search when the preset has them (Table III's "Full" row).
+    """
+    options: dict[str, Any] = {"backend": "offline"}
+    if view is not None:
+        options["view"] = view
+        options["frontiers_in_search"] = True
+    return {"name": label, "planner": "comres", "options": options}
 
 
 def _offline_planners() -> list[Any]:
