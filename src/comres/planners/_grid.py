@@ -17,7 +17,7 @@ from comres.world.cells import Position
 
 __all__ = ["GridGraph"]
 
-_OFFSETS = ((0, 1), (1, 0), (1, 1), (1, -1))
+_OFFSETS8 = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
 #: Per-robot tie-break offset in the Voronoi search (far below one step).
 _TIE_EPS = 1e-6
 
@@ -55,34 +55,25 @@ class GridGraph:
         self.node_of = np.full(h * w, -1, dtype=np.int64)
         self.node_of[self.cells] = np.arange(self.cells.size)
         n = int(self.cells.size)
-        idx = self.node_of.reshape(h, w)
-        cost = None if entry_cost is None else np.asarray(entry_cost, dtype=np.float64)
-        src: list[np.ndarray] = []
-        dst: list[np.ndarray] = []
-        wts: list[np.ndarray] = []
-        for dr, dc in _OFFSETS:
-            r0, r1 = max(0, -dr), h - max(0, dr)
-            c0, c1 = max(0, -dc), w - max(0, dc)
-            a = self.passable[r0:r1, c0:c1]
-            b = self.passable[r0 + dr : r1 + dr, c0 + dc : c1 + dc]
-            both = a & b
-            ia = idx[r0:r1, c0:c1][both]
-            ib = idx[r0 + dr : r1 + dr, c0 + dc : c1 + dc][both]
-            length = diagonal if dr and dc else 1.0
-            if cost is None:
-                wa = np.full(ia.size, length)
-                wb = wa
-            else:
-                wa = length * cost[r0 + dr : r1 + dr, c0 + dc : c1 + dc][both]  # into b
-                wb = length * cost[r0:r1, c0:c1][both]  # into a
-            src += [ia, ib]
-            dst += [ib, ia]
-            wts += [wa, wb]
         self.n_nodes = n
-        self._rows = np.concatenate(src) if src else np.zeros(0, np.int64)
-        self._cols = np.concatenate(dst) if dst else np.zeros(0, np.int64)
-        self._w = np.concatenate(wts) if wts else np.zeros(0)
-        self.graph = sp.csr_matrix((self._w, (self._rows, self._cols)), shape=(n, n))
+        # CSR built directly: row = node, up to 8 neighbours in a fixed order (no sorting).
+        padded = np.full((h + 2, w + 2), -1, dtype=np.int64)
+        padded[1:-1, 1:-1] = self.node_of.reshape(h, w)
+        rows, cols = np.divmod(self.cells, w)
+        nbs = np.empty((n, 8), dtype=np.int64)
+        lengths = np.empty(8)
+        for k, (dr, dc) in enumerate(_OFFSETS8):
+            nbs[:, k] = padded[rows + 1 + dr, cols + 1 + dc]
+            lengths[k] = diagonal if dr and dc else 1.0
+        valid = nbs >= 0
+        weights = np.broadcast_to(lengths, (n, 8))
+        if entry_cost is not None:
+            cost = np.asarray(entry_cost, dtype=np.float64).ravel()
+            weights = weights * cost[self.cells[np.where(valid, nbs, 0)]]
+        self._indptr = np.concatenate([[0], np.cumsum(valid.sum(axis=1))]).astype(np.int64)
+        self._indices = nbs[valid]
+        self._data = np.ascontiguousarray(weights[valid], dtype=np.float64)
+        self.graph = sp.csr_matrix((self._data, self._indices, self._indptr), shape=(n, n))
 
     def _nodes(self, cells: Sequence[Position]) -> np.ndarray:
         h, w = self.shape
@@ -133,10 +124,10 @@ class GridGraph:
             k = ok.size
             virt = n + np.arange(k)
             eps = _TIE_EPS * (1.0 + np.arange(k))
-            rows = np.concatenate([self._rows, virt])
-            cols = np.concatenate([self._cols, nodes[ok]])
-            wts = np.concatenate([self._w, eps])
-            g = sp.csr_matrix((wts, (rows, cols)), shape=(n + k, n + k))
+            indptr = np.concatenate([self._indptr, self._indptr[-1] + np.arange(1, k + 1)])
+            indices = np.concatenate([self._indices, nodes[ok]])
+            data = np.concatenate([self._data, eps])
+            g = sp.csr_matrix((data, indices, indptr), shape=(n + k, n + k))
             _, _, src = csgraph.dijkstra(
                 g, directed=True, indices=virt, min_only=True, return_predecessors=True
             )
