@@ -90,7 +90,12 @@ class OfflineReasoner(Backend):
         cfg = replace(self.config, max_waypoints=min(self.config.max_waypoints, k_max))
         robots = [(r.id, r.position) for r in inp.robots if r.id in set(ids)]
         plan = plan_structural(
-            inp.global_map, robots, frontiers=frontiers, weights=weights, config=cfg
+            inp.global_map,
+            robots,
+            frontiers=frontiers,
+            weights=weights,
+            starts=inp.start_positions or tuple(r.position for r in inp.robots),
+            config=cfg,
         )
         wps = {i: plan.waypoints.get(i, []) for i in ids}
         for i in ids:  # the schema asks for at least one waypoint per robot

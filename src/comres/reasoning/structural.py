@@ -36,8 +36,6 @@ import numpy as np
 import tcod.path
 from scipy import ndimage
 from scipy.optimize import linear_sum_assignment
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components
 
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
@@ -61,9 +59,11 @@ class StructuralConfig:
     tile: int = 8
     group_radius: float = 12.0
     prior_floor: float = 0.05
-    cost_offset: float = 5.0
+    cost_offset: float = 30.0
     share_decay: float = 0.35
-    unknown_cost: float = 1.5
+    unknown_cost: float = 1.0
+    corridor_spacing: int = 16
+    prior_reach: float = 12.0
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -164,6 +164,7 @@ def _candidates(
     weights: np.ndarray | None,
     reachable: np.ndarray,
     cfg: StructuralConfig,
+    starts: Sequence[Position] = (),
 ) -> tuple[list[Candidate], np.ndarray]:
     unknown = grid == UNKNOWN
     w = np.ones(grid.shape, np.float32) if weights is None else weights.astype(np.float32)
@@ -180,37 +181,85 @@ def _candidates(
         if reachable[p]:
             wp = 1.0 if weights is None else float(w[p])
             cands.append(Candidate(p, float(gain[p]) + size * wp, src, size))
+    for p in _corridor_points(grid, starts, reachable, cfg.corridor_spacing):
+        cands.append(Candidate(p, float(gain[p]), "corridor", 0))
     if weights is not None:
-        likely = unknown & reachable & (w >= 0.5)
+        # unknown cells of the likely region close to known free space or the corridor: where
+        # rooms can be, not deep in the rock around the building
+        anchor = grid == FREE
+        if starts:
+            from comres.reasoning.prior_layout import infer_layout
+
+            anchor = anchor | infer_layout(grid, starts).corridor
+        near = ndimage.distance_transform_edt(~anchor) <= cfg.prior_reach
+        likely = unknown & reachable & (w >= 0.5) & near
         for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
             cands.append(Candidate(p, float(gain[p]), "prior", n))
     keep = [c for c in cands if c.value > 0]
     return keep, gain
 
 
+def _corridor_points(
+    grid: np.ndarray, starts: Sequence[Position], reachable: np.ndarray, spacing: int
+) -> list[Position]:
+    """Unknown cells on the corridor's centre line beyond its known open end(s), every
+    ``spacing`` cells: where a model reading the layout would send a robot "down the corridor".
+
+    Only where the known corridor runs into unknown space (not into a wall).
+    """
+    from comres.reasoning.prior_layout import infer_layout
+
+    if spacing < 1 or not starts:
+        return []
+    lay = infer_layout(grid, starts)
+    lo, hi = lay.band
+    line = (lo + hi - 1) // 2
+    g = grid if lay.axis == "horizontal" else grid.T
+    reach = reachable if lay.axis == "horizontal" else reachable.T
+    if not (0 <= line < g.shape[0]):
+        return []
+    row = g[line]
+    o = round(lay.origin)
+    out: list[Position] = []
+    for step in (1, -1):
+        k = o
+        while 0 <= k < row.size and row[k] == FREE:
+            k += step
+        if not (0 <= k < row.size) or row[k] != UNKNOWN:
+            continue
+        for j in range(k + step * (spacing // 2), -1 if step < 0 else row.size, step * spacing):
+            if row[j] == UNKNOWN and reach[line, j]:
+                out.append((line, j) if lay.axis == "horizontal" else (j, line))
+    return out
+
+
 def _group(cands: list[Candidate], grid: np.ndarray, cfg: StructuralConfig) -> np.ndarray:
-    """Region label per candidate: single linkage at geodesic distance ``group_radius``."""
+    """Region label per candidate by leader clustering: candidates in decreasing value; each
+    joins the first leader within geodesic distance ``group_radius``, else leads a new region
+    (so a region never chains across the map)."""
     n = len(cands)
     if n <= 1:
         return np.zeros(n, int)
     pts = np.array([c.cell for c in cands])
     rad = int(np.ceil(cfg.group_radius))
     h, w = grid.shape
-    rows, cols = [], []
     d_eu = np.hypot(pts[:, None, 0] - pts[None, :, 0], pts[:, None, 1] - pts[None, :, 1])
+    close = np.zeros((n, n), bool)
     for i, (r, c) in enumerate(pts):
-        near = np.flatnonzero((d_eu[i] <= cfg.group_radius) & (np.arange(n) > i))
-        if near.size == 0:
-            continue
+        near = np.flatnonzero(d_eu[i] <= cfg.group_radius)
         r0, r1, c0, c1 = max(0, r - rad), min(h, r + rad + 1), max(0, c - rad), min(w, c + rad + 1)
         f = geodesic_fields(grid[r0:r1, c0:c1], [(r - r0, c - c0)], unknown_cost=cfg.unknown_cost)
-        for j in near:
-            if f[0, pts[j, 0] - r0, pts[j, 1] - c0] <= cfg.group_radius:
-                rows.append(i)
-                cols.append(int(j))
-    adj = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
-    _, labels = connected_components(adj, directed=False)
-    return np.asarray(labels)
+        close[i, near] = f[0, pts[near, 0] - r0, pts[near, 1] - c0] <= cfg.group_radius
+    order = sorted(range(n), key=lambda j: (-cands[j].value, cands[j].cell))
+    labels = np.full(n, -1, int)
+    leaders: list[int] = []
+    for j in order:
+        hit = next((k for k, ld in enumerate(leaders) if close[ld, j]), None)
+        if hit is None:
+            leaders.append(j)
+            hit = len(leaders) - 1
+        labels[j] = hit
+    return labels
 
 
 def plan_structural(
@@ -219,6 +268,7 @@ def plan_structural(
     *,
     frontiers: Sequence[tuple[Position, int]] | None = None,
     weights: np.ndarray | None = None,
+    starts: Sequence[Position] = (),
     config: StructuralConfig | None = None,
 ) -> StructuralPlan:
     """Assign ordered waypoints to every robot in one joint decision.
@@ -233,6 +283,9 @@ def plan_structural(
         candidates from the map itself.
     weights : (H, W) ndarray of float or None
         Grounded prior weights in [0, 1]; None (or uniform) for exploration.
+    starts : sequence of (row, col)
+        Where the robots started: the corridor through them is extrapolated into unknown
+        space (``corridor_spacing``; 0 turns it off).
     config : StructuralConfig, optional
 
     Returns
@@ -256,7 +309,7 @@ def plan_structural(
         return StructuralPlan({}, rationale="no robots")
     dist = geodesic_fields(grid, pos, unknown_cost=cfg.unknown_cost)
     reachable = np.isfinite(dist).any(axis=0)
-    cands, _ = _candidates(grid, frontiers, weights, reachable, cfg)
+    cands, _ = _candidates(grid, frontiers, weights, reachable, cfg, starts)
     out: dict[int, list[Position]] = {i: [p] for i, p in zip(ids, pos, strict=True)}
     if not cands:
         return StructuralPlan(out, [], {}, "nothing left to explore")
