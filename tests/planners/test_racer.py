@@ -205,6 +205,8 @@ def test_rejects_bad_options() -> None:
         RacerCoordinator(capacity_ratio=0.0)
     with pytest.raises(ValueError, match="queue"):
         RacerCoordinator(queue="all")
+    with pytest.raises(ValueError, match="replan"):
+        RacerCoordinator(replan="sometimes")
 
 
 def test_registered_under_racer() -> None:
@@ -298,6 +300,6 @@ def test_same_seed_repeats_bit_for_bit() -> None:
     assert a.path_lengths == b.path_lengths
 
 
-def test_paper_preset_explores() -> None:
-    res = _run("small", 1, preset="paper")
+def test_racer_preset_explores() -> None:
+    res = _run("small", 1, preset="racer")
     assert res.success and res.steps <= 400

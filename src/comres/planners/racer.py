@@ -11,11 +11,11 @@ A synchronous, deterministic adaptation of RACER's code (``SYSU-STAR/RACER``), a
    no list), demand = counted unknown cells, capacity = ``capacity_ratio`` of the pair's demand
    (:mod:`comres.planners.racer_routing`); RACER's acceptance rule keeps the old split unless the
    new one is no longer;
-3. every robot whose frontier-driving cells changed (or whose queue is empty) is planned: its
-   cell order is re-optimised by an open ATSP (preset ``"racer"``), the frontier clusters whose
-   representatives lie in its first coarse cell (``"racer"``) or first ``k`` cells (``"paper"``)
-   are ordered by an open ATSP that ends at the next distinct cell, and the ordered
-   representatives become its waypoints.
+3. every robot whose frontier-driving cells changed (or whose queue is empty) is planned: the
+   frontier clusters whose representatives lie in its first ``k = 3`` cells (preset
+   ``"paper"``, default) or in its first coarse cell after re-optimising its cell order by an
+   open ATSP (preset ``"racer"``, RACER's code) are ordered by an open ATSP that ends at the
+   next cell, and the ordered representatives become its waypoints.
 
 Between coordination steps :meth:`RacerCoordinator.local_plan` repeats step 3 for a robot whose
 queue ran empty, on that robot's own map, following its CVRP-assigned cell list. All solver limits
@@ -127,10 +127,11 @@ class RacerCoordinator(Coordinator):
 
     Parameters
     ----------
-    preset : {"racer", "paper"}
+    preset : {"paper", "racer"}
+        ``"paper"`` (default; the COMRES paper's description and the reference code): frontiers
+        of the first ``k = 3`` cells of the CVRP order, no re-ordering between coordinations.
         ``"racer"`` (RACER's code): frontiers of the first coarse cell, cell order re-optimised
-        at every plan. ``"paper"`` (the COMRES description and reference): frontiers of the first
-        ``k = 3`` cells of the CVRP order, no re-ordering.
+        by an open ATSP at every plan.
     cell_size : int
         Level-1 cell side in cells (10 = sensor range; RACER's ratio is about 1.1).
     k_cells : int, optional
@@ -159,7 +160,7 @@ class RacerCoordinator(Coordinator):
     def __init__(
         self,
         *,
-        preset: str = "racer",
+        preset: str = "paper",
         cell_size: int = 10,
         k_cells: int | None = None,
         reorder_each_cycle: bool | None = None,
@@ -173,12 +174,16 @@ class RacerCoordinator(Coordinator):
         min_unknown_frac: float = 0.40,
         acceptance_bias: bool = False,
         distances: str = "bitset",
+        replan: str = "changed",
     ) -> None:
         super().__init__()
         if preset not in PRESETS:
             raise ValueError(f"preset must be one of {sorted(PRESETS)}, got {preset!r}")
         if queue not in ("tour", "first"):
             raise ValueError(f"queue must be 'tour' or 'first', got {queue!r}")
+        if replan not in ("changed", "all"):
+            raise ValueError(f"replan must be 'changed' or 'all', got {replan!r}")
+        self.replan = replan
         if distances not in ("bitset", "tcod"):
             raise ValueError(f"distances must be 'bitset' or 'tcod', got {distances!r}")
         if not (0 < capacity_ratio <= 1):
@@ -341,7 +346,7 @@ class RacerCoordinator(Coordinator):
         for rs in inp.robots:
             r = rs.id
             changed = self._driving(self._lists[r])[0] != before[r]
-            if first_call or changed or not rs.waypoints:
+            if first_call or changed or not rs.waypoints or self.replan == "all":
                 waypoints[r] = self._plan_robot(r, pos[r], clusters, anch, table)
         diag = PlanDiagnostics(wall_seconds=time.perf_counter() - t0)
         diag.fallbacks = self._counts.pop("solver_fallbacks", 0)

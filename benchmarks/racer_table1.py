@@ -1,0 +1,76 @@
+"""RACER on the paper's three scales, compared with the paper's Table I.
+
+For each scale: 10 generated buildings (map seeds 0..9) x ``--starts`` episode seeds each
+(headings and, for search, the target cell come from the episode seed; the team starts at the
+corridor entrance). Prints mean ± std of the completion steps per scale and task, the share of
+episodes that finished within the horizon, the gap to the paper's RACER row, and the median
+coordination seconds per call.
+
+Usage: python benchmarks/racer_table1.py [--starts 3] [--planner racer] [--tasks explore search]
+       [--option key=value ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import statistics
+
+import numpy as np
+
+from comres.planners.base import TaskSpec
+from comres.planners.registry import make_planner
+from comres.simulation.episode import EpisodeConfig, run_episode
+from comres.world.generator import SCALE_ROBOTS, generate_building
+
+PAPER = {  # Table I, RACER row: mean ± std steps
+    ("explore", "small"): (181.25, 28.70),
+    ("explore", "medium"): (254.12, 26.52),
+    ("explore", "large"): (368.02, 33.09),
+    ("search", "small"): (164.73, 35.87),
+    ("search", "medium"): (244.73, 31.89),
+    ("search", "large"): (370.80, 43.05),
+}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--starts", type=int, default=3)
+    ap.add_argument("--maps", type=int, default=10)
+    ap.add_argument("--planner", default="racer")
+    ap.add_argument("--tasks", nargs="+", default=["explore", "search"])
+    ap.add_argument("--scales", nargs="+", default=["small", "medium", "large"])
+    ap.add_argument("--max-steps", type=int, default=1500)
+    ap.add_argument("--option", action="append", default=[], help="planner option key=value")
+    args = ap.parse_args()
+    opts = {k: ast.literal_eval(v) for k, v in (o.split("=", 1) for o in args.option)}
+    print(f"planner {args.planner} {opts}; {args.maps} maps x {args.starts} starts per scale")
+    for task in args.tasks:
+        for scale in args.scales:
+            steps, ok, calls = [], 0, []
+            for m in range(args.maps):
+                world = generate_building(scale, np.random.default_rng(m))
+                for s in range(args.starts):
+                    cfg = EpisodeConfig(
+                        task=TaskSpec(task),
+                        n_robots=SCALE_ROBOTS[scale],
+                        seed=1000 * m + s,
+                        max_steps=args.max_steps,
+                    )
+                    res = run_episode(world, make_planner(args.planner, **opts), cfg)
+                    steps.append(res.steps)
+                    ok += res.success
+                    calls += res.coordination_seconds
+            mean, std = statistics.fmean(steps), statistics.pstdev(steps)
+            pm, ps = PAPER[(task, scale)]
+            med = statistics.median(calls)
+            print(
+                f"{task:8s} {scale:6s} n={len(steps):3d} done={ok}/{len(steps)} "
+                f"steps {mean:7.2f} ± {std:6.2f}  paper {pm:7.2f} ± {ps:5.2f}  "
+                f"gap {100 * (mean - pm) / pm:+6.1f}%  coord median {med:.4f} s",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
