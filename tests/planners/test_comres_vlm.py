@@ -350,3 +350,29 @@ def test_image_overlays_are_explained_in_the_text(server, waits):
         server.requests[0]["messages"][0]["content"][0]
         != (server.requests[1]["messages"][0]["content"][0])
     )  # the second image shows the first plan
+
+
+def test_cli_run_writes_no_key_anywhere(server, monkeypatch, tmp_path, capsys):
+    from comres.cli.main import main
+
+    monkeypatch.setenv("OPENAI_API_KEY", KEY)
+    server.push(error(503, f"key {KEY} overloaded"))
+    server.default = completion(json.dumps({"assignments": {"0": [[30, 30]], "1": [[20, 50]]}}))
+    out = tmp_path / "out"
+    args = ["run", "--planner", "comres", "--backend", "openai", "--base-url", server.base_url]
+    args += ["--max-steps", "60", "--out", str(out), "--cassette", str(tmp_path / "c.jsonl")]
+    args += ["--replay", str(tmp_path / "replay"), "--json", "--no-progress"]
+    args += ["--planner-opt", "backoff_base=0"]
+    code = main(args)
+    printed = capsys.readouterr()
+    assert code in (0, 1)
+    summary = json.loads(printed.out)
+    assert summary["model_calls"] == len(server.requests) >= 3
+    assert summary["retries"] >= 1
+    files = [f for f in tmp_path.rglob("*") if f.is_file()]
+    assert {"result.json", "episode.jsonl", "c.jsonl", "replay.html"} <= {f.name for f in files}
+    for f in files:
+        data = f.read_bytes()
+        for fragment in (KEY, KEY[:12], KEY[-8:], "TESTKEY"):
+            assert fragment.encode() not in data, (f.name, fragment)
+    assert KEY not in printed.out + printed.err
