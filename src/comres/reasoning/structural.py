@@ -64,6 +64,7 @@ class StructuralConfig:
     unknown_cost: float = 1.0
     corridor_spacing: int = 16
     prior_reach: float = 12.0
+    stale_radius: float = 2.5
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -310,6 +311,15 @@ def plan_structural(
     dist = geodesic_fields(grid, pos, unknown_cost=cfg.unknown_cost)
     reachable = np.isfinite(dist).any(axis=0)
     cands, _ = _candidates(grid, frontiers, weights, reachable, cfg, starts)
+    # a boundary a robot already stands at and still did not clear is not observable from
+    # there (a wall cell just outside the guaranteed disc): do not send it back
+    here = np.array(pos, float)
+    cands = [
+        c
+        for c in cands
+        if c.source in ("prior", "corridor")
+        or np.hypot(*(here - np.array(c.cell, float)).T).min() >= cfg.stale_radius
+    ]
     out: dict[int, list[Position]] = {i: [p] for i, p in zip(ids, pos, strict=True)}
     if not cands:
         return StructuralPlan(out, [], {}, "nothing left to explore")
