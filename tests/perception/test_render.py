@@ -14,6 +14,7 @@ from comres.perception.render import (
     CONVENTION,
     PALETTES,
     ROBOT_COLOURS,
+    _robot_px,
     compute_layout,
     estimate_image_tokens,
     render_map_png,
@@ -141,7 +142,7 @@ def test_heading_tick_points_along_heading() -> None:
         )
         lay = compute_layout(inp.shape, 300)
         png = _rgb(render_map_png(inp, ABLATIONS["vision"], long_side_px=300))
-        rr = max(3, round(1.2 * lay.cell_px))
+        rr = _robot_px(lay.cell_px)
         x, y = lay.cell_center(15, 15)
         tip = png[y + dr * (rr + 3), x + dc * (rr + 3)]
         assert tuple(tip) == PALETTES["paper"]["ink"]

@@ -281,7 +281,7 @@ def _frame(layout: MapLayout) -> np.ndarray:
 def _skeleton_pixels(skel: np.ndarray, layout: MapLayout) -> tuple[np.ndarray, np.ndarray]:
     """Pixel ``(ys, xs)`` of the skeleton drawn as lines between 8-adjacent cell centres."""
     s = layout.cell_px
-    t = max(1, s // 3)
+    t = _line_px(s)
     rows, cols = np.nonzero(skel)
     if rows.size == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
@@ -353,6 +353,21 @@ def _cells_layer(
     return canvas
 
 
+def _line_px(s: int) -> int:
+    """Width of skeleton and plan lines for cells of ``s`` pixels."""
+    return min(max(1, s // 3), 3)
+
+
+def _triangle_px(s: int) -> int:
+    """Half-size of a frontier triangle."""
+    return min(max(3, round(0.9 * s)), 7)
+
+
+def _robot_px(s: int) -> int:
+    """Radius of a robot disc."""
+    return min(max(3, round(1.2 * s)), 8)
+
+
 def _robot_index(robot_id: int) -> int:
     return _I_ROBOT0 + robot_id % len(ROBOT_COLOURS)
 
@@ -414,7 +429,7 @@ def render_map_png(
     # Waypoints of the last plan.
     if plan is not None:
         by_id = {r.id: r for r in inp.robots}
-        half = max(1, s // 2)
+        half = min(max(1, s // 2), 4)
         for rid in sorted(plan.waypoints):
             wps = [p for p in plan.waypoints[rid] if 0 <= p[0] < h and 0 <= p[1] < w]
             if not wps:
@@ -424,7 +439,7 @@ def render_map_png(
             if rid in by_id:
                 pts.insert(0, layout.cell_center(*by_id[rid].position))
             if len(pts) > 1:
-                draw.line(pts, fill=colour, width=max(1, s // 3))
+                draw.line(pts, fill=colour, width=_line_px(s))
             for x, y in pts[1 if rid in by_id else 0 :]:
                 draw.rectangle(
                     (x - half, y - half, x + half, y + half), fill=colour, outline=_I_INK
@@ -432,7 +447,7 @@ def render_map_png(
 
     # Frontier clusters: triangles at the representative, labelled with the id.
     if switches.frontiers:
-        rt = max(3, round(0.9 * s))
+        rt = _triangle_px(s)
         for fc in inp.frontiers:
             x, y = layout.cell_center(*fc.representative)
             draw.polygon(((x, y - rt), (x - rt, y + rt), (x + rt, y + rt)), fill=_I_FRONT)
@@ -440,12 +455,12 @@ def render_map_png(
             _stamp_text(img, str(fc.id), x + rt, y - rt - _FONT_PX + 2, _I_FRONT, halo=True)
 
     # Robots: disc, heading tick, label.
-    rr = max(3, round(1.2 * s))
+    rr = _robot_px(s)
     for robot in inp.robots:
         x, y = layout.cell_center(*robot.position)
         hx = x + round(2 * rr * math.cos(robot.heading))
         hy = y + round(2 * rr * math.sin(robot.heading))
-        draw.line((x, y, hx, hy), fill=_I_INK, width=max(1, s // 3))
+        draw.line((x, y, hx, hy), fill=_I_INK, width=_line_px(s))
     for robot in inp.robots:
         x, y = layout.cell_center(*robot.position)
         _stamp_text(img, f"R{robot.id}", x + rr + 1, y + 1, _I_INK, halo=True)
