@@ -17,7 +17,8 @@ paper's "retried up to three times" with ``retries=3``):
 class                            response
 ===============================  ===========================================================
 empty / invalid JSON / schema    re-ask with the previous answer and the validation error
-truncated (finish "length")      re-ask; the token budget is doubled once (up to 4096)
+truncated (finish "length")      re-ask; the token budget is doubled once (up to
+                                 ``max_token_budget``, 4096)
 transport, timeout, 429, 5xx     wait (``Retry-After`` or 1, 2, 4 ... s, at most 8 s), retry
 refusal, content filter          no retry; fallback
 bad request (400)                no retry; fallback
@@ -135,6 +136,9 @@ class ComresPlanner(Coordinator):
         Ablation (the reference's removed plan memory): draw the previous plan in the image.
     palette : {"paper", "reference"}
         Cell colours of the image (paper: greyscale base map).
+    max_token_budget : int
+        Ceiling of the once-only budget raise after a truncated answer (``max_tokens``
+        disables the raise).
     backoff_base, backoff_cap : float
         Transient-error wait ``min(cap, base * 2**(k-1))`` seconds unless the server says.
     sleep : callable
@@ -166,6 +170,7 @@ class ComresPlanner(Coordinator):
         on_config_error: str = "raise",
         draw_last_plan: bool = False,
         palette: str = "paper",
+        max_token_budget: int = MAX_TOKEN_BUDGET,
         backoff_base: float = 1.0,
         backoff_cap: float = 8.0,
         sleep: Callable[[float], None] = time.sleep,
@@ -195,6 +200,7 @@ class ComresPlanner(Coordinator):
         self.snap_radius = int(snap_radius)
         self.on_config_error = on_config_error
         self.draw_last_plan = bool(draw_last_plan)
+        self.max_token_budget = int(max_token_budget)
         if palette not in ("paper", "reference"):
             raise ValueError(f"palette must be paper or reference, got {palette!r}")
         self.palette = palette
@@ -274,6 +280,7 @@ class ComresPlanner(Coordinator):
             },
             "temperature": self.temperature,
             "max_tokens": self.max_tokens,
+            "max_token_budget": self.max_token_budget,
             "long_side_px": self.long_side_px,
             "retries": self.retries,
             "max_waypoints": self.max_waypoints,
@@ -425,7 +432,7 @@ class ComresPlanner(Coordinator):
                 new_budget = req.max_tokens
                 if not budget_raised:
                     budget_raised = True
-                    new_budget = min(MAX_TOKEN_BUDGET, max(req.max_tokens, 2 * req.max_tokens))
+                    new_budget = max(req.max_tokens, min(self.max_token_budget, 2 * req.max_tokens))
                     rec.detail = f"token budget {req.max_tokens} -> {new_budget}"
                 req = replace(
                     req, max_tokens=new_budget, feedback=feedback, previous_answer=resp.text or None
