@@ -69,7 +69,11 @@ def main() -> None:
     world = load_world("large", None, args.seed, "reference")
     print(f"world {world.name} {world.shape[0]}x{world.shape[1]}, seed {args.seed}, 6 robots")
     stages = ["fuse", "frontiers", "skeleton", "graph", "render", "text", "total"]
-    print("step  clusters  " + "  ".join(f"{s:>9}" for s in stages) + "   (median ms)")
+    print(
+        "step  clusters  "
+        + "  ".join(f"{s:>9}" for s in stages)
+        + "  total-min   (median ms; min of total)"
+    )
     for step in args.steps:
         sim, plan = simulate_to_step(world, step, seed=args.seed, n_robots=6)
         maps = [r.local_map.copy() for r in sim.robots]
@@ -78,7 +82,12 @@ def main() -> None:
         med = {s: 1e3 * statistics.median(r[0][s] for r in runs) for s in stages}
         png, text = runs[-1][1], runs[-1][2]
         n_fr = len(extract_frontier_clusters(np.maximum.reduce(maps)))
-        print(f"{sim.step:4d}  {n_fr:8d}  " + "  ".join(f"{med[s]:9.2f}" for s in stages))
+        best = 1e3 * min(r[0]["total"] for r in runs)
+        print(
+            f"{sim.step:4d}  {n_fr:8d}  "
+            + "  ".join(f"{med[s]:9.2f}" for s in stages)
+            + f"  {best:9.2f}"
+        )
     lay = compute_layout(world.shape)
     print(
         f"image {lay.width}x{lay.height} px ({lay.cell_px} px/cell), {len(png)} bytes at the "
