@@ -179,3 +179,36 @@ def test_bad_input() -> None:
         build_skeleton_graph(np.zeros((3, 3), bool), np.zeros((4, 4), np.int8))
     with pytest.raises(ValueError, match="narrow_ratio"):
         build_skeleton_graph(np.zeros((3, 3), bool), np.zeros((3, 3), np.int8), narrow_ratio=2)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_graph_invariants_on_random_maps(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    codes = np.array([UNKNOWN, FREE, OCCUPIED], dtype=np.int8)
+    grid = rng.choice(codes, size=(30, 40), p=[0.15, 0.7, 0.15])
+    fr = extract_frontier_clusters(grid)
+    skel = skeletonize_free(grid)
+    g = build_skeleton_graph(skel, grid, fr)
+    # every skeleton cell belongs to exactly one node or one branch (junction cells to nodes)
+    in_node = g.node_labels >= 0
+    in_branch = g.branch_labels >= 0
+    assert np.array_equal(in_node | in_branch, g.skeleton)
+    end_cells = {n.position for n in g.end_points}
+    both = {(int(r), int(c)) for r, c in zip(*np.nonzero(in_node & in_branch), strict=True)}
+    assert both == end_cells  # only end points are both a node and a branch cell
+    for b in g.branches:
+        assert len(b.nodes) <= 2
+        assert b.length >= 0
+        for n in b.nodes:
+            assert b.id in g.nodes[n].branches
+    for n in g.nodes:
+        for b in n.branches:
+            assert n.id in g.branches[b].nodes
+        if n.kind == "end":
+            assert len(n.branches) == 1
+        if n.kind == "isolated":
+            assert n.branches == ()
+    # every cluster is attached, and listed by exactly the branch it is attached to
+    listed = sorted(f for b in g.branches for f in b.frontiers)
+    assert listed == sorted(c.id for c in fr if g.frontier_branch[c.id] >= 0)
+    assert set(g.frontier_branch) == {c.id for c in fr}
