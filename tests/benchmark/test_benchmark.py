@@ -324,3 +324,33 @@ def test_cli_bench_and_report(tmp_path: Path, serial_run: Path) -> None:
     assert main(["bench", "quick", "--dump-config"]) == 0
     assert main(["report", str(serial_run), "--out", str(tmp_path / "r"), "--no-plots"]) == 0
     assert (tmp_path / "r" / "tiny.md").exists()
+
+
+def _row(planner: str, task: str, start: int, steps: int, censored: int = 0) -> dict:
+    return {"experiment": "x", "planner": planner, "task": task, "scale": "medium", "map": "m",
+            "start": start, "repeat": 0, "steps": steps, "success": 1 - censored,
+            "censored": censored}
+
+
+def test_statistics_improvement_and_layouts() -> None:
+    from comres.benchmark.report import ORACLE, build_table, summarize
+
+    eps = [_row("base", "search", i, s) for i, s in enumerate((100, 120, 140))]
+    eps += [_row("new", "search", i, s) for i, s in enumerate((90, 100, 130))]
+    eps += [_row("new", "explore", 0, 300, censored=1), _row("new", "explore", 1, 200)]
+    scn = [{"experiment": "x", "map": "m", "start": i, "scale": "medium", "oracle_steps": o}
+           for i, o in enumerate((50, 50, 70))]
+    stats = summarize(eps, scn, baseline="base", cycles={("new", "medium"): [0.5, 1.5]})
+    by = {(s.planner, s.task): s for s in stats}
+    new = by[("new", "search")]
+    assert new.n_pairs == 3
+    assert new.improvement_pct == pytest.approx(100 * (120 - 320 / 3) / 120)
+    assert new.oracle_ratio == pytest.approx(np.mean([90 / 50, 100 / 50, 130 / 70]))
+    assert new.ci_low < new.mean < new.ci_high
+    assert by[("new", "explore")].censored == 1 and by[("new", "explore")].success_rate == 0.5
+    assert by[(ORACLE, "search")].mean == pytest.approx(170 / 3)
+    header, rows, _ = build_table(stats, "table2", ["base", "new"])
+    assert header == ["Method", "Explore", "Search", "Comp. (s)"]
+    assert rows[1][0] == "new" and rows[1][1].endswith("(1 cens.)") and rows[1][3] == "1.000 ± 0.707"
+    header, rows, _ = build_table(stats, "table3", ["new", "base"])
+    assert header[0] == "Configuration" and [r[0] for r in rows] == ["new", "base", ORACLE]

@@ -20,9 +20,7 @@ as table1 with one column per task when there is one scale).
 
 from __future__ import annotations
 
-import base64
 import csv
-import html
 import math
 import warnings
 from collections import defaultdict
@@ -543,11 +541,9 @@ def write_report(
                 "",
                 _markdown(dh, drows),
             ]
+            html_parts.append((f"{name} ({layout})", "\n".join(section[2:]), figs))
             section += [f"![{f.stem}]({f.name})" for f in figs]
             index += [*section, ""]
-            html_parts.append(
-                (name, md + "\n" + _markdown(dh, drows) + "\n" + "\n".join(notes), figs)
-            )
     finally:
         store.close()
     (out / "report.md").write_text("\n".join(index) + "\n", encoding="utf-8")
@@ -558,55 +554,10 @@ def write_report(
 
 
 def _write_html(out: Path, parts: Sequence[tuple[str, str, list[Path]]]) -> Path:
-    target = out / "report.html"
-    try:
-        from comres.viz import html_report  # type: ignore[attr-defined]
-    except ImportError:
-        html_report = None
-    fn = getattr(html_report, "write_report_page", None) if html_report is not None else None
-    if fn is not None:
-        sections = [
-            {"title": n, "markdown": md, "images": [str(f) for f in figs]} for n, md, figs in parts
-        ]
-        fn(target, sections, title="comres benchmark report")
-        return target
-    body = []
-    for name, md, figs in parts:
-        body.append(f"<h2>{html.escape(name)}</h2>")
-        body.append(_md_to_html(md))
-        for f in figs:
-            b64 = base64.b64encode(f.read_bytes()).decode()
-            body.append(f'<img alt="{html.escape(f.stem)}" src="data:image/png;base64,{b64}">')
-    page = (
-        "<!doctype html><html><head><meta charset='utf-8'><title>comres benchmark report"
-        "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;"
-        "margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px}img{max-width:100%}</style>"
-        "</head><body><h1>comres benchmark report</h1>" + "\n".join(body) + "</body></html>"
-    )
-    target.write_text(page, encoding="utf-8")
-    return target
+    """One self-contained page (:func:`comres.viz.html_report.write_report_page`)."""
+    from comres.viz.html_report import write_report_page
 
-
-def _md_to_html(md: str) -> str:
-    out, in_table = [], False
-    for line in md.splitlines():
-        if line.startswith("|"):
-            cells = [c.strip() for c in line.strip("|").split("|")]
-            if all(set(c) <= {"-"} for c in cells):
-                continue
-            tag = "th" if not in_table else "td"
-            if not in_table:
-                out.append("<table>")
-                in_table = True
-            out.append(
-                "<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>"
-            )
-        else:
-            if in_table:
-                out.append("</table>")
-                in_table = False
-            if line.strip():
-                out.append(f"<p>{html.escape(line)}</p>")
-    if in_table:
-        out.append("</table>")
-    return "\n".join(out)
+    sections = [
+        {"title": n, "markdown": md, "images": [f.name for f in figs]} for n, md, figs in parts
+    ]
+    return write_report_page(out / "report.html", sections, title="comres benchmark report")
