@@ -184,14 +184,16 @@ def _band_from_map(grid: np.ndarray, axis: Axis, rs: int, cs: int) -> tuple[int,
 
 
 def _axis_from_map(grid: np.ndarray, rs: int, cs: int) -> Axis | None:
+    """The corridor runs along the free run through the start that is at least twice as long
+    as the one across it (None when the map does not tell yet)."""
     if grid[rs, cs] != FREE:
         return None
-    v_lo, v_hi, v_ok = _run(grid[:, cs], rs)
-    h_lo, h_hi, h_ok = _run(grid[rs, :], cs)
+    v_lo, v_hi, _ = _run(grid[:, cs], rs)
+    h_lo, h_hi, _ = _run(grid[rs, :], cs)
     v_len, h_len = v_hi - v_lo, h_hi - h_lo
-    if v_ok and (not h_ok or h_len > 2 * v_len):
+    if h_len >= 2 * v_len and h_len >= 8:
         return "horizontal"
-    if h_ok and (not v_ok or v_len > 2 * h_len):
+    if v_len >= 2 * h_len and v_len >= 8:
         return "vertical"
     return None
 
