@@ -57,3 +57,17 @@ def test_state_at_step_moves_robots() -> None:
 def test_bad_arguments(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["render", "--step", "-1"]) == 2
     assert "step" in capsys.readouterr().err
+
+
+def test_render_grounds_the_prior(tmp_path: Path) -> None:
+    args = ["render", "--scale", "small", "--seed", "2", "--task", "search"]
+    args += ["--view", "vision+skeleton+prior", "--prior", "The object is deep in the corridor."]
+    assert main([*args, "--out", str(tmp_path / "g")]) == 0
+    assert main([*args, "--no-grounding", "--out", str(tmp_path / "n")]) == 0
+    grounded = (tmp_path / "g" / "prompt.txt").read_text(encoding="utf-8")
+    verbatim = (tmp_path / "n" / "prompt.txt").read_text(encoding="utf-8")
+    assert "Environment description:\nThe object is deep in the corridor." in verbatim
+    assert "Red-tinted" not in verbatim and "Spatial guidance" not in verbatim
+    assert "Red-tinted" in grounded  # the overlay is drawn and explained
+    png_g = (tmp_path / "g" / "map.png").read_bytes()
+    assert png_g != (tmp_path / "n" / "map.png").read_bytes()

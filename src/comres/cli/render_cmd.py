@@ -2,7 +2,10 @@
 
 The state at step N is reached by running the simulator with the ``greedy`` planner (or
 ``--planner``) for N steps from the seeded start; step 0 is the initial state after the first
-sensing. The last plan issued before step N is drawn as waypoints unless ``--no-plan``.
+sensing. The last plan issued before step N is drawn as waypoints unless ``--no-plan``. With
+the prior switch on and a ``--prior``, the prior is grounded as the COMRES planner does it
+(:func:`comres.reasoning.prior.ground_task_prior`): the weight overlay goes into the image and
+the guidance text into the prompt (``--no-grounding`` passes the prior verbatim only).
 """
 
 from __future__ import annotations
@@ -12,11 +15,19 @@ import json
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from comres.perception.view import ABLATIONS, ViewSwitches
 from comres.planners.base import CoordinationInput, Plan, TaskSpec
 from comres.world.world import World
 
-__all__ = ["load_world", "register", "simulate_to_step", "state_at_step"]
+__all__ = [
+    "ground_prior_for_view",
+    "load_world",
+    "register",
+    "simulate_to_step",
+    "state_at_step",
+]
 
 
 def register(sub: Any) -> None:
@@ -41,6 +52,11 @@ def register(sub: Any) -> None:
     p.add_argument("--long-side", type=int, default=768, help="map long side in pixels")
     p.add_argument("--palette", choices=("paper", "reference"), default="paper")
     p.add_argument("--no-plan", action="store_true", help="do not draw the last plan")
+    p.add_argument(
+        "--no-grounding",
+        action="store_true",
+        help="pass the prior verbatim only (no grounded overlay or spatial guidance)",
+    )
     p.add_argument("--out", type=Path, default=Path("render-out"), help="output directory")
     p.set_defaults(func=_run)
 
@@ -134,6 +150,30 @@ def state_at_step(
     return inp, plan
 
 
+def ground_prior_for_view(
+    inp: CoordinationInput, switches: ViewSwitches
+) -> tuple[np.ndarray | None, str | None]:
+    """Grounded prior weights and guidance text, as the COMRES planner builds them.
+
+    ``(None, None)`` when the prior switch is off, there is no prior, the grounding module is
+    missing, or the prior is not informative (uniform weights).
+    """
+    task = inp.task
+    if not switches.prior or not ((task.prior or "").strip() or task.prior_regions):
+        return None, None
+    try:
+        from comres.reasoning.prior import ground_task_prior
+    except ImportError:
+        return None, None
+    starts = inp.start_positions or tuple(r.position for r in inp.robots)
+    g = ground_task_prior(task, inp.global_map, starts)
+    for w in g.warnings:
+        print(f"note: prior: {w}")
+    if not g.informative:
+        return None, (g.guidance_text or None)
+    return g.weights, (g.guidance_text or None)
+
+
 def _run(args: argparse.Namespace) -> int:
     from comres.perception.prompt_text import build_prompt_text
     from comres.perception.render import compute_layout, estimate_image_tokens, render_map_png
@@ -152,14 +192,23 @@ def _run(args: argparse.Namespace) -> int:
         t_h=args.t_h,
     )
     switches: ViewSwitches = ABLATIONS[args.view]
+    weights, guidance = (None, None) if args.no_grounding else ground_prior_for_view(inp, switches)
+    drawn = None if args.no_plan else plan
     png = render_map_png(
         inp,
         switches,
         long_side_px=args.long_side,
-        plan=None if args.no_plan else plan,
+        plan=drawn,
+        prior_weights=weights,
         palette=args.palette,
     )
-    text = build_prompt_text(inp, switches, plan_drawn=plan is not None and not args.no_plan)
+    text = build_prompt_text(
+        inp,
+        switches,
+        prior_guidance=guidance,
+        prior_overlay=weights is not None,
+        plan_drawn=drawn is not None,
+    )
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     (out / "map.png").write_bytes(png)
