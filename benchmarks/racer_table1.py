@@ -2,9 +2,10 @@
 
 For each scale: 10 generated buildings (map seeds 0..9) x ``--starts`` episode seeds each
 (headings and, for search, the target cell come from the episode seed; the team starts at the
-corridor entrance). Prints mean ± std of the completion steps per scale and task, the share of
-episodes that finished within the horizon, the gap to the paper's RACER row, and the median
-coordination seconds per call.
+corridor entrance; search targets are drawn from the region of the paper's prior "deep in the
+corridor and within the bottom rooms" unless ``--targets uniform``). Prints mean ± std of the
+completion steps per scale and task, the share of episodes that finished within the horizon,
+the gap to the paper's RACER row, and the median coordination seconds per call.
 
 Usage: python benchmarks/racer_table1.py [--starts 3] [--planner racer] [--tasks explore search]
        [--option key=value ...]
@@ -18,10 +19,13 @@ import statistics
 
 import numpy as np
 
+from comres.benchmark.scenarios import prior_region_mask
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
 from comres.simulation.episode import EpisodeConfig, run_episode
+from comres.simulation.starts import default_starts
 from comres.world.generator import SCALE_ROBOTS, generate_building
+from comres.world.world import World
 
 PAPER = {  # Table I, RACER row: mean ± std steps
     ("explore", "small"): (181.25, 28.70),
@@ -33,6 +37,21 @@ PAPER = {  # Table I, RACER row: mean ± std steps
 }
 
 
+PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+def prior_target(world: World, n_robots: int, seed: int) -> tuple[int, int]:
+    """A target cell drawn uniformly from the region the paper's search prior names.
+
+    RACER ignores the prior; the target is placed there so that search runs are comparable to the
+    paper's, whose targets lay deep in the corridor in the bottom rooms.
+    """
+    starts = default_starts(world, n_robots, min_gap=2.0)
+    cells = np.argwhere(prior_region_mask(world, PRIOR, starts))
+    r, c = cells[np.random.default_rng(seed).integers(len(cells))]
+    return (int(r), int(c))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--starts", type=int, default=3)
@@ -42,6 +61,12 @@ def main() -> None:
     ap.add_argument("--scales", nargs="+", default=["small", "medium", "large"])
     ap.add_argument("--max-steps", type=int, default=1500)
     ap.add_argument("--option", action="append", default=[], help="planner option key=value")
+    ap.add_argument(
+        "--targets",
+        choices=["prior", "uniform"],
+        default="prior",
+        help="search targets from the paper's prior region (default) or the simulator's default",
+    )
     args = ap.parse_args()
     opts = {k: ast.literal_eval(v) for k, v in (o.split("=", 1) for o in args.option)}
     print(f"planner {args.planner} {opts}; {args.maps} maps x {args.starts} starts per scale")
@@ -51,11 +76,16 @@ def main() -> None:
             for m in range(args.maps):
                 world = generate_building(scale, np.random.default_rng(m))
                 for s in range(args.starts):
+                    seed = 1000 * m + s
+                    target = None
+                    if task == "search" and args.targets == "prior":
+                        target = prior_target(world, SCALE_ROBOTS[scale], seed)
                     cfg = EpisodeConfig(
                         task=TaskSpec(task),
                         n_robots=SCALE_ROBOTS[scale],
-                        seed=1000 * m + s,
+                        seed=seed,
                         max_steps=args.max_steps,
+                        target=target,
                     )
                     res = run_episode(world, make_planner(args.planner, **opts), cfg)
                     steps.append(res.steps)
