@@ -21,7 +21,10 @@ already joins them; this keeps staircase lines from looking like junctions).
   clearance within ``neighbourhood`` cells. 8-connected door cells form one door, represented by
   its narrowest cell (ties row-major).
 - **Room entrances**: junctions that contain a door cell or that end a branch passing through a
-  door (the junction where the way into a room, or between rooms, leaves the skeleton).
+  door (the junction where the way into a room, or between rooms, leaves the skeleton). In the
+  generated buildings, where every room hangs off the corridor or a neighbour through a door,
+  most junctions qualify; :attr:`SkeletonBranch.doors` tells which branch leads through which
+  door, and :attr:`SkeletonNode.doors` which doors make a junction an entrance.
 - **Frontier attachment**: each frontier cluster hangs off the branch nearest its representative
   by geodesic distance (4-connected unit steps through FREE cells, one multi-source Dijkstra
   search from every branch cell; ties go to whichever source the solver settles first,
