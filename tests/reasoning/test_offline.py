@@ -1,0 +1,277 @@
+"""The offline backend and the structural reasoner: determinism, schema, switches, decisions."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from comres.perception.view import ViewSwitches
+from comres.planners.base import CoordinationInput, RobotSpec, RobotState, TaskSpec
+from comres.reasoning.backend import ModelRequest, make_backend
+from comres.reasoning.offline import OfflineReasoner, schema_limits
+from comres.reasoning.schema import answer_schema
+from comres.reasoning.structural import StructuralConfig, geodesic_fields, plan_structural
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN
+
+FULL = ViewSwitches()
+
+
+def corridor_map() -> np.ndarray:
+    """40 x 80: a known horizontal corridor rows 18-21 cols 0-29; unknown beyond col 30 and
+    above/below behind walls, with one known door up at col 4 and one down at col 24."""
+    g = np.full((40, 80), UNKNOWN, np.int8)
+    g[17, 0:30] = OCCUPIED
+    g[22, 0:30] = OCCUPIED
+    g[18:22, 0:30] = FREE
+    g[17, 4:6] = FREE  # door to the top rooms
+    g[22, 24:26] = FREE  # door to the bottom rooms
+    return g
+
+
+def tee_map() -> np.ndarray:
+    """A T junction: a known stem going up from row 30 to row 12, arms to the left and right
+    whose far parts are unknown."""
+    g = np.full((32, 41), OCCUPIED, np.int8)
+    g[8:12, 1:40] = UNKNOWN
+    g[8:12, 12:29] = FREE
+    g[12:31, 18:22] = FREE
+    return g
+
+
+def make_input(grid, positions, *, kind="explore", prior=None):
+    robots = tuple(
+        RobotState(id=i, position=p, heading=0.0, spec=RobotSpec()) for i, p in enumerate(positions)
+    )
+    return CoordinationInput(
+        step=0,
+        global_map=grid,
+        robots=robots,
+        task=TaskSpec(kind=kind, prior=prior),
+        start_positions=tuple(positions),
+    )
+
+
+def request(inp, *, switches=FULL, weights=None, k=4):
+    schema = answer_schema([r.id for r in inp.robots], inp.shape, max_waypoints=k)
+    return ModelRequest(
+        text="(prompt)",
+        image_png=None,
+        schema=schema,
+        inp=inp,
+        switches=switches,
+        prior_weights=weights,
+    )
+
+
+def answer(req) -> dict[int, list[tuple[int, int]]]:
+    resp = OfflineReasoner().complete(req)
+    assert resp.finish_reason == "stop" and resp.model == "offline-structural"
+    obj = json.loads(resp.text)
+    return {int(k): [tuple(p) for p in v] for k, v in obj["assignments"].items()}
+
+
+def check_against_schema(text: str, schema: dict, shape) -> None:
+    ids, k, _ = schema_limits(schema)
+    obj = json.loads(text)
+    assert set(obj) == set(schema["required"])
+    a = obj["assignments"]
+    assert sorted(a) == sorted(str(i) for i in ids)
+    for wps in a.values():
+        assert 1 <= len(wps) <= k
+        for pair in wps:
+            assert len(pair) == 2 and all(isinstance(v, int) for v in pair)
+            assert 0 <= pair[0] < shape[0] and 0 <= pair[1] < shape[1]
+
+
+def test_registered_and_answers_valid_json_against_the_schema():
+    backend = make_backend("offline")
+    assert isinstance(backend, OfflineReasoner)
+    inp = make_input(corridor_map(), [(19, 1), (20, 3), (18, 5)])
+    for k in (1, 2, 5):
+        req = request(inp, k=k)
+        check_against_schema(backend.complete(req).text, req.schema, inp.shape)
+
+
+def test_frontier_id_schema_gets_null_frontier_ids():
+    inp = make_input(corridor_map(), [(19, 1), (20, 3)])
+    schema = answer_schema([0, 1], inp.shape, max_waypoints=3, frontier_ids=[0, 1, 2])
+    req = ModelRequest(text="", image_png=None, schema=schema, inp=inp, switches=FULL)
+    obj = json.loads(OfflineReasoner().complete(req).text)
+    assert obj["frontier_ids"] == {"0": None, "1": None}
+
+
+def test_deterministic():
+    inp = make_input(corridor_map(), [(19, 1), (20, 3), (18, 5)])
+    a = OfflineReasoner().complete(request(inp)).text
+    b = OfflineReasoner().complete(request(make_input(corridor_map(), [(19, 1), (20, 3), (18, 5)])))
+    assert a == b.text
+
+
+def test_no_frontier_list_when_the_switch_is_off():
+    inp = make_input(corridor_map(), [(19, 1), (20, 3)])
+    sw = ViewSwitches(vision=True, skeleton=True, prior=True, frontiers=False)
+    got = answer(request(inp, switches=sw))
+    assert "frontiers" not in inp.__dict__  # the cached cluster list was never computed
+    assert all(got.values())
+    plan = plan_structural(inp.global_map, [(0, (19, 1))], frontiers=None)
+    assert {c.source for c in plan.candidates} <= {"boundary", "corridor"}
+
+
+def test_prior_switch_off_ignores_the_weights():
+    inp = make_input(corridor_map(), [(19, 1), (20, 3)], kind="search")
+    w = np.zeros(inp.shape, np.float32)
+    w[25:40, 40:80] = 1.0
+    off = ViewSwitches(vision=True, skeleton=True, prior=False, frontiers=False)
+    on = ViewSwitches(vision=True, skeleton=True, prior=True, frontiers=False)
+    assert answer(request(inp, switches=off, weights=w)) == answer(request(inp, switches=off))
+    assert answer(request(inp, switches=on, weights=w)) != answer(request(inp, switches=off))
+
+
+def test_robots_at_one_start_are_sent_to_different_regions():
+    inp = make_input(corridor_map(), [(19, 1), (20, 2), (21, 1)])
+    got = answer(request(inp))
+    firsts = [wps[0] for wps in got.values()]
+    assert len(set(firsts)) == 3
+    # one takes the top door, one the known end of the corridor, one is sent deeper into the
+    # unknown continuation of the corridor (symmetry broken at step 0)
+    assert (17, 4) in firsts
+    assert any(c >= 29 and 18 <= r <= 21 for r, c in firsts)
+    assert any(c >= 45 and 18 <= r <= 21 for r, c in firsts)
+
+
+def test_tee_junction_branches_split_between_two_robots():
+    inp = make_input(tee_map(), [(29, 19), (29, 20)])
+    got = answer(request(inp))
+    sides = {np.sign(wps[0][1] - 20) for wps in got.values()}
+    assert sides == {-1, 1}
+
+
+def test_larger_frontier_wins_at_equal_distance():
+    g = np.full((21, 41), OCCUPIED, np.int8)
+    g[10, 1:40] = FREE
+    g[0:10, 1:5] = UNKNOWN  # small unknown pocket on the left
+    g[0:21, 33:40] = UNKNOWN  # large unknown area on the right
+    g[10, 1:5] = FREE
+    g[10, 33:40] = FREE
+    plan = plan_structural(g, [(0, (10, 19))], frontiers=None)
+    assert plan.waypoints[0][0][1] > 19
+
+
+def test_prior_sends_the_robot_to_the_likely_side_first():
+    g = corridor_map()
+    w = np.zeros(g.shape, np.float32)
+    w[23:40, :] = 1.0  # the object is in the bottom rooms
+    got = plan_structural(g, [(0, (19, 15))], weights=w, starts=[(19, 1)]).waypoints[0]
+    assert got[0][0] > 22
+    top = np.zeros(g.shape, np.float32)
+    top[0:17, :] = 1.0
+    got_top = plan_structural(g, [(0, (19, 15))], weights=top, starts=[(19, 1)]).waypoints[0]
+    assert got_top[0][0] < 17
+
+
+def test_uniform_weights_equal_exploration():
+    g = corridor_map()
+    robots = [(0, (19, 1)), (1, (20, 3))]
+    a = plan_structural(g, robots, weights=np.ones(g.shape, np.float32), starts=[(19, 1)])
+    b = plan_structural(g, robots, starts=[(19, 1)])
+    assert a.waypoints == b.waypoints
+
+
+def test_waypoints_ordered_along_the_branch():
+    g = np.full((5, 60), OCCUPIED, np.int8)
+    g[1:4, 1:59] = UNKNOWN
+    g[1:4, 1:6] = FREE
+    cfg = StructuralConfig(max_waypoints=4, corridor_spacing=10)
+    plan = plan_structural(g, [(0, (2, 2))], starts=[(2, 2)], config=cfg)
+    cols = [c for _, c in plan.waypoints[0]]
+    assert cols == sorted(cols) and len(cols) >= 2
+
+
+def test_boundary_a_robot_stands_at_is_not_reassigned():
+    g = np.full((9, 9), OCCUPIED, np.int8)
+    g[2:7, 2:7] = FREE
+    g[7, 4] = UNKNOWN  # a wall cell just outside the guaranteed disc
+    plan = plan_structural(g, [(0, (6, 4))], frontiers=[((6, 4), 1)])
+    assert plan.waypoints[0] == [(6, 4)]  # its own cell: the validator hands it to fallback
+    far = plan_structural(g, [(0, (2, 2))], frontiers=[((6, 4), 1)])
+    assert far.waypoints[0] == [(6, 4)] and far.candidates
+
+
+def test_every_robot_answers_even_with_nothing_left():
+    g = np.zeros((10, 10), np.int8)
+    inp = make_input(g, [(1, 1), (8, 8)])
+    assert answer(request(inp)) == {0: [(1, 1)], 1: [(8, 8)]}
+
+
+def test_geodesic_fields_respect_walls_and_unknown():
+    g = np.zeros((5, 7), np.int8)
+    g[:4, 3] = OCCUPIED
+    g[4, 3] = UNKNOWN
+    d = geodesic_fields(g, [(0, 0)], unknown_cost=2.0)
+    assert d.shape == (1, 5, 7)
+    assert d[0, 0, 6] > 6  # around the wall, through the unknown cell
+    g[4, 3] = OCCUPIED
+    assert np.isinf(geodesic_fields(g, [(0, 0)])[0, 0, 6])
+
+
+def test_bad_options_raise():
+    with pytest.raises(ValueError, match="max_waypoints"):
+        StructuralConfig(max_waypoints=0)
+    with pytest.raises(ValueError, match="option"):
+        OfflineReasoner(no_such_option=1)
+    with pytest.raises(ValueError, match="schema"):
+        schema_limits({"type": "object"})
+    with pytest.raises(ValueError, match="shape"):
+        plan_structural(np.zeros((4, 4), np.int8), [(0, (1, 1))], weights=np.ones((3, 3)))
+
+
+# ---------------------------------------------------------------------- end to end
+def _episode(kind="explore", prior=None, view="full", seed=3, target=None):
+    from comres.planners.registry import make_planner
+    from comres.simulation.episode import EpisodeConfig, run_episode
+    from comres.world.generator import generate_building
+
+    world = generate_building("small", seed)
+    planner = make_planner("comres", backend="offline", view=view)
+    cfg = EpisodeConfig(
+        task=TaskSpec(kind=kind, prior=prior),
+        n_robots=2,
+        seed=seed,
+        max_steps=600,
+        target=target,
+    )
+    plans = []
+
+    class Obs:
+        def on_plan(self, sim, inp, plan):
+            plans.append(plan)
+
+    return run_episode(world, planner, cfg, observer=Obs()), plans, world
+
+
+def test_episode_explores_the_building_with_the_offline_backend():
+    res, plans, _ = _episode()
+    assert res.success and 0 < res.steps < 600
+    assert plans and all(p.diagnostics.model_calls >= 1 for p in plans)
+    assert sum(p.diagnostics.retries for p in plans) == 0
+    again, _, _ = _episode()
+    assert again.steps == res.steps and again.path_lengths == res.path_lengths
+
+
+def test_episode_search_with_the_paper_prior_goes_to_the_bottom_rooms():
+    from comres.reasoning.prior import ground_prior
+    from comres.simulation.starts import default_starts
+
+    prior = "the object is likely located deep in the corridor and within the bottom rooms"
+    _, _, world = _episode(kind="explore")
+    starts = default_starts(world, 2)
+    g = ground_prior(prior, world.ground_truth, starts, corridor_hint=world.corridor_rows)
+    cells = np.argwhere((g.weights >= 0.99) & world.reachable)
+    target = tuple(int(v) for v in cells[len(cells) // 2])
+    res, plans, _ = _episode(kind="search", prior=prior, target=target)
+    assert res.success
+    first = plans[0].waypoints
+    corridor_bottom = world.corridor_rows[1]
+    assert any(r >= corridor_bottom for wps in first.values() for r, _ in wps)
