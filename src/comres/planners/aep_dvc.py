@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -206,7 +207,7 @@ class AEPDVC(Coordinator):
                 robot.id, robot.spec, grid, region_all, region_all & (grid == FREE), travel[k]
             )
             sel = self._fallback(
-                sel, robot.id, robot.spec, grid, travel[k], inp.frontiers, positions[k]
+                sel, robot.id, robot.spec, grid, travel[k], lambda: inp.frontiers, positions[k]
             )
             if sel.source not in ("aep", "cache"):
                 diag.fallbacks += 1
@@ -236,7 +237,9 @@ class AEPDVC(Coordinator):
             region_free = free
         travel = GridGraph(free).distances([robot.position])[0]
         sel = self._choose(robot.id, robot.spec, grid, region_all, region_free, travel)
-        sel = self._fallback(sel, robot.id, robot.spec, grid, travel, inp.frontiers, robot.position)
+        sel = self._fallback(
+            sel, robot.id, robot.spec, grid, travel, lambda: inp.frontiers, robot.position
+        )
         return [] if sel.cell is None else [sel.cell]
 
     # ------------------------------------------------------------------ selection
@@ -305,7 +308,7 @@ class AEPDVC(Coordinator):
         spec: RobotSpec,
         grid: np.ndarray,
         travel: np.ndarray,
-        frontiers: tuple[FrontierCluster, ...],
+        frontiers: Callable[[], tuple[FrontierCluster, ...]],
         here: Position,
     ) -> Selection:
         """Fallbacks (2) global cache, (3) nearest frontier, (4) idle."""
@@ -324,9 +327,10 @@ class AEPDVC(Coordinator):
                     return Selection(
                         (int(allc[b, 0]), int(allc[b, 1])), "global_cache", float(g[b])
                     )
-        if self.frontier_fallback and frontiers:
-            reps = np.array([f.representative for f in frontiers], dtype=np.float64)
+        clusters = frontiers() if self.frontier_fallback else ()
+        if clusters:  # computed only when needed: frontier extraction is the costly part
+            reps = np.array([f.representative for f in clusters], dtype=np.float64)
             d2 = ((reps - np.asarray(here, dtype=np.float64)) ** 2).sum(axis=1)
-            rep = frontiers[int(np.argmin(d2))].representative
+            rep = clusters[int(np.argmin(d2))].representative
             return Selection((int(rep[0]), int(rep[1])), "frontier")
         return Selection(None, "idle")

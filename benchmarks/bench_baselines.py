@@ -1,0 +1,122 @@
+"""AEP+DVC, Hungarian and Burgard on the paper's three scales, compared with Table I.
+
+Two figures per planner:
+
+1. Coordination seconds per call on a large generated map (150 x 150) with 6 robots: the
+   median over every coordination call of ``--timing-runs`` explore episodes (per team, one
+   ``plan()`` call covers all robots; wall time measured by the simulator).
+2. Mean ± std completion steps per scale and task over ``--maps`` generated buildings x
+   ``--starts`` episode seeds (30 runs per scale by default; the same maps and seeds for every
+   planner, as ``benchmarks/racer_table1.py``), the share that finished within the horizon, and
+   for AEP+DVC the gap to the paper's Table I row.
+
+Usage: python benchmarks/bench_baselines.py [--planners aep-dvc hungarian burgard]
+       [--maps 10] [--starts 3] [--tasks explore search] [--coverage paper|reference]
+       [--option planner:key=value ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import platform
+import statistics
+import time
+
+import numpy as np
+
+from comres.planners.base import TaskSpec
+from comres.planners.registry import make_planner
+from comres.simulation.episode import EpisodeConfig, run_episode
+from comres.world.generator import SCALE_ROBOTS, generate_building
+
+PAPER_AEP = {  # Table I, AEP+DVC row: mean ± std steps
+    ("explore", "small"): (171.81, 22.75),
+    ("explore", "medium"): (248.08, 23.65),
+    ("explore", "large"): (359.85, 29.15),
+    ("search", "small"): (160.0, float("nan")),
+    ("search", "medium"): (244.0, float("nan")),
+    ("search", "large"): (366.0, float("nan")),
+}
+
+
+def _options(raw: list[str]) -> dict[str, dict[str, object]]:
+    out: dict[str, dict[str, object]] = {}
+    for item in raw:
+        name, kv = item.split(":", 1)
+        k, v = kv.split("=", 1)
+        out.setdefault(name, {})[k] = ast.literal_eval(v)
+    return out
+
+
+def timing(name: str, opts: dict[str, object], runs: int) -> tuple[float, float, int]:
+    """Median and 90th percentile of the per-call coordination seconds (large, 6 robots)."""
+    calls: list[float] = []
+    for k in range(runs):
+        world = generate_building("large", np.random.default_rng(100 + k))
+        cfg = EpisodeConfig(task=TaskSpec("explore"), n_robots=6, seed=k, max_steps=1500)
+        calls += run_episode(world, make_planner(name, **opts), cfg).coordination_seconds
+    return statistics.median(calls), float(np.percentile(calls, 90)), len(calls)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--planners", nargs="+", default=["aep-dvc", "hungarian", "burgard"])
+    ap.add_argument("--maps", type=int, default=10)
+    ap.add_argument("--starts", type=int, default=3)
+    ap.add_argument("--tasks", nargs="+", default=["explore", "search"])
+    ap.add_argument("--scales", nargs="+", default=["small", "medium", "large"])
+    ap.add_argument("--max-steps", type=int, default=1500)
+    ap.add_argument("--coverage", choices=["paper", "reference"], default="paper")
+    ap.add_argument("--timing-runs", type=int, default=3)
+    ap.add_argument("--skip-steps", action="store_true", help="only the timing figure")
+    ap.add_argument("--option", action="append", default=[], help="planner:key=value")
+    args = ap.parse_args()
+    options = _options(args.option)
+    print(
+        f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}"
+    )
+    print(f"{args.maps} maps x {args.starts} starts per scale, coverage={args.coverage}")
+    for name in args.planners:
+        opts = options.get(name, {})
+        med, p90, n = timing(name, opts, args.timing_runs)
+        print(
+            f"{name} {opts}: coordination per call (large, 6 robots): median {med:.4f} s, "
+            f"p90 {p90:.4f} s over {n} calls",
+            flush=True,
+        )
+    if args.skip_steps:
+        return
+    for name in args.planners:
+        opts = options.get(name, {})
+        for task in args.tasks:
+            for scale in args.scales:
+                t0 = time.perf_counter()
+                steps: list[int] = []
+                ok = 0
+                for m in range(args.maps):
+                    world = generate_building(scale, np.random.default_rng(m))
+                    for s in range(args.starts):
+                        cfg = EpisodeConfig(
+                            task=TaskSpec(task),
+                            n_robots=SCALE_ROBOTS[scale],
+                            seed=1000 * m + s,
+                            max_steps=args.max_steps,
+                            coverage=args.coverage,
+                        )
+                        res = run_episode(world, make_planner(name, **opts), cfg)
+                        steps.append(res.steps)
+                        ok += res.success
+                mean, std = statistics.fmean(steps), statistics.pstdev(steps)
+                line = (
+                    f"{name:10s} {task:8s} {scale:6s} n={len(steps):3d} done={ok}/{len(steps)} "
+                    f"steps {mean:7.2f} ± {std:6.2f}"
+                )
+                if name == "aep-dvc":
+                    pm, _ = PAPER_AEP[(task, scale)]
+                    line += f"  paper {pm:7.2f}  gap {100 * (mean - pm) / pm:+6.1f}%"
+                print(f"{line}  ({time.perf_counter() - t0:.0f} s)", flush=True)
+
+
+if __name__ == "__main__":
+    main()
