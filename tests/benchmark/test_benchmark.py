@@ -327,9 +327,18 @@ def test_cli_bench_and_report(tmp_path: Path, serial_run: Path) -> None:
 
 
 def _row(planner: str, task: str, start: int, steps: int, censored: int = 0) -> dict:
-    return {"experiment": "x", "planner": planner, "task": task, "scale": "medium", "map": "m",
-            "start": start, "repeat": 0, "steps": steps, "success": 1 - censored,
-            "censored": censored}
+    return {
+        "experiment": "x",
+        "planner": planner,
+        "task": task,
+        "scale": "medium",
+        "map": "m",
+        "start": start,
+        "repeat": 0,
+        "steps": steps,
+        "success": 1 - censored,
+        "censored": censored,
+    }
 
 
 def test_statistics_improvement_and_layouts() -> None:
@@ -338,8 +347,10 @@ def test_statistics_improvement_and_layouts() -> None:
     eps = [_row("base", "search", i, s) for i, s in enumerate((100, 120, 140))]
     eps += [_row("new", "search", i, s) for i, s in enumerate((90, 100, 130))]
     eps += [_row("new", "explore", 0, 300, censored=1), _row("new", "explore", 1, 200)]
-    scn = [{"experiment": "x", "map": "m", "start": i, "scale": "medium", "oracle_steps": o}
-           for i, o in enumerate((50, 50, 70))]
+    scn = [
+        {"experiment": "x", "map": "m", "start": i, "scale": "medium", "oracle_steps": o}
+        for i, o in enumerate((50, 50, 70))
+    ]
     stats = summarize(eps, scn, baseline="base", cycles={("new", "medium"): [0.5, 1.5]})
     by = {(s.planner, s.task): s for s in stats}
     new = by[("new", "search")]
@@ -351,6 +362,21 @@ def test_statistics_improvement_and_layouts() -> None:
     assert by[(ORACLE, "search")].mean == pytest.approx(170 / 3)
     header, rows, _ = build_table(stats, "table2", ["base", "new"])
     assert header == ["Method", "Explore", "Search", "Comp. (s)"]
-    assert rows[1][0] == "new" and rows[1][1].endswith("(1 cens.)") and rows[1][3] == "1.000 ± 0.707"
+    assert (
+        rows[1][0] == "new" and rows[1][1].endswith("(1 cens.)") and rows[1][3] == "1.000 ± 0.707"
+    )
     header, rows, _ = build_table(stats, "table3", ["new", "base"])
     assert header[0] == "Configuration" and [r[0] for r in rows] == ["new", "base", ORACLE]
+
+
+def test_heterogeneous_team() -> None:
+    data = {**tiny(), "team": [{"sensor_range": 6}, {"sensor_range": 12, "fov": 2.0}]}
+    cfg = parse_experiment(data)
+    maps = load_maps(cfg)
+    sc = build_scenarios(cfg, maps)
+    entries, _ = resolve_planners(cfg)
+    job = make_jobs(cfg, maps, sc, entries)[0]
+    assert [t["sensor_range"] for t in job.team] == [6, 12] and cfg.max_sensor_range == 12
+    bad = {**data, "maps": [{**tiny()["maps"][0], "robots": 3}]}
+    with pytest.raises(ValueError, match="team lists 2"):
+        load_maps(parse_experiment(bad))

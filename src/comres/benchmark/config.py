@@ -215,7 +215,8 @@ class ExperimentConfig(_Strict):
     t_h: int = Field(50, ge=1)
     c_max: int = Field(10, ge=1)
     maps: list[MapGroup] = Field(min_length=1)
-    team: TeamSpec = Field(default_factory=lambda: TeamSpec.model_validate({}))
+    #: One spec for every robot, or a list (a heterogeneous team; its length is the team size).
+    team: TeamSpec | list[TeamSpec] = Field(default_factory=lambda: TeamSpec.model_validate({}))
     scenarios: ScenarioSettings = Field(default_factory=lambda: ScenarioSettings.model_validate({}))
     tasks: list[TaskEntry] = Field(min_length=1)
     planners: list[PlannerEntry | str] | Literal["all"] = Field(min_length=1)
@@ -243,6 +244,13 @@ class ExperimentConfig(_Strict):
             raise ValueError(f"horizon must be >= 1 steps for {', '.join(bad)}")
         return v
 
+    @field_validator("team")
+    @classmethod
+    def _team_nonempty(cls, v: Any) -> Any:
+        if isinstance(v, list) and not v:
+            raise ValueError("a team list needs at least one robot spec")
+        return v
+
     @model_validator(mode="after")
     def _unique(self) -> ExperimentConfig:
         kinds = [t.kind for t in self.tasks]
@@ -257,6 +265,26 @@ class ExperimentConfig(_Strict):
 
             return [PlannerEntry(name=n) for n in available_planners()]
         return [e if isinstance(e, PlannerEntry) else PlannerEntry(name=e) for e in self.planners]
+
+    def team_specs(self, n: int) -> list[TeamSpec]:
+        """Specs of an ``n``-robot team (a heterogeneous list must have length ``n``)."""
+        if isinstance(self.team, list):
+            if len(self.team) != n:
+                raise ValueError(f"team lists {len(self.team)} robot specs but the maps need {n}")
+            return list(self.team)
+        return [self.team] * n
+
+    @property
+    def max_sensor_range(self) -> float:
+        """Largest sensor range of the team (cells)."""
+        team = self.team if isinstance(self.team, list) else [self.team]
+        return max(t.sensor_range for t in team)
+
+    @property
+    def max_d_safe(self) -> float:
+        """Largest safety distance of the team (cells)."""
+        team = self.team if isinstance(self.team, list) else [self.team]
+        return max(t.d_safe for t in team)
 
     def horizon_for(self, group: MapGroup) -> int:
         """Step limit for a map group: its own, else the experiment's per scale, else default."""

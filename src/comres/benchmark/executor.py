@@ -59,7 +59,7 @@ class EpisodeJob:
     t_h: int
     c_max: int
     n_robots: int
-    team: dict[str, Any]
+    team: tuple[dict[str, Any], ...]
     log_dir: str | None = None
     cost: float = field(default=1.0, compare=False)
 
@@ -127,7 +127,7 @@ def make_jobs(
                             t_h=cfg.t_h,
                             c_max=cfg.c_max,
                             n_robots=m.n_robots,
-                            team=cfg.team.model_dump(),
+                            team=tuple(t.model_dump() for t in cfg.team_specs(m.n_robots)),
                             log_dir=log_dir,
                             cost=float(m.world.n_reachable_free * m.n_robots),
                         )
@@ -143,7 +143,6 @@ def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
     from comres.simulation.episode import EpisodeConfig, run_episode
 
     task = TaskEntry.model_validate(job.task)
-    spec = RobotSpec(**job.team)
     config = EpisodeConfig(
         task=TaskSpec(
             kind=task.kind,
@@ -151,7 +150,7 @@ def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
             coverage_threshold=task.coverage_threshold,
         ),
         n_robots=job.n_robots,
-        specs=tuple(spec for _ in range(job.n_robots)),
+        specs=tuple(RobotSpec(**t) for t in job.team),
         t_h=job.t_h,
         max_steps=job.horizon,
         starts=tuple(tuple(p) for p in job.starts),  # type: ignore[misc]

@@ -99,7 +99,15 @@ def load_maps(cfg: ExperimentConfig) -> list[MapInstance]:
 
 
 def _load_group(cfg: ExperimentConfig, group: MapGroup) -> list[MapInstance]:
-    n, horizon = group.n_robots(), cfg.horizon_for(group)
+    horizon = cfg.horizon_for(group)
+    if isinstance(cfg.team, list):
+        n = len(cfg.team)
+        if group.robots is not None and group.robots != n:
+            raise ValueError(
+                f"map group {group.scale!r} asks for {group.robots} robots but the team lists {n}"
+            )
+    else:
+        n = group.n_robots()
     if group.generated is not None:
         from comres.world.generator import generate_building
 
@@ -296,7 +304,7 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
     st = cfg.scenarios
     min_dist = st.min_target_distance
     if min_dist is None:
-        min_dist = cfg.team.sensor_range + 1
+        min_dist = cfg.max_sensor_range + 1
     out = []
     for m in maps:
         for k in range(st.starts_per_map):
@@ -312,7 +320,7 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
                         m.n_robots,
                         rng,
                         mode=st.start_mode,
-                        d_safe=cfg.team.d_safe,
+                        d_safe=cfg.max_d_safe,
                         entrance_radius=st.entrance_radius,
                     )
                 )
@@ -321,7 +329,7 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
             if search is not None:
                 target = _target_for(m, search, starts, rng, k, min_dist)
                 oracle = oracle_search_steps(
-                    m.world, starts, target, sensor_range=cfg.team.sensor_range
+                    m.world, starts, target, sensor_range=cfg.max_sensor_range
                 )
             out.append(Scenario(m.map_id, k, seed, tuple(starts), headings, target, oracle))
     return out
