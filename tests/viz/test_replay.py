@@ -121,8 +121,8 @@ def test_gif_round_trip_and_formats(
 def test_mp4_needs_a_plugin(tmp_path: Path, episode: tuple[EpisodeRecorder, _Spy, Any]) -> None:
     rec, _, _ = episode
     if mp4_available():
-        p = write_mp4(rec, tmp_path / "a.mp4", max_frames=10)
-        assert p.stat().st_size > 0
+        p = write_mp4(rec, tmp_path / "a.mp4", max_frames=10, scale=5)
+        assert p.read_bytes()[4:8] == b"ftyp" and p.stat().st_size > 1000
     else:
         with pytest.raises(ValueError, match="pip install imageio-ffmpeg"):
             write_mp4(rec, tmp_path / "a.mp4")

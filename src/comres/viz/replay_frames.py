@@ -202,8 +202,9 @@ def write_mp4(
     frames = []
     for k in _frame_indices(rec, max_frames):
         f = render_frame(rec, k, scale=scale)
-        hh, ww = f.shape[0] - f.shape[0] % 2, f.shape[1] - f.shape[1] % 2  # even sizes for yuv420
-        frames.append(f[:hh, :ww])
+        # pad to multiples of 16 (white) so encoders need not resize the frames
+        ph, pw = -f.shape[0] % 16, -f.shape[1] % 16
+        frames.append(np.pad(f, ((0, ph), (0, pw), (0, 0)), constant_values=255))
     plugin = "pyav" if importlib.util.find_spec("av") is not None else "FFMPEG"
     if plugin == "pyav":
         iio.imwrite(p, np.stack(frames), plugin="pyav", codec="libx264", fps=fps)
