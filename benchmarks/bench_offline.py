@@ -1,0 +1,189 @@
+"""Benchmark of the offline COMRES reasoner against the baselines (issue 8).
+
+Exploration: for every scale, ``--maps`` generated buildings x ``--starts`` start configurations
+(the team clustered at the entrance, seeded per map and configuration); every planner present
+(greedy, hungarian, racer, aep-dvc, comres with the offline backend) runs on the same maps, the
+same starts and the same heading seeds. Reported: mean ± std steps to 95% coverage, the ratio to
+greedy and to the best of hungarian / racer / aep-dvc, and the median coordination wall time.
+
+Search: the paper's example prior, targets drawn from the reachable free cells where the prior
+grounded on the ground truth (with the known corridor band) has weight >= 0.5; the offline
+COMRES reasoner with the prior (view "vision+skeleton+prior"; frontiers are off in search, as in
+the paper) against the same reasoner without it ("vision+skeleton").
+
+Runs that hit the step limit count with the limit and are reported as censored.
+
+Usage::
+
+    python benchmarks/bench_offline.py [--scales small,medium,large] [--maps 10] [--starts 3]
+        [--jobs 2] [--no-search] [--no-explore] [--planners greedy,hungarian,...] [--out f.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+BASELINES = ("hungarian", "racer", "aep-dvc")
+
+
+def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tuple[int, int]]]:
+    from comres.world.generator import SCALE_ROBOTS, generate_building
+    from comres.world.sampling import sample_starts
+
+    world = generate_building(scale, map_seed)
+    rng = np.random.default_rng([map_seed, start_seed, 7])
+    starts = sample_starts(world, SCALE_ROBOTS[scale], rng, mode="entrance")
+    return world, starts
+
+
+def _run(job: dict[str, Any]) -> dict[str, Any]:
+    from comres.perception.view import ViewSwitches
+    from comres.planners.base import TaskSpec
+    from comres.planners.registry import make_planner
+    from comres.reasoning.prior import ground_prior
+    from comres.simulation.config import DEFAULT_MAX_STEPS
+    from comres.simulation.episode import EpisodeConfig, run_episode
+    from comres.world.sampling import sample_target
+
+    scale, m, s, name = job["scale"], job["map"], job["start"], job["planner"]
+    world, starts = _scenario(scale, m, s)
+    seed = 1000 * m + s
+    max_steps = DEFAULT_MAX_STEPS[scale]
+    if job["task"] == "explore":
+        task = TaskSpec(kind="explore")
+        target = None
+        if name == "comres":
+            planner = make_planner("comres", backend="offline", view="full")
+        else:
+            planner = make_planner(name)
+    else:
+        task = TaskSpec(kind="search", prior=PAPER_PRIOR)
+        g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
+        rng = np.random.default_rng([m, s, 11])
+        target = sample_target(world, rng, region=g.weights >= 0.5, starts=starts)
+        prior_on = name == "comres+prior"
+        view = ViewSwitches(vision=True, skeleton=True, prior=prior_on, frontiers=False)
+        planner = make_planner("comres", backend="offline", view=view)
+    cfg = EpisodeConfig(
+        task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps
+    )
+    t0 = time.perf_counter()
+    res = run_episode(world, planner, cfg)
+    return {
+        **job,
+        "steps": int(res.steps),
+        "success": bool(res.success),
+        "coord_s": [float(x) for x in res.coordination_seconds],
+        "wall_s": time.perf_counter() - t0,
+    }
+
+
+def _summary(rows: list[dict[str, Any]]) -> tuple[float, float, int, float]:
+    steps = np.array([r["steps"] for r in rows], float)
+    censored = sum(not r["success"] for r in rows)
+    coord = [c for r in rows for c in r["coord_s"]]
+    med = float(np.median(coord)) if coord else float("nan")
+    return float(steps.mean()), float(steps.std()), censored, med
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scales", default="small,medium,large")
+    ap.add_argument("--maps", type=int, default=10)
+    ap.add_argument("--starts", type=int, default=3)
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--planners", default="greedy,hungarian,racer,aep-dvc,comres")
+    ap.add_argument("--no-search", action="store_true")
+    ap.add_argument("--no-explore", action="store_true")
+    ap.add_argument("--out", default=None, help="write every episode row as JSON")
+    args = ap.parse_args(argv)
+
+    from comres.planners.registry import available_planners
+
+    present = set(available_planners())
+    planners = [p for p in args.planners.split(",") if p in present]
+    missing = [p for p in args.planners.split(",") if p not in present]
+    if missing:
+        print(f"# planners not present (skipped): {', '.join(missing)}")
+    scales = args.scales.split(",")
+    jobs: list[dict[str, Any]] = []
+    for scale in scales:
+        for m in range(args.maps):
+            for s in range(args.starts):
+                base = {"scale": scale, "map": m, "start": s}
+                if not args.no_explore:
+                    jobs += [{**base, "task": "explore", "planner": p} for p in planners]
+                if not args.no_search:
+                    jobs += [
+                        {**base, "task": "search", "planner": p}
+                        for p in ("comres+prior", "comres-noprior")
+                    ]
+    t0 = time.perf_counter()
+    if args.jobs > 1:
+        with ProcessPoolExecutor(args.jobs) as pool:
+            rows = list(pool.map(_run, jobs, chunksize=2))
+    else:
+        rows = [_run(j) for j in jobs]
+    n = args.maps * args.starts
+    print(
+        f"# {len(rows)} episodes, {n} runs per scale and planner, {time.perf_counter() - t0:.0f} s"
+    )
+    for scale in scales:
+        print(f"\n## {scale}")
+        if not args.no_explore:
+            print("exploration (steps to 95% coverage):")
+            stats = {}
+            for p in planners:
+                sel = [
+                    r
+                    for r in rows
+                    if r["scale"] == scale and r["task"] == "explore" and r["planner"] == p
+                ]
+                stats[p] = _summary(sel)
+                mean, std, cens, med = stats[p]
+                print(
+                    f"  {p:10s} {mean:7.1f} ± {std:5.1f}  censored {cens}  "
+                    f"median coordination {med * 1000:7.1f} ms"
+                )
+            if "comres" in stats:
+                c = stats["comres"][0]
+                if "greedy" in stats:
+                    g = stats["greedy"][0]
+                    print(f"  comres vs greedy: {c / g:.3f} ({(1 - c / g) * 100:+.1f}% fewer)")
+                best = [(stats[b][0], b) for b in BASELINES if b in stats]
+                if best:
+                    bm, bn = min(best)
+                    print(
+                        f"  comres vs best baseline ({bn}): {c / bm:.3f} "
+                        f"({(1 - c / bm) * 100:+.1f}% fewer; goal >= 10%)"
+                    )
+        if not args.no_search:
+            print("search with the paper's prior (steps until the target is seen):")
+            st = {}
+            for p in ("comres+prior", "comres-noprior"):
+                sel = [
+                    r
+                    for r in rows
+                    if r["scale"] == scale and r["task"] == "search" and r["planner"] == p
+                ]
+                st[p] = _summary(sel)
+                mean, std, cens, _ = st[p]
+                print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}")
+            a, b = st["comres+prior"][0], st["comres-noprior"][0]
+            print(f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%)")
+    if args.out:
+        with open(args.out, "w", encoding="utf-8") as fh:
+            json.dump(rows, fh)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
