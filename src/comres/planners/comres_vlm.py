@@ -50,6 +50,7 @@ from comres.reasoning.backend import (
     make_backend,
 )
 from comres.reasoning.parsing import AnswerFormatError, ParsedAnswer, parse_answer
+from comres.reasoning.replay import png_size
 from comres.reasoning.schema import DEFAULT_MAX_WAYPOINTS, answer_instruction, answer_schema
 from comres.reasoning.validate import summary, validate_plan
 
@@ -73,12 +74,15 @@ class AttemptRecord:
     latency_seconds: float = 0.0
     answer: str | None = None
     waited_seconds: float = 0.0
+    model: str = ""
 
     def note(self) -> str:
         """One line for the plan's notes."""
         s = f"attempt {self.attempt}: {self.outcome}"
         if self.detail:
             s += f" ({self.detail[:200]})"
+        if self.model:
+            s += f", model {self.model}"
         if self.waited_seconds:
             s += f", waited {self.waited_seconds:.2f} s"
         return s
@@ -419,6 +423,7 @@ class ComresPlanner(Coordinator):
             rec.tokens_in, rec.tokens_out = int(resp.tokens_in), int(resp.tokens_out)
             rec.latency_seconds = float(resp.latency_seconds) or (time.perf_counter() - t0)
             rec.answer = resp.text
+            rec.model = resp.model
             if resp.finish_reason in ("refusal", "content_filter"):
                 rec.outcome = resp.finish_reason
                 rec.detail = (resp.refusal or "")[:200]
@@ -467,6 +472,10 @@ class ComresPlanner(Coordinator):
             outcome = _Outcome()
         else:
             self.last_request = req
+            if req.image_png is not None:
+                size = png_size(req.image_png)
+                dims = f"{size[0]} x {size[1]} px, " if size else ""
+                diag.notes.append(f"image: {dims}{len(req.image_png)} bytes")
             outcome = self._query(req)
         self.last_attempts = outcome.attempts
         calls = len(outcome.attempts)

@@ -44,13 +44,14 @@ from comres.reasoning.backend import (
     register_backend,
 )
 
-__all__ = ["CASSETTE_VERSION", "RecordingBackend", "ReplayBackend", "request_key"]
+__all__ = ["CASSETTE_VERSION", "RecordingBackend", "ReplayBackend", "png_size", "request_key"]
 
 CASSETTE_VERSION = 1
 _FORMAT = "comres-cassette"
 
 
-def _png_size(png: bytes) -> tuple[int, int] | None:
+def png_size(png: bytes) -> tuple[int, int] | None:
+    """``(width, height)`` from a PNG's IHDR chunk, or None when ``png`` is not a PNG."""
     if len(png) >= 24 and png[:8] == b"\x89PNG\r\n\x1a\n" and png[12:16] == b"IHDR":
         w, h = struct.unpack(">II", png[16:24])
         return int(w), int(h)
@@ -72,7 +73,7 @@ def _canonical_request(req: ModelRequest) -> dict[str, Any]:
         "robots": [[r.id, list(r.position), round(float(r.heading), 6)] for r in inp.robots],
         "switches": [bool(sw.vision), bool(sw.skeleton), bool(sw.prior), bool(sw.frontiers)],
         "prior_weights": None if req.prior_weights is None else _digest(req.prior_weights),
-        "image": None if req.image_png is None else _png_size(req.image_png) or "unknown",
+        "image": None if req.image_png is None else png_size(req.image_png) or "unknown",
     }
     return {
         "text": req.text,
