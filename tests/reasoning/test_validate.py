@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from reasoning_maps import tiny_input
 
+from comres.navigation.astar import passable_components
 from comres.reasoning.parsing import ParsedAnswer
 from comres.reasoning.validate import nearest_frontier_fallback, validate_plan
 
@@ -123,3 +126,40 @@ def test_bad_parameters(inp):
         validate_plan(None, inp, max_waypoints=0)
     with pytest.raises(ValueError, match="snap_radius"):
         validate_plan(None, inp, snap_radius=-1)
+
+
+coords = st.integers(-5, 40)
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    st.dictionaries(
+        st.integers(0, 3),
+        st.lists(st.tuples(coords, coords), max_size=12),
+        max_size=4,
+    ),
+    st.integers(1, 6),
+    st.integers(0, 3),
+)
+def test_every_executed_waypoint_is_legal(answer, k, radius):
+    inp = tiny_input()
+    grid = inp.global_map
+    labels = passable_components(grid)
+    v = validate_plan(parsed(answer), inp, max_waypoints=k, snap_radius=radius)
+    assert sorted(v.waypoints) == [0, 1]
+    seen = set()
+    for rid, wps in v.waypoints.items():
+        pos = inp.robots[rid].position
+        assert len(wps) <= k
+        for r, c in wps:
+            assert 0 <= r < grid.shape[0] and 0 <= c < grid.shape[1]
+            assert grid[r, c] != 100
+            assert labels[r, c] == labels[pos]
+            assert (r, c) not in seen
+            seen.add((r, c))
+    total = sum(len(x) for x in answer.values())
+    kept = sum(len(x) for rid, x in v.waypoints.items() if rid not in v.fallback_robots)
+    # every proposed waypoint is either kept (possibly repaired) or counted as dropped
+    assert kept + v.counts.dropped - v.counts.unknown_robot == total - sum(
+        len(x) for rid, x in answer.items() if rid not in (0, 1)
+    )
