@@ -212,3 +212,17 @@ def test_graph_invariants_on_random_maps(seed: int) -> None:
     listed = sorted(f for b in g.branches for f in b.frontiers)
     assert listed == sorted(c.id for c in fr if g.frontier_branch[c.id] >= 0)
     assert set(g.frontier_branch) == {c.id for c in fr}
+
+
+def test_frontier_cut_off_from_branches_falls_back_to_euclidean() -> None:
+    grid = np.full((7, 20), OCCUPIED, dtype=np.int8)
+    grid[3, 1:11] = FREE
+    grid[3, 14] = FREE  # a pocket seen through a gap, not connected through free space
+    grid[2, 14] = UNKNOWN
+    skel = np.zeros(grid.shape, dtype=bool)
+    skel[3, 1:11] = True
+    fr = extract_frontier_clusters(grid)
+    assert [fc.representative for fc in fr] == [(3, 14)]
+    g = build_skeleton_graph(skel, grid, fr)
+    assert g.frontier_branch == {0: 0}
+    assert g.frontier_distance[0] == pytest.approx(4.0)

@@ -430,16 +430,19 @@ def build_skeleton_graph(
     order = np.argsort(b_ids, kind="stable")
     b_rows, b_cols, b_ids = b_rows[order], b_cols[order], b_ids[order]
     splits = np.flatnonzero(np.diff(b_ids)) + 1
-    b_groups = np.split(np.stack([b_rows, b_cols], axis=1).astype(np.int64), splits) if n_b else []
-    min_clear = np.full(n_b, np.inf)
-    np.minimum.at(min_clear, b_ids, clearance[b_rows, b_cols])
+    b_cells = np.stack([b_rows + r0, b_cols + c0], axis=1).astype(np.int64)
+    b_groups = np.split(b_cells, splits) if n_b else []
+    min_clear_arr = np.full(n_b, np.inf)
+    np.minimum.at(min_clear_arr, b_ids, clearance[b_rows, b_cols])
+    min_clear = min_clear_arr.tolist()
+    length_list = lengths.tolist()
     branches = tuple(
         SkeletonBranch(
             id=b,
-            cells=b_groups[b] + off,
+            cells=b_groups[b],
             nodes=tuple(sorted(branch_nodes[b])),
-            length=float(lengths[b]),
-            min_clearance=float(min_clear[b]),
+            length=length_list[b],
+            min_clearance=min_clear[b],
             doors=tuple(sorted(branch_doors[b])),
             frontiers=tuple(branch_fronts[b]),
         )

@@ -157,17 +157,16 @@ def attach_frontiers(
     safe = np.maximum(rep_local, 0)
     got_d = np.where(rep_local >= 0, dist[safe], np.inf)
     got_o = np.where(rep_local >= 0, origin[safe], -9999)
-    if not np.isfinite(got_d).all():
-        _, (ir, ic) = ndimage.distance_transform_edt(branch_labels < 0, return_indices=True)
+    src_rc = np.stack(np.divmod(src_flat, w), axis=1)
     for k, fc in enumerate(frontiers):
         if np.isfinite(got_d[k]) and got_o[k] >= 0:
             b = int(branch_labels.ravel()[int(flat_free[int(got_o[k])])])
             fd[fc.id] = float(got_d[k])
-        else:
-            r, c = int(reps[k, 0]), int(reps[k, 1])
-            nr, nc = int(ir[r, c]), int(ic[r, c])
-            b = int(branch_labels[nr, nc])
-            fd[fc.id] = float(math.hypot(nr - r, nc - c))
+        else:  # not connected to any branch: nearest branch cell (Euclidean, first row-major)
+            d2 = ((src_rc - reps[k]) ** 2).sum(axis=1)
+            j = int(np.argmin(d2))
+            b = int(branch_labels.ravel()[int(src_flat[j])])
+            fd[fc.id] = float(math.sqrt(float(d2[j])))
         fb[fc.id] = b
         per_branch[b].append(fc.id)
     return fb, fd, per_branch
