@@ -344,8 +344,13 @@ def _cells_layer(
             idx[lu] = (_I_PRIOR_UNK0 + level[lu]).astype(np.uint8)
             idx[lf] = (_I_PRIOR_FREE0 + level[lf]).astype(np.uint8)
     canvas = _frame(layout).copy()
-    block = np.repeat(np.repeat(idx, s, axis=0), s, axis=1)
-    canvas[layout.y0 : layout.y0 + h * s, layout.x0 : layout.x0 + w * s] = block
+    area = canvas[layout.y0 : layout.y0 + h * s, layout.x0 : layout.x0 + w * s]
+    # (h*s, w*s) -> (h, s, w, s) is a view of the canvas: one broadcast write fills every block
+    blocks = area.reshape(h, s, w, s)
+    if np.may_share_memory(blocks, canvas):
+        blocks[...] = idx[:, None, :, None]
+    else:  # pragma: no cover - numpy always returns a view for this split of axes
+        area[...] = np.repeat(np.repeat(idx, s, axis=0), s, axis=1)
     if switches.skeleton:
         skel = inp.skeleton & free
         ys, xs = _skeleton_pixels(skel, layout)
