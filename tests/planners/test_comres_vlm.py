@@ -376,3 +376,17 @@ def test_cli_run_writes_no_key_anywhere(server, monkeypatch, tmp_path, capsys):
         for fragment in (KEY, KEY[:12], KEY[-8:], "TESTKEY"):
             assert fragment.encode() not in data, (f.name, fragment)
     assert KEY not in printed.out + printed.err
+
+
+def test_cli_run_stops_with_one_line_on_a_rejected_key(server, monkeypatch, capsys):
+    from comres.cli.main import main
+
+    monkeypatch.setenv("OPENAI_API_KEY", KEY)
+    server.default = error(401, f"Incorrect API key provided: {KEY}")
+    args = ["run", "--planner", "comres", "--backend", "openai", "--base-url", server.base_url]
+    code = main([*args, "--max-steps", "10", "--no-progress"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert len(err.splitlines()) == 1 and "rejected the credentials" in err
+    assert KEY not in err and KEY[-8:] not in err
+    assert len(server.requests) == 1  # no retry on an auth error

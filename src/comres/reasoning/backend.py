@@ -11,8 +11,9 @@ Errors are classified by type:
 * :class:`TransientBackendError` — transport failure, timeout, HTTP 429 or 5xx. Retried with
   backoff; ``retry_after`` carries a server hint in seconds when there was one.
 * :class:`FatalBackendError` — anything a retry cannot fix (bad request, unsupported parameter).
-  ``stop_run`` is set for configuration errors (authentication, permission, unknown model):
-  the planner re-raises those instead of quietly falling back for a whole benchmark.
+  Its subclass :class:`BackendConfigError` (``stop_run`` set) marks configuration errors
+  (authentication, permission, unknown model, replay miss): the planner re-raises those instead
+  of quietly falling back for a whole benchmark.
 
 A refusal or a content filter is not an exception: the backend returns a response whose
 ``finish_reason`` is ``"refusal"`` or ``"content_filter"``.
@@ -39,6 +40,7 @@ if TYPE_CHECKING:
 __all__ = [
     "Backend",
     "BackendCapabilities",
+    "BackendConfigError",
     "BackendError",
     "FatalBackendError",
     "FinishReason",
@@ -229,6 +231,15 @@ class FatalBackendError(BackendError):
         super().__init__(message)
         self.stop_run = stop_run
         self.kind = kind
+
+
+class BackendConfigError(FatalBackendError, ValueError):
+    """A configuration error that stops the run: authentication, permission, unknown model,
+    replay miss. Also a ``ValueError``, so the CLI prints it as one line (exit 2).
+    """
+
+    def __init__(self, message: str, *, kind: str = "auth") -> None:
+        super().__init__(message, stop_run=True, kind=kind)
 
 
 class Backend(ABC):

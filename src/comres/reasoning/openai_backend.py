@@ -25,6 +25,7 @@ from urllib.parse import urlsplit, urlunsplit
 from comres.reasoning.backend import (
     Backend,
     BackendCapabilities,
+    BackendConfigError,
     FatalBackendError,
     ModelRequest,
     ModelResponse,
@@ -380,17 +381,15 @@ class OpenAIBackend(Backend):
                     f"connection error: {scrub(str(exc), self._key)}", kind="transport"
                 ) from None
             except (openai.AuthenticationError, openai.PermissionDeniedError) as exc:
-                raise FatalBackendError(
+                raise BackendConfigError(
                     f"the server rejected the credentials (HTTP {exc.status_code}); check the "
                     f"key in {self.api_key_env}: {scrub(str(exc), self._key)}",
-                    stop_run=True,
                     kind="auth",
                 ) from None
             except openai.NotFoundError as exc:
-                raise FatalBackendError(
+                raise BackendConfigError(
                     f"not found (HTTP 404; unknown model {self.model!r} or wrong base URL): "
                     f"{scrub(str(exc), self._key)}",
-                    stop_run=True,
                     kind="not_found",
                 ) from None
             except openai.APIStatusError as exc:

@@ -36,6 +36,7 @@ import numpy as np
 from comres.reasoning.backend import (
     Backend,
     BackendCapabilities,
+    BackendConfigError,
     BackendError,
     FatalBackendError,
     ModelRequest,
@@ -118,9 +119,10 @@ def _raise_recorded(rec: dict[str, Any]) -> None:
             msg, retry_after=rec.get("retry_after"), kind=str(rec.get("kind", "transport"))
         )
     if cls == "fatal":
-        raise FatalBackendError(
-            msg, stop_run=bool(rec.get("stop_run", False)), kind=str(rec.get("kind", "bad_request"))
-        )
+        kind = str(rec.get("kind", "bad_request"))
+        if rec.get("stop_run"):
+            raise BackendConfigError(msg, kind=kind)
+        raise FatalBackendError(msg, kind=kind)
     raise BackendError(msg)
 
 
@@ -296,11 +298,10 @@ class ReplayBackend(Backend):
         key = request_key(req)
         q = self._queue.get(key)
         if not q:
-            raise FatalBackendError(
+            raise BackendConfigError(
                 f"replay miss: cassette {self.path} has no recorded answer for request key "
                 f"{key[:16]}... (step {req.inp.step}, attempt {req.attempt}); the prompt, the "
                 "map or the settings differ from the recorded run",
-                stop_run=True,
                 kind="replay_miss",
             )
         rec = q.popleft()
