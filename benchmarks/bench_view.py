@@ -1,8 +1,10 @@
 """Benchmark of the planner's view: fuse + frontiers + skeleton + graph + render + text.
 
 Large generated building (150 x 150), 6 robots, states reached by running the simulator with
-the greedy planner. Prints per-stage and total medians (ms) over repeated runs, the image size
-in pixels and bytes, and the estimated GPT-4o image tokens at detail "high".
+the greedy planner. Prints per-stage and total wall-clock medians (ms) over repeated runs, the
+minimum total, the median thread CPU time of the whole pass (what the pass costs when the
+machine is shared), the image size in pixels and bytes, and the estimated GPT-4o image tokens
+at detail "high".
 
     python benchmarks/bench_view.py [--steps 0 50 150 300] [--repeats 30] [--seed 0]
 """
@@ -25,7 +27,7 @@ from comres.planners.base import CoordinationInput, TaskSpec
 
 
 def one_pass(local_maps: list[np.ndarray], sim: object, plan: object) -> tuple[dict, bytes, str]:
-    t = {}
+    c0 = time.thread_time()
     t0 = time.perf_counter()
     fused = np.maximum.reduce(local_maps)
     t1 = time.perf_counter()
@@ -48,7 +50,9 @@ def one_pass(local_maps: list[np.ndarray], sim: object, plan: object) -> tuple[d
     t5 = time.perf_counter()
     text = build_prompt_text(inp, ViewSwitches(), prior_guidance="rows 86-103, cols 100-149")
     t6 = time.perf_counter()
+    c6 = time.thread_time()
     t = {
+        "cpu": c6 - c0,
         "fuse": t1 - t0,
         "frontiers": t2 - t1,
         "skeleton": t3 - t2,
@@ -72,7 +76,7 @@ def main() -> None:
     print(
         "step  clusters  "
         + "  ".join(f"{s:>9}" for s in stages)
-        + "  total-min   (median ms; min of total)"
+        + "  total-min  total-cpu   (median wall ms; min wall; median thread CPU ms)"
     )
     for step in args.steps:
         sim, plan = simulate_to_step(world, step, seed=args.seed, n_robots=6)
@@ -83,10 +87,11 @@ def main() -> None:
         png, text = runs[-1][1], runs[-1][2]
         n_fr = len(extract_frontier_clusters(np.maximum.reduce(maps)))
         best = 1e3 * min(r[0]["total"] for r in runs)
+        cpu = 1e3 * statistics.median(r[0]["cpu"] for r in runs)
         print(
             f"{sim.step:4d}  {n_fr:8d}  "
             + "  ".join(f"{med[s]:9.2f}" for s in stages)
-            + f"  {best:9.2f}"
+            + f"  {best:9.2f}  {cpu:9.2f}"
         )
     lay = compute_layout(world.shape)
     print(
