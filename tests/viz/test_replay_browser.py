@@ -109,6 +109,10 @@ def test_replay_loads_and_slider_moves_the_frame(
     assert report["before"]["sum"] != report["after"]["sum"]  # the canvas changed
     assert report["after"]["nonWhite"] > report["before"]["nonWhite"]  # more map is known
     assert report["calls"] >= 1 and report["images"] >= 1  # model call image/prompt/answer
+    # every layer toggle changes the canvas and toggling back restores it
+    assert report["layersToggle"] == {
+        k: True for k in ("gt", "known", "frontiers", "skeleton", "paths", "plans", "prior")
+    }
 
 
 def test_replay_screenshot_is_not_empty(chromium: str, replay_page: Path, tmp_path: Path) -> None:

@@ -245,10 +245,12 @@ function draw() {
     ctx.strokeStyle = "#00aa00"; ctx.lineWidth = 2; ctx.beginPath();
     ctx.arc(cx(D.target), cy(D.target), Math.max(4, 1.5 * scale), 0, 6.2832); ctx.stroke();
   }
+  ctx.font = Math.max(9, Math.round(1.4 * scale)) + "px sans-serif";
   for (i = 0; i < N; i++) {
     var pp = P(f, i); ctx.fillStyle = COLOURS[i % COLOURS.length]; ctx.strokeStyle = "#000";
     ctx.lineWidth = 1; ctx.beginPath(); ctx.arc(cx(pp), cy(pp), Math.max(2.5, 0.8 * scale), 0,
       6.2832); ctx.fill(); ctx.stroke();
+    ctx.fillStyle = "#000"; ctx.fillText("R" + i, cx(pp) + Math.max(3, scale), cy(pp) - 2);
   }
   var cov = D.coverage[f];
   label.textContent = "step " + f + " / " + (T - 1) +
@@ -304,11 +306,17 @@ if (location.hash.indexOf("selftest") >= 0) {
   var before = checksum(), f0 = frame, target = Math.max(0, T - 1);
   slider.value = String(target);
   slider.dispatchEvent(new Event("input", {bubbles: true}));
-  var after = checksum();
+  var after = checksum(), toggled = {};
+  LAYERS.forEach(function (l) {
+    var cb = document.getElementById("layer-" + l[0]);
+    cb.click(); var changed = checksum().sum !== after.sum; cb.click();
+    toggled[l[0]] = changed && checksum().sum === after.sum;
+  });
   var out = document.getElementById("selftest-report");
   out.textContent = JSON.stringify({ready: true, frameBefore: f0, frameAfter: frame,
     sliderMax: parseInt(slider.max, 10), dataFrame: document.body.getAttribute("data-frame"),
-    before: before, after: after, calls: document.querySelectorAll(".call").length,
+    before: before, after: after, layersToggle: toggled,
+    calls: document.querySelectorAll(".call").length,
     images: document.querySelectorAll(".call img").length, errors: window.__errors});
   out.hidden = false;
 }

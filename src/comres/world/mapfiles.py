@@ -310,8 +310,15 @@ def _finish(
         "close_diagonals": close_diagonals,
         **meta,
     }
+    # "map.yaml" says little: name generic stems after their folder
+    name = source.parent.name if source.stem.lower() in ("map", "maps") else source.stem
     return world_from_blocked(
-        coarse, name=source.stem, cell_size=cell_size, meta=meta, crop=crop, max_side=max_side
+        coarse,
+        name=name or source.stem,
+        cell_size=cell_size,
+        meta=meta,
+        crop=crop,
+        max_side=max_side,
     )
 
 
