@@ -35,7 +35,13 @@ def register(sub: Any) -> None:
     p = sub.add_parser(
         "render",
         help="write the planner's view (map.png + prompt.txt) for a map, seed and step",
-        description=__doc__,
+        description=(
+            "Write exactly what the model sees (map.png, prompt.txt, view.json) for a map, seed, "
+            "step and view preset. The state at step N comes from running the simulator with "
+            "--planner (default greedy) for N steps; the last plan is drawn unless --no-plan; "
+            "with a prior and a prior-enabled view the prior is grounded as the COMRES planner "
+            "does it (overlay + guidance) unless --no-grounding."
+        ),
     )
     src = p.add_mutually_exclusive_group()
     src.add_argument("--scale", choices=("small", "medium", "large"), default=None)
