@@ -14,7 +14,7 @@ occupied           snapped to the nearest cell within ``snap_radius`` (Euclidean
 unreachable        (on the fused map with unknown passable, 8-connected from the robot's cell)
                    snapped like an occupied cell; none: dropped
 at the robot       leading waypoints closer than 1.5 cells dropped (reached at once)
-repeated           consecutive repeats within a robot's list dropped
+repeated           repeats within a robot's list dropped
 over K             the list is cut to ``max_waypoints``
 across robots      an exact duplicate is removed from the higher-id robot's list
 =================  ===========================================================================
@@ -200,7 +200,7 @@ def _check_robot(
         if not out and (r - pos[0]) ** 2 + (c - pos[1]) ** 2 < _REACHED**2:
             counts.at_robot += 1  # would count as reached at once
             continue
-        if out and out[-1] == (r, c):
+        if (r, c) in out:  # a robot never needs to visit one cell twice
             counts.repeated += 1
             continue
         out.append((r, c))
