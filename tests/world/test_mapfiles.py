@@ -122,7 +122,7 @@ def test_yaml_errors_are_one_line_and_named(tmp_path: Path) -> None:
         read_map_yaml(tmp_path / "bad.yaml")
     assert "\n" not in str(info.value)
     with pytest.raises(ValueError, match="does not exist"):
-        load_map_server(_write_pair(tmp_path, img, image="m.png") and _missing(tmp_path))
+        load_map_server(_missing(tmp_path))
     with pytest.raises(ValueError, match="no such file"):
         load_map(tmp_path / "nope.yaml")
     (tmp_path / "junk.png").write_bytes(b"not a png")
