@@ -131,6 +131,10 @@ class CoordinationInput:
         Geodesic limit of frontier clustering in cells.
     start_positions : tuple of (row, col)
         Where each robot started (used to ground "deep"/"near the entrance" priors).
+    previous_frontiers : tuple of FrontierCluster
+        The clusters of the previous coordination step; a cluster that overlaps (or lies
+        near) an old one keeps its id, so ids read sensibly across a log. Ids are then not
+        list positions: always look clusters up by ``id``.
 
     Frontier clusters and the skeleton are computed on first use and cached.
     """
@@ -142,6 +146,7 @@ class CoordinationInput:
     t_h: int = 50
     c_max: int = 10
     start_positions: tuple[Position, ...] = ()
+    previous_frontiers: tuple[FrontierCluster, ...] = ()
 
     def __post_init__(self) -> None:
         if self.global_map.ndim != 2 or self.global_map.dtype != np.int8:
@@ -160,7 +165,10 @@ class CoordinationInput:
         """Frontier clusters of the fused map (see :mod:`comres.perception.frontiers`)."""
         from comres.perception.frontiers import extract_frontier_clusters
 
-        return tuple(extract_frontier_clusters(self.global_map, c_max=self.c_max))
+        previous = list(self.previous_frontiers) or None
+        return tuple(
+            extract_frontier_clusters(self.global_map, c_max=self.c_max, previous=previous)
+        )
 
     @cached_property
     def skeleton(self) -> np.ndarray:

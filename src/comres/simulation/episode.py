@@ -25,6 +25,7 @@ from typing import IO, Any
 import numpy as np
 
 from comres.navigation.astar import passable_components
+from comres.perception.frontiers import FrontierCluster
 from comres.planners.base import CoordinationInput, Coordinator, LocalInput, Plan, RobotSpec
 from comres.sensing.sensor import observe
 from comres.simulation.config import EpisodeConfig, EpisodeResult
@@ -81,6 +82,7 @@ class Simulator:
         self.plan_totals = {k: 0 for k in ("model_calls", "tokens_in", "tokens_out", "retries")}
         self.plan_totals |= {"repairs": 0, "plan_fallbacks": 0, "dropped": 0}
         self._pending: list[tuple[int, Plan]] = []
+        self._last_frontiers: tuple[FrontierCluster, ...] = ()
         self.mover = Mover(self.walls, self._sense)
         planner.reset(
             n_robots=len(self.robots), shape=world.shape, rng=np.random.default_rng(seeds[2])
@@ -181,11 +183,13 @@ class Simulator:
             t_h=self.config.t_h,
             c_max=self.config.c_max,
             start_positions=tuple(self.starts),
+            previous_frontiers=self._last_frontiers,
         )
         t0 = time.perf_counter()
         plan = self.planner.plan(inp)
         seconds = time.perf_counter() - t0
         self.coordination_seconds.append(seconds)
+        self._last_frontiers = inp.frontiers  # ids carry over to the next call
         if not plan.diagnostics.wall_seconds:
             plan.diagnostics.wall_seconds = seconds
         d = plan.diagnostics
