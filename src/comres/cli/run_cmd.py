@@ -187,7 +187,16 @@ def load_world(args: argparse.Namespace) -> tuple[World, str]:
 
 def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     opts: dict[str, Any] = dict(args.planner_opt)
-    for key in ("backend", "model", "base_url", "view", "cassette"):
+    for key in (
+        "backend",
+        "model",
+        "base_url",
+        "api_key_env",
+        "retries",
+        "image_detail",
+        "view",
+        "cassette",
+    ):
         value = getattr(args, key)
         if value is not None:
             if args.planner != "comres":
