@@ -103,6 +103,16 @@ def register(sub: Any) -> None:
     p.add_argument("--model", default=None, help="comres planner: model name (default gpt-4o)")
     p.add_argument("--base-url", default=None, help="comres planner: OpenAI-compatible base URL")
     p.add_argument(
+        "--api-key-env",
+        default=None,
+        help="comres planner: environment variable holding the API key (default "
+        "OPENAI_API_KEY); keys are never taken from the command line",
+    )
+    p.add_argument(
+        "--retries", type=int, default=None, help="comres planner: re-asks after the first try"
+    )
+    p.add_argument("--image-detail", choices=("low", "high", "auto"), default=None)
+    p.add_argument(
         "--view",
         default=None,
         help="comres planner: vision | vision+skeleton | vision+skeleton+prior | full",
