@@ -29,6 +29,7 @@ from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
 from comres.simulation.episode import EpisodeConfig, run_episode
 from comres.world.generator import SCALE_ROBOTS, generate_building
+from comres.world.world import World
 
 PAPER_AEP = {  # Table I, AEP+DVC row: mean ± std steps
     ("explore", "small"): (171.81, 22.75),
@@ -47,6 +48,25 @@ def _options(raw: list[str]) -> dict[str, dict[str, object]]:
         k, v = kv.split("=", 1)
         out.setdefault(name, {})[k] = ast.literal_eval(v)
     return out
+
+
+def far_target(world: World, seed: int) -> tuple[int, int]:
+    """A free cell of a room in the rightmost quarter of the building, drawn from ``seed``.
+
+    Emulates the reference's "interested points", which all lie in rooms near the far end of
+    the corridor from the entrance (reference-code.md §9).
+    """
+    free_cols = np.flatnonzero(world.free.any(axis=0))
+    cut = free_cols.min() + 0.75 * (free_cols.max() - free_cols.min())
+    mask = np.zeros(world.shape, dtype=bool)
+    for room in world.rooms:
+        if (room.col0 + room.col1) / 2 >= cut:
+            mask[room.row0 : room.row1, room.col0 : room.col1] = True
+    cells = np.argwhere(mask & world.reachable)
+    if not cells.size:
+        raise ValueError(f"{world.name}: no room in the far quarter")
+    r, c = cells[np.random.default_rng(seed).integers(cells.shape[0])]
+    return (int(r), int(c))
 
 
 def timing(name: str, opts: dict[str, object], runs: int) -> tuple[float, float, int]:
@@ -69,15 +89,25 @@ def main() -> None:
     ap.add_argument("--max-steps", type=int, default=1500)
     ap.add_argument("--coverage", choices=["paper", "reference"], default="paper")
     ap.add_argument("--timing-runs", type=int, default=3)
+    ap.add_argument(
+        "--targets",
+        choices=["default", "far"],
+        default="default",
+        help="search targets: the simulator's default (a free cell in any room) or far-end rooms",
+    )
     ap.add_argument("--skip-steps", action="store_true", help="only the timing figure")
+    ap.add_argument("--skip-timing", action="store_true", help="only the step figures")
     ap.add_argument("--option", action="append", default=[], help="planner:key=value")
     args = ap.parse_args()
     options = _options(args.option)
     print(
         f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}"
     )
-    print(f"{args.maps} maps x {args.starts} starts per scale, coverage={args.coverage}")
-    for name in args.planners:
+    print(
+        f"{args.maps} maps x {args.starts} starts per scale, coverage={args.coverage}, "
+        f"search targets={args.targets}"
+    )
+    for name in [] if args.skip_timing else args.planners:
         opts = options.get(name, {})
         med, p90, n = timing(name, opts, args.timing_runs)
         print(
@@ -97,12 +127,17 @@ def main() -> None:
                 for m in range(args.maps):
                     world = generate_building(scale, np.random.default_rng(m))
                     for s in range(args.starts):
+                        seed = 1000 * m + s
+                        target = None
+                        if task == "search" and args.targets == "far":
+                            target = far_target(world, seed)
                         cfg = EpisodeConfig(
                             task=TaskSpec(task),
                             n_robots=SCALE_ROBOTS[scale],
-                            seed=1000 * m + s,
+                            seed=seed,
                             max_steps=args.max_steps,
                             coverage=args.coverage,
+                            target=target,
                         )
                         res = run_episode(world, make_planner(name, **opts), cfg)
                         steps.append(res.steps)

@@ -126,3 +126,25 @@ def test_episode_is_deterministic_per_seed() -> None:
         res = episode.run_episode(world, make_planner("burgard"), cfg)
         runs.append((res.steps, res.path_lengths, res.coverage_curve))
     assert runs[0] == runs[1]
+
+
+def test_a_reached_target_that_stays_a_frontier_is_banned() -> None:
+    # Frontier cells along row 1 (row 0 unknown). The robot was sent to (1, 5), stopped
+    # diagonally next to it at (2, 4) and still sees it as a frontier: it is never chosen again.
+    g = np.full((8, 12), FREE, dtype=np.int8)
+    g[0, :] = UNKNOWN
+    robot = RobotState(id=0, position=(2, 4), heading=0.0, spec=RobotSpec())
+    p = Burgard()
+    p.reset(n_robots=1, shape=g.shape, rng=0)
+    p._current[0] = (1, 5)
+    local = LocalInput(step=7, robot=robot, own_map=g, others=(), task=TaskSpec())
+    (wp,) = p.local_plan(local)
+    assert wp != (1, 5)
+    assert (1, 5) in p._banned
+    # From (3, 5) the banned cell would be the unique nearest target (distance 2).
+    below = RobotState(id=0, position=(3, 5), heading=0.0, spec=RobotSpec())
+    inp = CoordinationInput(step=50, global_map=g, robots=(below,))
+    fresh = Burgard()
+    fresh.reset(n_robots=1, shape=g.shape, rng=0)
+    assert fresh.plan(inp).waypoints[0] == [(1, 5)]
+    assert p.plan(inp).waypoints[0] != [(1, 5)]

@@ -154,6 +154,7 @@ class Burgard(Coordinator):
         self.max_range = max_range
         self.margin = int(margin)
         self._current: dict[int, Position] = {}
+        self._banned: set[Position] = set()
 
     def reset(
         self, *, n_robots: int, shape: tuple[int, int], rng: np.random.Generator | int | None
@@ -161,11 +162,19 @@ class Burgard(Coordinator):
         """Start an episode (forget the current targets)."""
         super().reset(n_robots=n_robots, shape=shape, rng=rng)
         self._current = {}
+        self._banned = set()
 
     def _targets(self, grid: np.ndarray, clusters: tuple[FrontierCluster, ...]) -> np.ndarray:
         if self.targets == "clusters":
-            return np.array([c.representative for c in clusters], dtype=np.int64).reshape(-1, 2)
-        cells = np.argwhere(frontier_mask(grid))
+            cells = np.array([c.representative for c in clusters], dtype=np.int64).reshape(-1, 2)
+        else:
+            cells = np.argwhere(frontier_mask(grid))
+        if self._banned and cells.size:
+            ban = np.array(sorted(self._banned), dtype=np.int64)
+            w = grid.shape[1]
+            cells = cells[~np.isin(cells[:, 0] * w + cells[:, 1], ban[:, 0] * w + ban[:, 1])]
+        if self.targets == "clusters":
+            return cells
         if cells.shape[0] > self.max_targets:
             cells = cells[:: math.ceil(cells.shape[0] / self.max_targets)]
         return cells.astype(np.int64)
@@ -225,7 +234,15 @@ class Burgard(Coordinator):
         """Reassign only this robot on its own map, discounting the others' current targets."""
         grid = inp.own_map
         rid = inp.robot.id
-        self._current.pop(rid, None)
+        prev = self._current.pop(rid, None)
+        if (
+            prev is not None
+            and math.dist(prev, inp.robot.position) < REACHED
+            and bool(frontier_mask(grid)[prev])
+        ):
+            # Reached, yet still a frontier: its unknown neighbour is out of the robot's sight
+            # from where it stopped. Yamauchi marks such targets inaccessible; so do we.
+            self._banned.add((int(prev[0]), int(prev[1])))
         targets = self._targets(grid, inp.frontiers)
         if targets.shape[0] == 0:
             return []
