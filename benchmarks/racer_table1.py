@@ -19,6 +19,7 @@ import statistics
 
 import numpy as np
 
+from comres.benchmark.oracle import geodesic_steps
 from comres.benchmark.scenarios import prior_region_mask
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
@@ -40,14 +41,22 @@ PAPER = {  # Table I, RACER row: mean ± std steps
 PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 
 
-def prior_target(world: World, n_robots: int, seed: int) -> tuple[int, int]:
+def prior_target(world: World, n_robots: int, seed: int, deep: float = 0.5) -> tuple[int, int]:
     """A target cell drawn uniformly from the region the paper's search prior names.
 
     RACER ignores the prior; the target is placed there so that search runs are comparable to the
-    paper's, whose targets lay deep in the corridor in the bottom rooms.
+    paper's, whose targets lay deep in the corridor in the bottom rooms. ``deep`` keeps only cells
+    at least that fraction of the largest geodesic distance from the starts (the region rule
+    itself keeps the far half; the reference's interested points all lie near the far end).
     """
     starts = default_starts(world, n_robots, min_gap=2.0)
-    cells = np.argwhere(prior_region_mask(world, PRIOR, starts))
+    region = prior_region_mask(world, PRIOR, starts)
+    depth = geodesic_steps(world.reachable, list(starts)).astype(np.float64)
+    depth[~world.reachable] = np.nan
+    deep_mask = np.nan_to_num(depth, nan=-1.0) >= deep * np.nanmax(depth)
+    cells = np.argwhere(region & deep_mask)
+    if not len(cells):
+        cells = np.argwhere(region)
     r, c = cells[np.random.default_rng(seed).integers(len(cells))]
     return (int(r), int(c))
 
@@ -67,6 +76,9 @@ def main() -> None:
         default="prior",
         help="search targets from the paper's prior region (default) or the simulator's default",
     )
+    ap.add_argument(
+        "--deep", type=float, default=0.5, help="prior targets at >= this share of the max depth"
+    )
     args = ap.parse_args()
     opts = {k: ast.literal_eval(v) for k, v in (o.split("=", 1) for o in args.option)}
     print(f"planner {args.planner} {opts}; {args.maps} maps x {args.starts} starts per scale")
@@ -79,7 +91,7 @@ def main() -> None:
                     seed = 1000 * m + s
                     target = None
                     if task == "search" and args.targets == "prior":
-                        target = prior_target(world, SCALE_ROBOTS[scale], seed)
+                        target = prior_target(world, SCALE_ROBOTS[scale], seed, args.deep)
                     cfg = EpisodeConfig(
                         task=TaskSpec(task),
                         n_robots=SCALE_ROBOTS[scale],

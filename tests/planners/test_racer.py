@@ -8,6 +8,7 @@ from itertools import combinations
 import numpy as np
 import pytest
 
+from comres.perception.frontiers import extract_frontier_clusters as _clusters
 from comres.planners.base import CoordinationInput, LocalInput, RobotSpec, RobotState, TaskSpec
 from comres.planners.racer import RacerCoordinator, round_robin_pairs
 from comres.planners.racer_hgrid import (
@@ -262,6 +263,33 @@ def test_pairs_split_the_cells_disjointly_and_robot_zero_starts_with_all() -> No
     assert hg is not None
     mean_col = {r: np.mean([(hg.c0[c] + hg.c1[c]) / 2 for c in lists[r]]) for r in (0, 1)}
     assert mean_col[0] < mean_col[1]
+
+
+def test_local_plan_follows_own_cells_on_own_map() -> None:
+    grid = np.full((40, 60), UNKNOWN, dtype=np.int8)
+    grid[15:25, :] = FREE
+    robots = [_state(0, (20, 2)), _state(1, (20, 57))]
+    p = RacerCoordinator()
+    p.reset(n_robots=2, shape=grid.shape, rng=0)
+    p.plan(_input(grid, robots))
+    hg = p.hgrid
+    assert hg is not None
+    own = grid.copy()
+    own[10:15, 50:60] = FREE  # robot 1 saw more on its side since the coordination
+    before = set(p.cell_lists[0])
+    before1 = set(p.cell_lists[1])
+    wps = p.local_plan(
+        LocalInput(step=7, robot=robots[1], own_map=own, others=((20, 2),), task=TaskSpec())
+    )
+    assert wps and all(own[w] == FREE for w in wps)
+    assert set(p.cell_lists[0]) == before  # only the asking robot's list is touched
+    after1 = set(p.cell_lists[1])
+    assert after1 < before1  # cells irrelevant on its own map left its list
+    stats = hg.compute_stats(own, np.asarray([c.representative for c in _clusters(own)]))
+    rel = hg.relevant(stats)
+    assert not rel[sorted(before1 - after1)].any() and rel[sorted(after1)].all()
+    inside = hg.cell_of(np.asarray(wps), np.asarray(p.cell_lists[1][:3]))
+    assert (inside >= 0).all()  # goals lie in its first k = 3 cells
 
 
 # ---------------------------------------------------------------------------- episodes

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import ortools
 
 from comres.planners.base import (
     CoordinationInput,
@@ -55,6 +56,8 @@ from comres.planners.racer_routing import (
 )
 from comres.planners.registry import register
 from comres.world.cells import Position
+
+_ORTOOLS_VERSION = getattr(ortools, "__version__", "unknown")
 
 #: Euclidean distance (cells) within which a waypoint counts as reached (simulator value).
 REACHED_DISTANCE = 1.5
@@ -352,7 +355,7 @@ class RacerCoordinator(Coordinator):
         diag.fallbacks = self._counts.pop("solver_fallbacks", 0)
         diag.notes.append(
             f"racer: cells={len(cells)} pairs={pairs} solved={solved} accepted={accepted} "
-            f"planned={len(waypoints)}"
+            f"planned={len(waypoints)} preset={self.preset} ortools={_ORTOOLS_VERSION}"
         )
         return Plan(waypoints=waypoints, diagnostics=diag)
 
