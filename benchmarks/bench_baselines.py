@@ -51,20 +51,18 @@ def _options(raw: list[str]) -> dict[str, dict[str, object]]:
 
 
 def far_target(world: World, seed: int) -> tuple[int, int]:
-    """A free cell of a room in the rightmost quarter of the building, drawn from ``seed``.
+    """A free cell of the quarter of rooms farthest from the entrance, drawn from ``seed``.
 
     Emulates the reference's "interested points", which all lie in rooms near the far end of
     the corridor from the entrance (reference-code.md §9).
     """
-    free_cols = np.flatnonzero(world.free.any(axis=0))
-    cut = free_cols.min() + 0.75 * (free_cols.max() - free_cols.min())
+    rooms = sorted(world.rooms, key=lambda rm: -(rm.col0 + rm.col1))
+    if not rooms:
+        raise ValueError(f"{world.name}: far-end targets need a generated building with rooms")
     mask = np.zeros(world.shape, dtype=bool)
-    for room in world.rooms:
-        if (room.col0 + room.col1) / 2 >= cut:
-            mask[room.row0 : room.row1, room.col0 : room.col1] = True
+    for room in rooms[: max(2, len(rooms) // 4)]:  # the quarter of rooms farthest along
+        mask[room.row0 : room.row1, room.col0 : room.col1] = True
     cells = np.argwhere(mask & world.reachable)
-    if not cells.size:
-        raise ValueError(f"{world.name}: no room in the far quarter")
     r, c = cells[np.random.default_rng(seed).integers(cells.shape[0])]
     return (int(r), int(c))
 

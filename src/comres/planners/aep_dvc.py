@@ -195,7 +195,8 @@ class AEPDVC(Coordinator):
         self._ensure(max(n, max(r.id for r in inp.robots) + 1))
         positions = [r.position for r in inp.robots]
         labels = self.partition(grid, positions)
-        self._labels = labels
+        ids = np.array([r.id for r in inp.robots], dtype=np.int64)
+        self._labels = np.where(labels >= 0, ids[labels], -1)  # by robot id, for local_plan
         travel = GridGraph(grid == FREE).distances(positions)
         diag = PlanDiagnostics()
         waypoints: dict[int, list[Position]] = {}
