@@ -61,6 +61,23 @@ def prior_target(world: World, n_robots: int, seed: int, deep: float = 0.5) -> t
     return (int(r), int(c))
 
 
+def far_target(world: World, seed: int) -> tuple[int, int]:
+    """A free cell of the quarter of rooms farthest from the entrance (both sides).
+
+    The same rule as ``benchmarks/bench_baselines.py`` (kept identical so that the baselines are
+    compared on the same targets): it emulates the reference's "interested points".
+    """
+    rooms = sorted(world.rooms, key=lambda rm: -(rm.col0 + rm.col1))
+    if not rooms:
+        raise ValueError(f"{world.name}: far-end targets need a generated building with rooms")
+    mask = np.zeros(world.shape, dtype=bool)
+    for room in rooms[: max(2, len(rooms) // 4)]:
+        mask[room.row0 : room.row1, room.col0 : room.col1] = True
+    cells = np.argwhere(mask & world.reachable)
+    r, c = cells[np.random.default_rng(seed).integers(cells.shape[0])]
+    return (int(r), int(c))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--starts", type=int, default=3)
@@ -72,9 +89,10 @@ def main() -> None:
     ap.add_argument("--option", action="append", default=[], help="planner option key=value")
     ap.add_argument(
         "--targets",
-        choices=["prior", "uniform"],
+        choices=["prior", "far", "uniform"],
         default="prior",
-        help="search targets from the paper's prior region (default) or the simulator's default",
+        help="search targets: the paper's prior region (default), the far-end quarter of rooms "
+        "(bench_baselines.py's rule) or the simulator's default",
     )
     ap.add_argument(
         "--deep", type=float, default=0.5, help="prior targets at >= this share of the max depth"
@@ -92,6 +110,8 @@ def main() -> None:
                     target = None
                     if task == "search" and args.targets == "prior":
                         target = prior_target(world, SCALE_ROBOTS[scale], seed, args.deep)
+                    elif task == "search" and args.targets == "far":
+                        target = far_target(world, seed)
                     cfg = EpisodeConfig(
                         task=TaskSpec(task),
                         n_robots=SCALE_ROBOTS[scale],
