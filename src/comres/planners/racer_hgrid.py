@@ -88,7 +88,9 @@ def pairwise_steps(passable: np.ndarray, points: np.ndarray) -> np.ndarray:
 
     def record(bits: np.ndarray, t: int) -> None:
         # bits: (nw, k) words of sources newly reaching each target
-        by = np.ascontiguousarray(bits.T).view(np.uint8).reshape(k, nw * 8)
+        # explicit little-endian words, so bit i of word w is source 64 w + i on any machine
+        words = np.ascontiguousarray(bits.T).astype("<u8", copy=False)
+        by = words.view(np.uint8).reshape(k, nw * 8)
         new = np.unpackbits(by, axis=1, bitorder="little")[:, :k].astype(bool) & ~found
         if new.any():
             found[new] = True
