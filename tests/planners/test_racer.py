@@ -331,3 +331,8 @@ def test_same_seed_repeats_bit_for_bit() -> None:
 def test_racer_preset_explores() -> None:
     res = _run("small", 1, preset="racer")
     assert res.success and res.steps <= 400
+
+
+def test_tcod_distances_give_the_same_episode() -> None:
+    a, b = _run("small", 3), _run("small", 3, distances="tcod")
+    assert (a.steps, a.path_lengths) == (b.steps, b.path_lengths)
