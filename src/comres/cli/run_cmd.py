@@ -190,7 +190,16 @@ def load_world(args: argparse.Namespace) -> tuple[World, str]:
             return World.from_npy(args.map), args.map.stem
         from comres.world.mapfiles import load_map
 
-        return load_map(args.map, cell_size=args.cell_size), args.map.stem
+        world = load_map(args.map, cell_size=args.cell_size)
+        meta = world.meta
+        if meta.get("dropped_free_cells"):
+            print(
+                f"map {args.map.name}: {world.shape[0]}x{world.shape[1]} cells at "
+                f"{args.cell_size} m; kept the largest free region, dropped "
+                f"{meta.get('dropped_fraction', 0.0):.1%} of the free cells",
+                file=sys.stderr,
+            )
+        return world, args.map.stem
     seed = args.seed if args.map_seed is None else args.map_seed
     return generate_building(args.scale, seed, preset=args.preset), args.scale
 
@@ -234,10 +243,14 @@ def run(args: argparse.Namespace) -> int:
         n = SCALE_ROBOTS.get(label, default)
     max_steps = args.max_steps or DEFAULT_MAX_STEPS.get(label, 2000)
     starts = tuple(args.start) if args.start else None
+    target = args.target
     if starts is None and world.entrance is None:
-        from comres.world.sampling import sample_starts
+        from comres.world.sampling import sample_starts, sample_target
 
         starts = tuple(sample_starts(world, n, args.seed))
+        if args.task == "search" and target is None:
+            # a loaded map has no rooms to draw from: keep the target out of the first view
+            target = sample_target(world, args.seed, starts=starts, min_start_distance=11)
     specs = None
     if args.spec:
         specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
@@ -248,7 +261,7 @@ def run(args: argparse.Namespace) -> int:
         t_h=args.t_h,
         max_steps=max_steps,
         starts=starts,
-        target=args.target,
+        target=target,
         seed=args.seed,
         coverage=args.coverage,
         plan_latency=args.plan_latency,
