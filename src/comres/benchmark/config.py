@@ -200,7 +200,7 @@ class ScenarioSettings(_Strict):
     repeats: int = Field(1, ge=1, le=10_000)
     start_mode: Literal["entrance", "spread"] = "entrance"
     entrance_radius: int = Field(4, ge=0)
-    #: Geodesic steps a target keeps from every start; None = sensor range + 1 (never seen at
+    #: Euclidean cells a target keeps from every start; None = sensor range + 1 (never seen at
     #: spawn).
     min_target_distance: float | None = Field(None, ge=0)
 
