@@ -345,6 +345,9 @@ class RacerCoordinator(Coordinator):
             dists = [(table.d(pos[k], anch[c]), k) for k in range(n)]
             self._lists[min(dists)[1]].append(c)
         missed.clear()
+        if n == 1 and not self.reorder_each_cycle and len(self._lists[0]) >= 2:
+            # no pair ever forms: the one-vehicle CVRP is this open ATSP over the cells
+            self._reorder(0, pos[0], anch, table)
         waypoints: dict[int, list[Position]] = {}
         for rs in inp.robots:
             r = rs.id
@@ -419,6 +422,35 @@ class RacerCoordinator(Coordinator):
         missed.extend(taken_missed)
         return "rejected"
 
+    def _reorder(
+        self, r: int, here: Position, anch: dict[int, Position], table: _Table
+    ) -> list[int]:
+        """Robot ``r``'s cells in open-ATSP order from ``here`` (RACER's grid tour).
+
+        Sibling bonus on level-2 cells of one parent; hysteresis bonus on the last tour's first
+        and second cells (RACER ``findGlobalTourOfGrid``, drone_num = 1).
+        """
+        hg = self._hgrid
+        assert hg is not None
+        order = self._lists[r]
+        pf, ps = self._prev.get(r, (frozenset(), frozenset()))
+        idx = [table.index[anch[c]] for c in order]
+        start = table.dist[table.index[here], idx].copy()
+        cost = table.dist[np.ix_(idx, idx)].copy()
+        arr = np.asarray(order)
+        start[np.isin(arr, list(pf))] -= self.bonus
+        if pf and ps:
+            cost[np.ix_(np.isin(arr, list(pf)), np.isin(arr, list(ps)))] -= self.bonus
+        lvl2 = hg.level[arr] == 2
+        sib = lvl2[:, None] & lvl2[None, :] & (hg.coarse[arr][:, None] == hg.coarse[arr][None])
+        cost[sib] -= self.bonus
+        sol = solve_open_path(start, cost, self._params)
+        if sol is None:
+            self._count("solver_fallbacks")
+            sol = greedy_open_path(start, cost)
+        self._lists[r] = [order[k] for k in sol]
+        return self._lists[r]
+
     # ------------------------------------------------------------------ per-robot planning
     def _plan_robot(
         self,
@@ -439,23 +471,7 @@ class RacerCoordinator(Coordinator):
         hg = self._hgrid
         assert hg is not None
         if self.reorder_each_cycle and len(order) >= 2:
-            pf, ps = self._prev.get(r, (frozenset(), frozenset()))
-            idx = [table.index[anch[c]] for c in order]
-            start = table.dist[table.index[here], idx].copy()
-            cost = table.dist[np.ix_(idx, idx)].copy()
-            arr = np.asarray(order)
-            start[np.isin(arr, list(pf))] -= self.bonus
-            if pf and ps:
-                cost[np.ix_(np.isin(arr, list(pf)), np.isin(arr, list(ps)))] -= self.bonus
-            lvl2 = hg.level[arr] == 2
-            sib = lvl2[:, None] & lvl2[None, :] & (hg.coarse[arr][:, None] == hg.coarse[arr][None])
-            cost[sib] -= self.bonus
-            sol = solve_open_path(start, cost, self._params)
-            if sol is None:
-                self._count("solver_fallbacks")
-                sol = greedy_open_path(start, cost)
-            order = [order[k] for k in sol]
-            self._lists[r] = order
+            order = self._reorder(r, here, anch, table)
         first, second = self._driving(order)
         self._prev[r] = (frozenset(first), frozenset(second))
         inside = hg.cell_of(np.asarray(reps).reshape(-1, 2), np.asarray(first))
