@@ -136,9 +136,23 @@ def test_robots_at_one_start_are_sent_to_different_regions():
     assert len(set(firsts)) == 3
     # one takes the top door, one the known end of the corridor, one is sent deeper into the
     # unknown continuation of the corridor (symmetry broken at step 0)
+    lasts = [wps[-1] for wps in got.values()]
     assert (17, 4) in firsts
-    assert any(c >= 29 and 18 <= r <= 21 for r, c in firsts)
-    assert any(c >= 45 and 18 <= r <= 21 for r, c in firsts)
+    assert any(c >= 29 and 18 <= r <= 21 for r, c in lasts)
+    assert any(c >= 45 and 18 <= r <= 21 for r, c in lasts)
+
+
+def test_long_trips_are_routed_along_the_corridor_centre_line():
+    g = corridor_map()
+    w = np.zeros(g.shape, np.float32)
+    w[23:40, 60:80] = 1.0
+    cfg = StructuralConfig(via_spacing=20)
+    wps = plan_structural(g, [(0, (19, 1))], weights=w, starts=[(19, 1)], config=cfg).waypoints[0]
+    assert wps[0] == (19, 21) and wps[1] == (19, 41)  # centre row of the band rows 18-21
+    assert wps[2][1] >= 55
+    off = StructuralConfig(via_spacing=0)
+    wps0 = plan_structural(g, [(0, (19, 1))], weights=w, starts=[(19, 1)], config=off).waypoints[0]
+    assert wps0[0][1] >= 55
 
 
 def test_tee_junction_branches_split_between_two_robots():

@@ -183,17 +183,23 @@ def _band_from_map(grid: np.ndarray, axis: Axis, rs: int, cs: int) -> tuple[int,
     return None
 
 
+def _walled(line: np.ndarray, lo: int, hi: int) -> bool:
+    """Whether the run ``lo..hi-1`` ends at a known wall on both sides (not at the border)."""
+    return bool(lo > 0 and hi < len(line) and line[lo - 1] == OCCUPIED and line[hi] == OCCUPIED)
+
+
 def _axis_from_map(grid: np.ndarray, rs: int, cs: int) -> Axis | None:
-    """The corridor runs along the free run through the start that is at least twice as long
-    as the one across it (None when the map does not tell yet)."""
+    """The corridor runs along the free run through the start when the run across it ends at
+    walls on both sides (its width) and is at most half as long (None when the map does not
+    tell yet, e.g. at step 0 when only a sensor cone is known)."""
     if grid[rs, cs] != FREE:
         return None
     v_lo, v_hi, _ = _run(grid[:, cs], rs)
     h_lo, h_hi, _ = _run(grid[rs, :], cs)
     v_len, h_len = v_hi - v_lo, h_hi - h_lo
-    if h_len >= 2 * v_len and h_len >= 8:
+    if _walled(grid[:, cs], v_lo, v_hi) and h_len >= 2 * v_len:
         return "horizontal"
-    if v_len >= 2 * h_len and v_len >= 8:
+    if _walled(grid[rs, :], h_lo, h_hi) and v_len >= 2 * h_len:
         return "vertical"
     return None
 

@@ -54,7 +54,7 @@ _SCALE = 2  # integer costs: a free move costs 2, an unknown one 2 * unknown_cos
 class StructuralConfig:
     """Parameters of :func:`plan_structural` (cells unless stated)."""
 
-    max_waypoints: int = 4
+    max_waypoints: int = 6
     gain_radius: int = 8
     tile: int = 8
     group_radius: float = 12.0
@@ -65,6 +65,7 @@ class StructuralConfig:
     corridor_spacing: int = 16
     prior_reach: float = 12.0
     stale_radius: float = 2.5
+    via_spacing: int = 25
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -234,6 +235,39 @@ def _corridor_points(
     return out
 
 
+def _add_via_points(
+    out: dict[int, list[Position]],
+    pos: Sequence[Position],
+    ids: Sequence[int],
+    grid: np.ndarray,
+    starts: Sequence[Position],
+    cfg: StructuralConfig,
+) -> None:
+    """Route long trips along the corridor: prepend centre-line cells every ``via_spacing``
+    cells between a robot and a first waypoint far along the axis (A* on a robot's own map
+    otherwise follows whatever it happened to see, rooms included)."""
+    from comres.reasoning.prior_layout import infer_layout
+
+    lay = infer_layout(grid, starts)
+    lo, hi = lay.band
+    line = (lo + hi - 1) // 2
+    horiz = lay.axis == "horizontal"
+    for rid, here in zip(ids, pos, strict=True):
+        wps = out[rid]
+        if not wps or wps[0] == here:
+            continue
+        a0, a1 = (here[1], wps[0][1]) if horiz else (here[0], wps[0][0])
+        step = cfg.via_spacing if a1 > a0 else -cfg.via_spacing
+        via: list[Position] = []
+        far = abs(a1 - a0) > 1.5 * cfg.via_spacing
+        for a in range(a0 + step, a1 - step // 2, step) if far else ():
+            cell = (line, a) if horiz else (a, line)
+            if grid[cell] != OCCUPIED:
+                via.append(cell)
+        if via:
+            out[rid] = (via[: cfg.max_waypoints - 1] + wps)[: cfg.max_waypoints]
+
+
 def _group(cands: list[Candidate], grid: np.ndarray, cfg: StructuralConfig) -> np.ndarray:
     """Region label per candidate by leader clustering: candidates in decreasing value; each
     joins the first leader within geodesic distance ``group_radius``, else leads a new region
@@ -363,6 +397,8 @@ def plan_structural(
             mine.sort(key=lambda j: (d_rc[i, j], cands[j].cell))
             if mine:
                 out[ids[i]] = [cands[j].cell for j in mine[: cfg.max_waypoints]]
+    if cfg.via_spacing > 0 and starts:
+        _add_via_points(out, pos, ids, grid, starts, cfg)
     srcs = sorted({c.source for c in cands})
     rationale = f"{len(cands)} candidates ({', '.join(srcs)}) in {n_reg} regions; " + "; ".join(
         f"R{rid}->region {reg}" for rid, reg in sorted(region_of.items())
