@@ -304,3 +304,21 @@ def test_deterministic():
     a = ground_prior(PAPER, GT, STARTS)
     b = ground_prior(PAPER, GT, STARTS)
     assert np.array_equal(a.weights, b.weights) and a.guidance_text == b.guidance_text
+
+
+def test_a_sensor_cone_at_step_zero_does_not_turn_the_corridor():
+    grid = np.full((H, W), UNKNOWN, np.int8)
+    grid[28:31, 0:4] = FREE
+    grid[28:45, 2:4] = FREE  # a view cone pointing down: a long vertical free run, no walls
+    g = ground_prior(PAPER, grid, STARTS)
+    assert g.layout is not None and g.layout.axis == "horizontal"
+    assert g.layout.source == "geometry"
+
+
+def test_a_border_to_border_run_is_not_a_corridor_width():
+    grid = np.full((H, W), UNKNOWN, np.int8)
+    grid[27:33, :] = FREE  # known corridor across the whole map, walls not seen yet
+    grid[33, 0] = UNKNOWN
+    g = ground_prior("deep in the corridor", grid, STARTS)
+    assert g.layout is not None and g.layout.axis == "horizontal"
+    assert mean_in(g.weights, slice(28, 32), slice(60, 80)) == 1.0
