@@ -247,3 +247,38 @@ def test_episode_is_deterministic_per_seed() -> None:
         res = episode.run_episode(world, make_planner("aep-dvc"), cfg)
         runs.append((res.steps, res.path_lengths, res.coverage_curve))
     assert runs[0] == runs[1]
+
+
+def test_count_mask_restricts_the_gain() -> None:
+    table = ray_table("area", 10.0, 2 * math.pi)
+    grid = _unknown_with_free_centre()
+    right = np.zeros(grid.shape, dtype=bool)
+    right[:, 21:] = True
+    full = gains(grid, np.array([[20, 20]]), table)[0]
+    half = gains(grid, np.array([[20, 20]]), table, right)[0]
+    assert 0.4 * full < half < 0.55 * full
+
+
+def test_every_plan_recompute_uses_current_positions() -> None:
+    inp = _corridor_input()
+    grid = np.array(inp.global_map)
+    for mode, expect_side in (("coordination", "left"), ("every_plan", "right")):
+        p = AEPDVC(recompute=mode)  # type: ignore[arg-type]
+        p.reset(n_robots=2, shape=inp.shape, rng=0)
+        p.plan(inp)  # cells: robot 0 owns the left half, robot 1 the right half
+        # Robot 0 has meanwhile driven to the far right, robot 1 to the far left.
+        moved0 = RobotState(id=0, position=(12, 24), heading=0.0, spec=RobotSpec())
+        local = LocalInput(step=20, robot=moved0, own_map=grid, others=((12, 2),), task=TaskSpec())
+        (wp,) = p.local_plan(local)
+        # old cell of robot 0: columns <= 12; recomputed cell: columns >= 13
+        assert (wp[1] <= 12) if expect_side == "left" else (wp[1] >= 13), (mode, wp)
+
+
+def test_count_in_region_only_option_runs() -> None:
+    inp = _corridor_input()
+    p = AEPDVC(count_in_region_only=True, gain="area")
+    p.reset(n_robots=2, shape=inp.shape, rng=0)
+    plan = p.plan(inp)
+    assert set(plan.waypoints) == {0, 1}
+    with pytest.raises(ValueError, match="recompute"):
+        AEPDVC(recompute="sometimes")  # type: ignore[arg-type]

@@ -114,7 +114,12 @@ def _window_max(per_ray: np.ndarray, window: int) -> np.ndarray:
     return out
 
 
-def gains(grid: np.ndarray, cells: np.ndarray, table: RayTable) -> np.ndarray:
+def gains(
+    grid: np.ndarray,
+    cells: np.ndarray,
+    table: RayTable,
+    count_mask: np.ndarray | None = None,
+) -> np.ndarray:
     """Expected information gain of each candidate cell.
 
     Parameters
@@ -124,6 +129,8 @@ def gains(grid: np.ndarray, cells: np.ndarray, table: RayTable) -> np.ndarray:
     cells : (N, 2) array of int
         Candidate ``(row, col)`` cells.
     table : RayTable
+    count_mask : (H, W) ndarray of bool, optional
+        Count only unknown cells inside this mask (rays still pass outside it).
 
     Returns
     -------
@@ -136,8 +143,12 @@ def gains(grid: np.ndarray, cells: np.ndarray, table: RayTable) -> np.ndarray:
     rr = cells[:, 0, None, None] + table.offsets[None, :, :, 0]
     cc = cells[:, 1, None, None] + table.offsets[None, :, :, 1]
     inside = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
-    vals = grid[np.clip(rr, 0, h - 1), np.clip(cc, 0, w - 1)]
+    rr = np.clip(rr, 0, h - 1)
+    cc = np.clip(cc, 0, w - 1)
+    vals = grid[rr, cc]
     alive = np.logical_and.accumulate(inside & (vals != OCCUPIED), axis=2)
     hit = alive & (vals == UNKNOWN)
+    if count_mask is not None:
+        hit &= count_mask[rr, cc]
     per_ray = (hit * table.weights[None]).sum(axis=2)
     return _window_max(per_ray, table.window)

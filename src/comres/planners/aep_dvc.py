@@ -54,6 +54,7 @@ from comres.world.cells import FREE, OCCUPIED, Position
 __all__ = ["AEPDVC", "Selection"]
 
 VoronoiKind = Literal["geodesic", "euclidean"]
+RecomputeKind = Literal["coordination", "every_plan"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -93,6 +94,11 @@ class AEPDVC(Coordinator):
         Enable fallback (2) (off by default, as the reference).
     frontier_fallback : bool
         Enable fallback (3) (on: the reference's robot falls back to its nearest frontier).
+    recompute : {"coordination", "every_plan"}
+        When cells are recomputed: at coordination steps only (reference), or also at every
+        local plan, from the current positions on the robot's own map.
+    count_in_region_only : bool
+        Count only unknown cells inside the robot's own cell in the gain.
     """
 
     def __init__(
@@ -108,6 +114,8 @@ class AEPDVC(Coordinator):
         voronoi: VoronoiKind = "geodesic",
         global_cache_fallback: bool = False,
         frontier_fallback: bool = True,
+        recompute: RecomputeKind = "coordination",
+        count_in_region_only: bool = False,
     ) -> None:
         super().__init__()
         if int(n_samples) != n_samples or n_samples < 1:
@@ -118,6 +126,8 @@ class AEPDVC(Coordinator):
             raise ValueError(f"gain must be 'reference' or 'area', got {gain!r}")
         if voronoi not in ("geodesic", "euclidean"):
             raise ValueError(f"voronoi must be 'geodesic' or 'euclidean', got {voronoi!r}")
+        if recompute not in ("coordination", "every_plan"):
+            raise ValueError(f"recompute must be 'coordination' or 'every_plan', got {recompute!r}")
         if int(cache_max) != cache_max or cache_max < 0:
             raise ValueError(f"cache_max must be an integer >= 0, got {cache_max}")
         if not min_cost >= 0:
@@ -135,6 +145,8 @@ class AEPDVC(Coordinator):
         self.voronoi_kind: VoronoiKind = voronoi
         self.global_cache_fallback = bool(global_cache_fallback)
         self.frontier_fallback = bool(frontier_fallback)
+        self.recompute: RecomputeKind = recompute
+        self.count_in_region_only = bool(count_in_region_only)
         self._rngs: list[np.random.Generator] = []
         self._caches: list[np.ndarray] = []
         self._labels: np.ndarray | None = None
@@ -228,8 +240,14 @@ class AEPDVC(Coordinator):
         grid = inp.own_map
         free = grid == FREE
         region_all: np.ndarray | None = None
-        if self._labels is not None and self._labels.shape == grid.shape:
-            region_all = self._labels == robot.id
+        labels = self._labels
+        if self.recompute == "every_plan" and robot.id <= len(inp.others):
+            # ``others`` lists the other robots in id order; put this robot back at its index.
+            seeds = list(inp.others)
+            seeds.insert(robot.id, robot.position)
+            labels = self.partition(grid, seeds)
+        if labels is not None and labels.shape == grid.shape:
+            region_all = labels == robot.id
             region_free = region_all & free
             if not region_free.any():
                 region_all = None
@@ -244,6 +262,9 @@ class AEPDVC(Coordinator):
         return [] if sel.cell is None else [sel.cell]
 
     # ------------------------------------------------------------------ selection
+    def _mask(self, region_all: np.ndarray) -> np.ndarray | None:
+        return region_all if self.count_in_region_only else None
+
     def _clean_cache(
         self, rid: int, grid: np.ndarray, region_all: np.ndarray, spec: RobotSpec, g0: float
     ) -> None:
@@ -252,7 +273,7 @@ class AEPDVC(Coordinator):
             return
         inside = region_all[cache[:, 0], cache[:, 1]]
         cache = cache[inside]
-        g = gains(grid, cache, self.table(spec))
+        g = gains(grid, cache, self.table(spec), self._mask(region_all))
         self._caches[rid] = cache[g >= g0]
 
     def _choose(
@@ -274,7 +295,7 @@ class AEPDVC(Coordinator):
             k = min(self.n_samples, int(pool.size))
             pick = self._rngs[rid].choice(pool, size=k, replace=False)
             cells = np.stack(np.unravel_index(pick, grid.shape), axis=1).astype(np.int64)
-            g = gains(grid, cells, table)
+            g = gains(grid, cells, table, self._mask(region_all))
             if self.cache_max:
                 cache = np.concatenate([self._caches[rid], cells[g >= gc]])
                 self._caches[rid] = cache[-self.cache_max :]
@@ -291,7 +312,7 @@ class AEPDVC(Coordinator):
         cache = self._caches[rid]
         if cache.shape[0]:
             cache = cache[region_all[cache[:, 0], cache[:, 1]]]
-            g = gains(grid, cache, table)
+            g = gains(grid, cache, table, self._mask(region_all))
             c = travel[cache[:, 0], cache[:, 1]]
             keep = (g >= g0) & np.isfinite(c) & (c >= self.min_cost)
             cache, g, c = cache[keep], g[keep], c[keep]
