@@ -124,3 +124,14 @@ def test_episode_is_deterministic_per_seed() -> None:
         res = episode.run_episode(world, make_planner("hungarian"), cfg)
         runs.append((res.steps, res.path_lengths, res.coverage_curve))
     assert runs[0] == runs[1]
+
+
+def test_reference_ordering_starts_at_the_nearest_assigned_cluster() -> None:
+    inp = _input()
+    p = Hungarian(ordering="reference")
+    p.reset(n_robots=2, shape=inp.shape, rng=0)
+    plan = p.plan(inp)
+    for robot in inp.robots:
+        wps = plan.waypoints[robot.id]
+        d = [np.hypot(r - robot.position[0], c - robot.position[1]) for r, c in wps]
+        assert d[0] == min(d)
