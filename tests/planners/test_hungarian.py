@@ -127,11 +127,16 @@ def test_episode_is_deterministic_per_seed() -> None:
 
 
 def test_reference_ordering_starts_at_the_nearest_assigned_cluster() -> None:
-    inp = _input()
+    base = _input()
+    g = np.array(base.global_map)
+    g[9, 5:35] = UNKNOWN  # the top wall unknown: a long frontier, several clusters per robot
+    inp = CoordinationInput(step=0, global_map=g, robots=base.robots)
+    assert len(inp.frontiers) >= 5
     p = Hungarian(ordering="reference")
     p.reset(n_robots=2, shape=inp.shape, rng=0)
     plan = p.plan(inp)
     for robot in inp.robots:
         wps = plan.waypoints[robot.id]
+        assert len(wps) >= 2
         d = [np.hypot(r - robot.position[0], c - robot.position[1]) for r, c in wps]
         assert d[0] == min(d)
