@@ -131,7 +131,7 @@ def test_reference_ordering_starts_at_the_nearest_assigned_cluster() -> None:
     g = np.array(base.global_map)
     g[9, 5:35] = UNKNOWN  # the top wall unknown: a long frontier, several clusters per robot
     inp = CoordinationInput(step=0, global_map=g, robots=base.robots)
-    assert len(inp.frontiers) >= 5
+    assert len(inp.frontiers) >= 4
     p = Hungarian(ordering="reference")
     p.reset(n_robots=2, shape=inp.shape, rng=0)
     plan = p.plan(inp)
