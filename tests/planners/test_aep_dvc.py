@@ -228,9 +228,7 @@ def test_explores_each_scale_within_budget(scale: str) -> None:
     episode = pytest.importorskip("comres.simulation.episode")
     generator = pytest.importorskip("comres.world.generator")
     world = generator.generate_building(scale, np.random.default_rng(0))
-    cfg = episode.EpisodeConfig(
-        task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1, coverage="reference"
-    )
+    cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1)
     res = episode.run_episode(world, make_planner("aep-dvc"), cfg)
     assert res.success, f"{scale}: coverage {res.coverage_reference:.3f} after {res.steps}"
 
