@@ -230,7 +230,7 @@ def test_explores_each_scale_within_budget(scale: str) -> None:
     world = generator.generate_building(scale, np.random.default_rng(0))
     cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1)
     res = episode.run_episode(world, make_planner("aep-dvc"), cfg)
-    assert res.success, f"{scale}: coverage {res.coverage_reference:.3f} after {res.steps}"
+    assert res.success, f"{scale}: coverage {res.coverage:.3f} after {res.steps}"
 
 
 def test_episode_is_deterministic_per_seed() -> None:
