@@ -142,18 +142,7 @@ def state_at_step(
     sim, plan = simulate_to_step(
         world, step, task=task, seed=seed, n_robots=n_robots, planner=planner, t_h=t_h
     )
-    fused = sim.fused_map()
-    fused.setflags(write=False)
-    inp = CoordinationInput(
-        step=sim.step,
-        global_map=fused,
-        robots=tuple(r.snapshot() for r in sim.robots),
-        task=task,
-        t_h=t_h,
-        c_max=sim.config.c_max,
-        start_positions=tuple(sim.starts),
-    )
-    return inp, plan
+    return sim.coordination_input(), plan
 
 
 def ground_prior_for_view(

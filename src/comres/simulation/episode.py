@@ -168,14 +168,11 @@ class Simulator:
         return cov >= cfg.task.coverage_threshold - 1e-12
 
     # -- coordination ---------------------------------------------------------------------
-    def _coordinate(self, observer: Any) -> None:
-        fused = self.fused_map()
-        if self.config.share_maps:
-            for r in self.robots:
-                r.local_map[...] = fused
-        view = fused.copy()
+    def coordination_input(self, fused: np.ndarray | None = None) -> CoordinationInput:
+        """What a coordinator sees now: a read-only copy of the fused map and snapshots."""
+        view = (self.fused_map() if fused is None else fused).copy()
         view.setflags(write=False)
-        inp = CoordinationInput(
+        return CoordinationInput(
             step=self.step,
             global_map=view,
             robots=tuple(r.snapshot() for r in self.robots),
@@ -185,6 +182,13 @@ class Simulator:
             start_positions=tuple(self.starts),
             previous_frontiers=self._last_frontiers,
         )
+
+    def _coordinate(self, observer: Any) -> None:
+        fused = self.fused_map()
+        if self.config.share_maps:
+            for r in self.robots:
+                r.local_map[...] = fused
+        inp = self.coordination_input(fused)
         t0 = time.perf_counter()
         plan = self.planner.plan(inp)
         seconds = time.perf_counter() - t0
