@@ -35,15 +35,32 @@ def register(name: str) -> Callable[[C], C]:
     return deco
 
 
+_loaded = False
+
+
 def _load_builtins() -> None:
+    """Import the built-in planners and those other packages declare as entry points.
+
+    A package adds planners with ``[project.entry-points."comres.planners"]`` naming a module
+    (or a Coordinator class) that registers them on import.
+    """
+    global _loaded
+    if _loaded:
+        return
     import importlib
+    from importlib.metadata import entry_points
 
     for mod in _BUILTIN_MODULES:
         try:
             importlib.import_module(mod)
-        except ModuleNotFoundError as exc:  # a planner not written yet, or its extra missing
+        except ModuleNotFoundError as exc:  # an optional extra missing
             if exc.name != mod:
                 raise
+    for ep in entry_points(group="comres.planners"):
+        obj = ep.load()
+        if isinstance(obj, type) and issubclass(obj, Coordinator) and ep.name not in _REGISTRY:
+            register(ep.name)(obj)
+    _loaded = True
 
 
 def available_planners() -> list[str]:
