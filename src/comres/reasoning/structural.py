@@ -66,6 +66,7 @@ class StructuralConfig:
     prior_reach: float = 12.0
     stale_radius: float = 2.5
     via_spacing: int = 25
+    geodesic_gain: bool = True
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -197,8 +198,36 @@ def _candidates(
         likely = unknown & reachable & (w >= 0.5) & near
         for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
             cands.append(Candidate(p, float(gain[p]), "prior", n))
+    if cfg.geodesic_gain:
+        cands = _geodesic_gain(cands, grid, value_map, w if weights is not None else None, cfg)
     keep = [c for c in cands if c.value > 0]
     return keep, gain
+
+
+def _geodesic_gain(
+    cands: list[Candidate],
+    grid: np.ndarray,
+    value_map: np.ndarray,
+    w: np.ndarray | None,
+    cfg: StructuralConfig,
+) -> list[Candidate]:
+    """Recompute each candidate's value over the cells within geodesic distance
+    ``gain_radius`` (through non-occupied cells) instead of the square window: unknown space
+    behind a known wall (the rock around the building, a room seen from the wrong side) cannot
+    be seen from the candidate."""
+    rad = cfg.gain_radius
+    h, w_ = grid.shape
+    out = []
+    for c in cands:
+        r, q = c.cell
+        r0, r1, c0, c1 = max(0, r - rad), min(h, r + rad + 1), max(0, q - rad), min(w_, q + rad + 1)
+        f = geodesic_fields(grid[r0:r1, c0:c1], [(r - r0, q - c0)], unknown_cost=1.0)[0]
+        gain = float(value_map[r0:r1, c0:c1][f <= rad].sum())
+        size_term = 0.0
+        if c.source in ("frontier", "boundary"):
+            size_term = c.size * (1.0 if w is None else float(w[c.cell]))
+        out.append(Candidate(c.cell, gain + size_term, c.source, c.size))
+    return out
 
 
 def _corridor_points(
