@@ -289,3 +289,17 @@ def test_episode_search_with_the_paper_prior_goes_to_the_bottom_rooms():
     first = plans[0].waypoints
     corridor_bottom = world.corridor_rows[1]
     assert any(r >= corridor_bottom for wps in first.values() for r, _ in wps)
+
+
+def test_unknown_space_behind_a_known_wall_adds_no_value():
+    from comres.reasoning.structural import Candidate, _geodesic_gain
+
+    g = np.full((21, 21), UNKNOWN, np.int8)
+    g[10, :] = FREE
+    g[11, :] = OCCUPIED  # known wall below the corridor; unknown rock behind it
+    cfg = StructuralConfig(gain_radius=6)
+    value_map = (g == UNKNOWN).astype(np.float32)
+    (c,) = _geodesic_gain([Candidate((10, 10), 0.0, "boundary", 0)], g, value_map, None, cfg)
+    box = value_map[4:17, 4:17].sum()
+    above = value_map[4:10, 4:17].sum()
+    assert c.value <= above < box
