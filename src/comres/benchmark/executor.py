@@ -383,7 +383,7 @@ def run_experiment(
     db_path = out / DB_NAME
     store = ResultStore(db_path)
     try:
-        store.register_experiment(
+        warning = store.register_experiment(
             cfg.name,
             cfg.model_dump(mode="json"),
             cfg.config_hash(),
@@ -391,6 +391,8 @@ def run_experiment(
             cfg.baseline,
             resume=resume,
         )
+        if warning:
+            print(f"warning: {warning}", file=sys.stderr)
         by_id = {m.map_id: m for m in maps}
         store.save_scenarios(cfg.name, (_scenario_row(s, by_id[s.map_id]) for s in scenarios))
         jobs = make_jobs(cfg, maps, scenarios, entries, log_dir=str(out / "logs") if logs else None)

@@ -516,6 +516,7 @@ def write_report(
             )
             written += figs
             fails = store.failures(name)
+            codes = store.code_versions(name)
             n_cens = sum(e["censored"] for e in eps)
             notes = [
                 f"{len(eps)} episodes; {n_cens} censored (horizon reached; counted at the "
@@ -523,6 +524,8 @@ def write_report(
                 "(not in the table; rerun with --resume).",
                 "± is one sample standard deviation over episodes; the oracle row is the "
                 "ground-truth lower bound on search steps (map known in advance).",
+                f"Code: {'; '.join(codes) or 'unknown'}"
+                + (" (more than one version wrote these rows)" if len(codes) > 1 else "."),
             ]
             if base:
                 notes.append(

@@ -80,7 +80,8 @@ CREATE TABLE IF NOT EXISTS experiments (
     config_hash TEXT NOT NULL,
     layout TEXT NOT NULL,
     baseline TEXT,
-    created REAL NOT NULL
+    created REAL NOT NULL,
+    code TEXT
 );
 CREATE TABLE IF NOT EXISTS scenarios (
     experiment TEXT NOT NULL,
@@ -129,6 +130,11 @@ CREATE TABLE IF NOT EXISTS episodes (
     created REAL NOT NULL,
     PRIMARY KEY (experiment, planner, task, map, start, repeat)
 );
+CREATE TABLE IF NOT EXISTS runs (
+    experiment TEXT NOT NULL,
+    code TEXT NOT NULL,
+    started REAL NOT NULL
+);
 CREATE TABLE IF NOT EXISTS failures (
     experiment TEXT NOT NULL,
     planner TEXT NOT NULL,
@@ -149,6 +155,35 @@ def _pack(obj: Any) -> bytes:
 
 def _unpack(blob: bytes | None) -> Any:
     return None if blob is None else json.loads(zlib.decompress(blob))
+
+
+def code_version() -> str:
+    """``comres <version>`` plus the git commit (``+dirty`` with local changes) when the
+    package runs from a git checkout."""
+    import subprocess
+
+    import comres
+
+    version = f"comres {comres.__version__}"
+    root = Path(comres.__file__).resolve().parent
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no", "."],
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return version
+    return f"{version} git {head}{'+dirty' if dirty else ''}" if head else version
 
 
 def deterministic_view(row: dict[str, Any]) -> dict[str, Any]:
@@ -225,8 +260,16 @@ class ResultStore:
         baseline: str | None,
         *,
         resume: bool,
-    ) -> None:
+    ) -> str | None:
         """Record an experiment, refusing to mix configurations in one database.
+
+        Every call is logged in the ``runs`` table with the code version
+        (:func:`code_version`).
+
+        Returns
+        -------
+        str or None
+            A warning when an earlier run of this experiment used another code version.
 
         Raises
         ------
@@ -234,9 +277,11 @@ class ResultStore:
             When the experiment exists with another configuration, or has episodes and
             ``resume`` is False.
         """
+        code = code_version()
         cur = self._db.execute(
             "SELECT config_hash FROM experiments WHERE name = ?", (name,)
         ).fetchone()
+        warning = None
         if cur is not None:
             if cur["config_hash"] != config_hash:
                 raise ValueError(
@@ -250,10 +295,20 @@ class ResultStore:
                     f"{self.path} already holds {n} episodes of {name!r}; pass --resume to "
                     "continue it or choose a new --out folder"
                 )
-            return
+            old = {
+                r[0] for r in self._db.execute("SELECT code FROM runs WHERE experiment=?", (name,))
+            }
+            if old and old != {code}:
+                warning = (
+                    f"experiment {name!r} was started with code {', '.join(sorted(old))} and "
+                    f"continues with {code}: rows may not be comparable"
+                )
+            with self._tx() as db:
+                db.execute("INSERT INTO runs VALUES (?, ?, ?)", (name, code, time.time()))
+            return warning
         with self._tx() as db:
             db.execute(
-                "INSERT INTO experiments VALUES (?, ?, ?, ?, ?, ?)",
+                "INSERT INTO experiments VALUES (?, ?, ?, ?, ?, ?, ?)",
                 (
                     name,
                     json.dumps(config, sort_keys=True),
@@ -261,8 +316,19 @@ class ResultStore:
                     layout,
                     baseline,
                     time.time(),
+                    code,
                 ),
             )
+            db.execute("INSERT INTO runs VALUES (?, ?, ?)", (name, code, time.time()))
+        return None
+
+    def code_versions(self, experiment: str) -> list[str]:
+        """Distinct code versions that wrote this experiment, in first-use order."""
+        rows = self._db.execute(
+            "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? GROUP BY code ORDER BY t",
+            (experiment,),
+        ).fetchall()
+        return [r[0] for r in rows]
 
     def experiments(self) -> list[dict[str, Any]]:
         """Every experiment, config parsed."""
