@@ -174,7 +174,8 @@ def test_dead_ends_on_an_unknown_map_are_only_possible():
     grid = np.full((H, W), UNKNOWN, np.int8)
     grid[27:32, 0:8] = FREE
     g = grounded("dead ends", grid)
-    assert float(g.weights.max()) == pytest.approx(0.5) or g.source == "rejected"
+    assert g.source == "text" and float(g.weights.max()) == pytest.approx(0.5)
+    assert mean_in(g.weights, slice(*CORR), slice(0, 80)) == 0.0
 
 
 @pytest.mark.parametrize(
