@@ -224,6 +224,19 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
+def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
+    """Say at once when the prior cannot be understood (the run goes on with a uniform one)."""
+    import numpy as np
+
+    from comres.reasoning.prior import ground_task_prior
+    from comres.simulation.starts import default_starts
+
+    cells = list(starts) if starts else default_starts(world, config.n_robots or 1)
+    grounded = ground_task_prior(config.task, np.full(world.shape, -1, np.int8), cells)
+    for warning in grounded.warnings:
+        print(f"comres run: prior: {warning}", file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the episode; exit 0 on success, 1 when the step limit was reached."""
     if args.list_planners:
@@ -267,6 +280,8 @@ def run(args: argparse.Namespace) -> int:
         plan_latency=args.plan_latency,
         step_seconds=args.step_seconds,
     )
+    if prior:
+        _warn_about_prior(config, world, starts)
     from comres.simulation.episode import run_episode
 
     observer = None
