@@ -93,3 +93,54 @@ def test_search_target_must_be_observable() -> None:
     cfg = EpisodeConfig(task=TaskSpec("search"), target=(0, 0))
     with pytest.raises(ValueError, match="never be observed"):
         Simulator(world, Scripted({}), cfg)
+
+
+def test_diagonals_never_cross_in_either_order() -> None:
+    import numpy as np
+
+    from comres.simulation.motion import Mover
+    from comres.simulation.robot import Robot
+
+    walls = np.zeros((4, 4), bool)
+    # (start, next cell, far goal) for the robot that moves first and for the other one
+    cases = (
+        (((2, 1), (1, 2), (0, 3)), ((1, 1), (2, 2), (3, 3))),
+        (((1, 2), (2, 1), (3, 0)), ((1, 1), (2, 2), (3, 3))),
+    )
+    for first, second in cases:
+        robots = []
+        for rid, (start, nxt, goal) in enumerate((first, second)):
+            robot = Robot.spawn(rid, start, 0.0, RobotSpec(), (4, 4))
+            robot.local_map[...] = 0
+            robot.waypoints, robot.path, robot.path_goal = [goal], [start, nxt], goal
+            robots.append(robot)
+        a, b = robots
+        mover = Mover(walls, lambda robot: None)
+        mover.begin_step()
+        mover.advance(a, [b])
+        assert a.position == first[1]
+        mover.advance(b, [a])
+        assert b.position == second[0], "the second robot may not cross the first's diagonal"
+
+
+def test_a_dropped_wall_waypoint_does_not_cost_the_move() -> None:
+    world = generate_building("small", 0)
+    sim = Simulator(world, Scripted({}), EpisodeConfig(max_steps=5, starts=((30, 2), (28, 0))))
+    sim.advance()
+    robot = sim.robots[1]
+    robot.set_waypoints([(26, 0), (30, 20)])  # (26, 0) is a known wall
+    before = robot.position
+    sim.mover.begin_step()
+    sim.mover.advance(robot, [sim.robots[0]])
+    assert robot.position != before and robot.waypoints == [(30, 20)]
+
+
+def test_an_older_plan_never_overrides_a_newer_one() -> None:
+    world = generate_building("small", 0)
+    sim = Simulator(world, Scripted({}), EpisodeConfig(max_steps=5, plan_latency="wall"))
+    old = Plan(waypoints={0: [(30, 10)]})
+    new = Plan(waypoints={0: [(30, 20)]})
+    sim._pending = [(3, 2, new), (4, 0, old)]
+    sim.step = 4
+    sim._apply_due_plans()
+    assert sim.robots[0].waypoints == [(30, 20)]

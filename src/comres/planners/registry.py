@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -74,4 +75,16 @@ def make_planner(name: str, **options: Any) -> Coordinator:
     _load_builtins()
     if name not in _REGISTRY:
         raise ValueError(f"unknown planner {name!r}; available: {', '.join(sorted(_REGISTRY))}")
-    return _REGISTRY[name](**options)
+    factory = _REGISTRY[name]
+    try:
+        inspect.signature(factory).bind(**options)
+    except TypeError as exc:
+        params = [
+            p.name
+            for p in inspect.signature(factory).parameters.values()
+            if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)
+        ]
+        raise ValueError(
+            f"planner {name!r}: {exc}; its options are: {', '.join(params) or 'none'}"
+        ) from None
+    return factory(**options)

@@ -68,12 +68,14 @@ def ray_table(sensor_range: float) -> RayTable:
     return RayTable(targets, angles, cells, before, disc_offsets(GUARANTEED_RADIUS))
 
 
-_CONES: dict[tuple[int, float, float], tuple[np.ndarray, np.ndarray]] = {}
+_CONES: dict[tuple[float, float, float], tuple[np.ndarray, np.ndarray]] = {}
 
 
-def _cone(table: RayTable, heading: float, fov: float) -> tuple[np.ndarray, np.ndarray]:
+def _cone(
+    table: RayTable, sensor_range: float, heading: float, fov: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Rays inside the field of view (cached per heading: moves give only 8 headings)."""
-    key = (id(table), heading, fov)
+    key = (sensor_range, heading, fov)
     hit = _CONES.get(key)
     if hit is None:
         diff = np.abs((table.angles - heading + np.pi) % (2 * np.pi) - np.pi)
@@ -113,7 +115,7 @@ def observe(
     h, w = walls.shape
     table = ray_table(float(sensor_range))
     r0, c0 = position
-    cells_sel, before_sel = _cone(table, float(heading), float(fov))
+    cells_sel, before_sel = _cone(table, float(sensor_range), float(heading), float(fov))
     rows = cells_sel[..., 0] + r0
     cols = cells_sel[..., 1] + c0
     inside = (rows >= 0) & (rows < h) & (cols >= 0) & (cols < w)

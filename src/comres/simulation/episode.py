@@ -68,7 +68,12 @@ class Simulator:
         self.starts: list[Position] = [r.position for r in self.robots]
         self.target: Position | None = None
         if config.task.kind == "search":
-            self.target = config.target or default_target(world, self._target_rng)
+            self.target = config.target or default_target(
+                world,
+                self._target_rng,
+                starts=self.starts,
+                min_distance=max(r.spec.sensor_range for r in self.robots) + 1,
+            )
             self._check_target(self.target)
         self.step = 0
         self.known_union = np.zeros(world.shape, dtype=bool)
@@ -81,7 +86,8 @@ class Simulator:
         self.fallbacks = 0
         self.plan_totals = {k: 0 for k in ("model_calls", "tokens_in", "tokens_out", "retries")}
         self.plan_totals |= {"repairs": 0, "plan_fallbacks": 0, "dropped": 0}
-        self._pending: list[tuple[int, Plan]] = []
+        self._pending: list[tuple[int, int, Plan]] = []  # (due step, requested step, plan)
+        self._last_applied = -1
         self._last_frontiers: tuple[FrontierCluster, ...] = ()
         self.mover = Mover(self.walls, self._sense)
         planner.reset(
@@ -136,7 +142,11 @@ class Simulator:
             sensor_range=robot.spec.sensor_range,
             fov=robot.spec.fov,
         )
-        robot.local_map.ravel()[idx] = self._gt_flat[idx]
+        local = robot.local_map.ravel()
+        values = self._gt_flat[idx]
+        if (local[idx] != values).any():
+            local[idx] = values
+            robot.map_version += 1
         new = idx[~self.known_union.ravel()[idx]]
         if new.size:
             self.known_union.ravel()[new] = True
@@ -187,7 +197,9 @@ class Simulator:
         fused = self.fused_map()
         if self.config.share_maps:
             for r in self.robots:
-                r.local_map[...] = fused
+                if not np.array_equal(r.local_map, fused):
+                    r.local_map[...] = fused
+                    r.map_version += 1
         inp = self.coordination_input(fused)
         t0 = time.perf_counter()
         plan = self.planner.plan(inp)
@@ -206,7 +218,7 @@ class Simulator:
         delay = 0
         if self.config.plan_latency == "wall":
             delay = math.ceil(seconds / self.config.step_seconds)
-        self._pending.append((self.step + delay, plan))
+        self._pending.append((self.step + delay, self.step, plan))
 
     def _validate(self, plan: Plan, fused: np.ndarray) -> None:
         """Drop waypoints that are out of bounds, occupied or unreachable (counted)."""
@@ -238,30 +250,50 @@ class Simulator:
         plan.waypoints = clean
 
     def _apply_due_plans(self) -> None:
-        due = [p for at, p in self._pending if at <= self.step]
-        self._pending = [(at, p) for at, p in self._pending if at > self.step]
-        for plan in due:
+        due = sorted((req, p) for at, req, p in self._pending if at <= self.step)
+        self._pending = [x for x in self._pending if x[0] > self.step]
+        for requested, plan in due:
+            if requested < self._last_applied:  # a newer plan is already in force
+                continue
+            self._last_applied = requested
             for rid, wps in plan.waypoints.items():
                 self.robots[rid].set_waypoints(list(wps))
 
     # -- stepping -------------------------------------------------------------------------
     def _ensure_queue(self, robot: Robot) -> None:
-        if robot.waypoints:
+        # an idle robot asks again only once its map has changed (it looks around meanwhile)
+        if robot.waypoints or robot.idle_at_version == robot.map_version:
             return
         others = tuple(o.position for o in self.robots if o is not robot)
+        own = robot.local_map.view()
+        own.setflags(write=False)
         wps = self.planner.local_plan(
             LocalInput(
                 step=self.step,
                 robot=robot.snapshot(),
-                own_map=robot.local_map,
+                own_map=own,
                 others=others,
                 task=self.config.task,
                 c_max=self.config.c_max,
             )
         )
-        if wps:
-            robot.set_waypoints([(int(r), int(c)) for r, c in wps], fallback=True)
+        h, w = own.shape
+        keep: list[Position] = []
+        for wp in wps or ():
+            try:
+                r, c = int(wp[0]), int(wp[1])
+            except (TypeError, ValueError, IndexError):
+                self.plan_totals["dropped"] += 1
+                continue
+            if not (0 <= r < h and 0 <= c < w) or own[r, c] == OCCUPIED:
+                self.plan_totals["dropped"] += 1
+                continue
+            keep.append((r, c))
+        if keep:
+            robot.set_waypoints(keep, fallback=True)
             self.fallbacks += 1
+        else:
+            robot.idle_at_version = robot.map_version
 
     def _look_around(self, robot: Robot) -> None:
         """An idle robot turns in place by one field of view and senses (deviation D4)."""

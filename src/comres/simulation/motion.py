@@ -78,7 +78,9 @@ class Mover:
                 return False
         pr, pc = robot.position
         # a diagonal move may not cross the opposite diagonal another robot took this step
-        return not (pr != r and pc != c and ((pr, c), (r, pc)) in self._moves)
+        if pr == r or pc == c:
+            return True
+        return ((pr, c), (r, pc)) not in self._moves and ((r, pc), (pr, c)) not in self._moves
 
     def _move(self, robot: Robot, cell: Position) -> None:
         pr, pc = robot.position
@@ -109,21 +111,24 @@ class Mover:
 
     def advance(self, robot: Robot, others: list[Robot]) -> None:
         """Move ``robot`` up to ``v_max`` cells towards its first waypoint."""
-        for _ in range(robot.spec.v_max):
+        moves = 0
+        while moves < robot.spec.v_max:
             self._pop_reached(robot)
             if not robot.waypoints:
                 return
             goal = robot.waypoints[0]
             if not self._path_valid(robot, goal):
-                if robot.local_map[goal] == OCCUPIED:
+                if robot.local_map[goal] == OCCUPIED:  # seen to be a wall: drop, try the next
                     robot.waypoints.pop(0)
                     self.dropped += 1
                     continue
-                cost = cost_grid(
-                    robot.local_map, [o.position for o in others], d_safe=robot.spec.d_safe
+                # plan with the largest safety distance of each pair, as _can_enter enforces
+                d_safe = max([robot.spec.d_safe] + [o.spec.d_safe for o in others])
+                positions = [o.position for o in others]
+                path = find_path(
+                    cost_grid(robot.local_map, positions, d_safe=d_safe), robot.position, goal
                 )
-                path = find_path(cost, robot.position, goal)
-                if path is None:
+                if path is None and others:  # blocked by robots only: head on and wait there
                     path = find_path(cost_grid(robot.local_map), robot.position, goal)
                 if path is None:
                     robot.failures += 1
@@ -136,12 +141,12 @@ class Mover:
                 robot.path_goal = goal
                 robot.failures = 0
             nxt = robot.path[1]
-            if self._can_enter(robot, nxt, others):
-                self._move(robot, nxt)
-                robot.blocked_steps = 0
-            else:
+            if not self._can_enter(robot, nxt, others):
                 robot.path = []  # replan around the blocker next time
                 robot.blocked_steps += 1
                 if robot.blocked_steps >= SIDESTEP_AFTER and others:
                     self._sidestep(robot, others)
                 return
+            self._move(robot, nxt)
+            robot.blocked_steps = 0
+            moves += 1

@@ -28,6 +28,8 @@ class Robot:
     failures: int = 0
     blocked_steps: int = 0
     on_fallback: bool = False
+    map_version: int = 0
+    idle_at_version: int = -1
 
     @classmethod
     def spawn(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from comres.navigation.astar import distance_field
@@ -40,8 +42,18 @@ def default_starts(world: World, n: int, *, min_gap: float = 2.0) -> list[Positi
     raise ValueError(f"cannot place {n} robots {min_gap} cells apart in the reachable space")
 
 
-def default_target(world: World, rng: np.random.Generator) -> Position:
-    """A seeded observable free cell, inside a room when the world knows its rooms."""
+def default_target(
+    world: World,
+    rng: np.random.Generator,
+    *,
+    starts: Sequence[Position] = (),
+    min_distance: float = 0.0,
+) -> Position:
+    """A seeded reachable free cell, inside a room when the world knows its rooms.
+
+    Cells closer than ``min_distance`` (Euclidean, cells) to every start are avoided when any
+    other cell qualifies, so the target is not seen from the start.
+    """
     mask = world.reachable.copy()
     if world.rooms:
         in_room = np.zeros_like(mask)
@@ -49,6 +61,13 @@ def default_target(world: World, rng: np.random.Generator) -> Position:
             in_room[room.row0 : room.row1, room.col0 : room.col1] = True
         if (mask & in_room).any():
             mask &= in_room
+    if starts and min_distance > 0:
+        rows, cols = np.indices(mask.shape)
+        far = np.ones_like(mask)
+        for r, c in starts:
+            far &= (rows - r) ** 2 + (cols - c) ** 2 >= min_distance**2
+        if (mask & far).any():
+            mask &= far
     cells = np.flatnonzero(mask.ravel())
     f = int(rng.choice(cells))
     return (f // world.shape[1], f % world.shape[1])

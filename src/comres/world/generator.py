@@ -150,7 +150,7 @@ def generate_building(
     mid = (c0 + c1) // 2
     return World(
         grid,
-        name=f"{scale}-{preset}",
+        name=f"{scale}-{preset}" + (f"-{rng}" if isinstance(rng, int | np.integer) else ""),
         entrance=(mid, 2),
         corridor_rows=(c0, c1),
         rooms=tuple(rooms),
