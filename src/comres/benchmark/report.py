@@ -337,7 +337,10 @@ def _detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str
         "steps / oracle",
     ]
     rows = []
-    for s in sorted(stats, key=lambda s: (s.task, _SCALE_ORDER.get(s.scale, 99), s.planner)):
+    for s in sorted(
+        stats,
+        key=lambda s: (s.task, _SCALE_ORDER.get(s.scale, 99), s.planner == ORACLE, s.planner),
+    ):
         rows.append(
             [
                 s.planner,
