@@ -161,7 +161,7 @@ def test_min_cost_skips_near_candidates_then_falls_back_to_frontier() -> None:
     # A tiny known pocket: every free cell is closer than min_cost, so AEP and the cache yield
     # nothing and the frontier fallback answers.
     g = np.full((30, 30), UNKNOWN, dtype=np.int8)
-    g[10:13, 10:13] = FREE
+    g[10:15, 10:15] = FREE  # every free cell within 3 moves (< min_cost 5) of the robot
     g.setflags(write=False)
     robots = (RobotState(id=0, position=(11, 11), heading=0.0, spec=RobotSpec()),)
     inp = CoordinationInput(step=0, global_map=g, robots=robots)
@@ -169,7 +169,9 @@ def test_min_cost_skips_near_candidates_then_falls_back_to_frontier() -> None:
     p.reset(n_robots=1, shape=g.shape, rng=0)
     plan = p.plan(inp)
     assert plan.diagnostics.fallbacks == 1
-    assert plan.waypoints[0][0] in {f.representative for f in inp.frontiers}
+    wp = plan.waypoints[0][0]
+    assert any((f.cells == wp).all(axis=1).any() for f in inp.frontiers)
+    assert (wp[0] - 11) ** 2 + (wp[1] - 11) ** 2 >= 1.5**2, "never a frontier already reached"
     idle = AEPDVC(frontier_fallback=False)
     idle.reset(n_robots=1, shape=g.shape, rng=0)
     assert idle.plan(inp).waypoints == {0: []}

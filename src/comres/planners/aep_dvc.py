@@ -47,6 +47,7 @@ from comres.planners.base import (
     Plan,
     PlanDiagnostics,
     RobotSpec,
+    nearest_frontier_goal,
 )
 from comres.planners.registry import register
 from comres.world.cells import FREE, OCCUPIED, Position
@@ -351,8 +352,7 @@ class AEPDVC(Coordinator):
                     )
         clusters = frontiers() if self.frontier_fallback else ()
         if clusters:  # computed only when needed: frontier extraction is the costly part
-            reps = np.array([f.representative for f in clusters], dtype=np.float64)
-            d2 = ((reps - np.asarray(here, dtype=np.float64)) ** 2).sum(axis=1)
-            rep = clusters[int(np.argmin(d2))].representative
-            return Selection((int(rep[0]), int(rep[1])), "frontier")
+            goal = nearest_frontier_goal(clusters, (int(here[0]), int(here[1])))
+            if goal is not None:
+                return Selection(goal, "frontier")
         return Selection(None, "idle")

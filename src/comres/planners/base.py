@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, ClassVar, Literal
@@ -36,6 +37,9 @@ __all__ = [
     "RobotSpec",
     "RobotState",
     "TaskSpec",
+    "frontier_goal",
+    "nearest_frontier_goal",
+    "nearest_frontier_waypoint",
 ]
 
 TaskKind = Literal["explore", "search"]
@@ -286,22 +290,43 @@ class Coordinator(ABC):
 
         The default is the paper's local backup controller: the frontier cluster of the robot's
         own map whose representative is nearest (Euclidean), ties to the lower cluster id.
-        Representatives already within the reached distance (1.5 cells) are skipped: going
-        there would not move the robot, and a robot that stands still never turns to see.
+        A representative within the reached distance (1.5 cells) is replaced by the cluster's
+        farthest cell (see :func:`frontier_goal`): going there would not move the robot.
         """
         return nearest_frontier_waypoint(inp)
 
 
+def frontier_goal(cluster: FrontierCluster, here: Position) -> Position | None:
+    """Where to send a robot at ``here`` for ``cluster``.
+
+    The representative, unless it lies within the reached distance (going there would not move
+    the robot); then the member cell farthest from the robot, if that one is beyond it.
+    """
+    r, c = cluster.representative
+    if (r - here[0]) ** 2 + (c - here[1]) ** 2 >= REACHED_DISTANCE**2:
+        return (int(r), int(c))
+    d2 = ((cluster.cells - np.asarray(here)) ** 2).sum(axis=1)
+    k = int(np.argmax(d2))
+    if d2[k] < REACHED_DISTANCE**2:
+        return None
+    return (int(cluster.cells[k, 0]), int(cluster.cells[k, 1]))
+
+
+def nearest_frontier_goal(clusters: Sequence[FrontierCluster], here: Position) -> Position | None:
+    """The :func:`frontier_goal` nearest to ``here`` (Euclidean) over ``clusters``, or None."""
+    best: Position | None = None
+    best_d2 = np.inf
+    for cluster in clusters:
+        goal = frontier_goal(cluster, here)
+        if goal is None:
+            continue
+        d2 = (goal[0] - here[0]) ** 2 + (goal[1] - here[1]) ** 2
+        if d2 < best_d2:
+            best, best_d2 = goal, d2
+    return best
+
+
 def nearest_frontier_waypoint(inp: LocalInput) -> list[Position]:
-    """The representative of the nearest frontier cluster in ``inp.own_map`` (or ``[]``)."""
-    clusters = inp.frontiers
-    if not clusters:
-        return []
-    reps = np.array([c.representative for c in clusters], dtype=float)
-    here = np.asarray(inp.robot.position, dtype=float)
-    d2 = ((reps - here) ** 2).sum(axis=1)
-    d2[d2 < REACHED_DISTANCE**2] = np.inf
-    best = int(np.argmin(d2))
-    if not np.isfinite(d2[best]):
-        return []
-    return [clusters[best].representative]
+    """The paper's backup controller on ``inp.own_map``: ``[nearest frontier goal]`` or ``[]``."""
+    goal = nearest_frontier_goal(inp.frontiers, inp.robot.position)
+    return [] if goal is None else [goal]

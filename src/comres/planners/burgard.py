@@ -32,6 +32,7 @@ import numpy as np
 from comres.perception.frontiers import FrontierCluster, frontier_mask
 from comres.planners._grid import GridGraph
 from comres.planners.base import (
+    REACHED_DISTANCE,
     CoordinationInput,
     Coordinator,
     LocalInput,
@@ -44,7 +45,7 @@ from comres.world.cells import OCCUPIED, UNKNOWN, Position
 __all__ = ["REACHED", "Burgard", "discount", "greedy_assignment"]
 
 #: A waypoint closer than this (Euclidean, cells) counts as reached in the simulator.
-REACHED = 1.5
+REACHED = REACHED_DISTANCE  # the simulator's reached test
 
 
 def discount(targets: np.ndarray, chosen: np.ndarray, max_range: float) -> np.ndarray:

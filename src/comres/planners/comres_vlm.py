@@ -382,6 +382,8 @@ class ComresPlanner(Coordinator):
 
     # -- the query loop -------------------------------------------------------------------
     def _wait(self, k: int, exc: TransientBackendError) -> float:
+        if getattr(self.backend, "name", "") == "replay":
+            return 0.0  # a recorded error: the wait already happened when it was recorded
         if exc.retry_after is not None:
             delay = min(self.backoff_cap, max(0.0, float(exc.retry_after)))
         else:
@@ -445,6 +447,10 @@ class ComresPlanner(Coordinator):
                 continue
             try:
                 parsed = parse_answer(resp.text)
+            except RecursionError:  # absurdly nested JSON: treat as invalid, never crash
+                rec.outcome, rec.detail = "invalid", "answer nested too deeply to parse"
+                req = replace(req, feedback=rec.detail, previous_answer=None)
+                continue
             except AnswerFormatError as exc:
                 rec.outcome, rec.detail = "invalid", str(exc)
                 req = replace(req, feedback=str(exc), previous_answer=resp.text or None)

@@ -34,6 +34,7 @@ import numpy as np
 import ortools
 
 from comres.planners.base import (
+    REACHED_DISTANCE,
     CoordinationInput,
     Coordinator,
     LocalInput,
@@ -60,7 +61,6 @@ from comres.world.cells import Position
 _ORTOOLS_VERSION = getattr(ortools, "__version__", "unknown")
 
 #: Euclidean distance (cells) within which a waypoint counts as reached (simulator value).
-REACHED_DISTANCE = 1.5
 
 __all__ = ["PRESETS", "RacerCoordinator", "round_robin_pairs"]
 

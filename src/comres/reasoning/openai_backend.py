@@ -183,6 +183,14 @@ class OpenAIBackend(Backend):
     ) -> None:
         if not model:
             raise ValueError("model must be a non-empty name")
+        if client is None:
+            try:
+                import openai  # noqa: F401  (fail here, once, not as fallbacks in every call)
+            except ImportError:
+                raise BackendConfigError(
+                    "the openai backend needs the openai package: pip install -e '.[vlm]'",
+                    kind="config",
+                ) from None
         if image_detail not in ("high", "low", "auto"):
             raise ValueError(f"image_detail must be high, low or auto, got {image_detail!r}")
         if not (timeout > 0):
