@@ -246,7 +246,7 @@ def run(args: argparse.Namespace) -> int:
     names = available_planners()
     if args.planner not in names:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
-    planner = make_planner(args.planner, **_planner_options(args))
+    planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
     n: int = args.robots or (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
@@ -323,6 +323,13 @@ def run(args: argparse.Namespace) -> int:
             "scale": label if args.map is None else None,
             "map": str(args.map or ""),
             "robots": result.n_robots,
+            "map_seed": (args.seed if args.map_seed is None else args.map_seed)
+            if args.map is None
+            else None,
+            "preset": args.preset if args.map is None else None,
+            "cell_size": args.cell_size if args.map is not None else None,
+            # what `comres run` needs to redo the episode (keys are never options)
+            "planner_options": _planner_options(args),
         }
     )
     if args.out is not None:
