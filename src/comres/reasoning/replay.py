@@ -100,8 +100,8 @@ def _clean(text: str) -> str:
     return scrub(text)
 
 
-def _error_record(exc: BackendError) -> dict[str, Any]:
-    rec: dict[str, Any] = {"message": _clean(str(exc))}
+def _error_record(exc: BaseException) -> dict[str, Any]:
+    rec: dict[str, Any] = {"message": _clean(f"{type(exc).__name__}: {exc}")}
     if isinstance(exc, TransientBackendError):
         rec.update({"class": "transient", "kind": exc.kind, "retry_after": exc.retry_after})
     elif isinstance(exc, FatalBackendError):
@@ -195,7 +195,7 @@ class RecordingBackend(Backend):
         }
         try:
             resp = self.inner.complete(req)
-        except BackendError as exc:
+        except Exception as exc:  # every failure, so a replay meets the same one
             rec["error"] = _error_record(exc)
             self._write(rec)
             raise
