@@ -380,3 +380,19 @@ def test_heterogeneous_team() -> None:
     bad = {**data, "maps": [{**tiny()["maps"][0], "robots": 3}]}
     with pytest.raises(ValueError, match="team lists 2"):
         load_maps(parse_experiment(bad))
+
+
+def test_local_prior_rule_matches_the_grounder(monkeypatch: pytest.MonkeyPatch) -> None:
+    import comres.benchmark.scenarios as scen
+
+    cfg = parse_experiment(tiny())
+    world = load_maps(cfg)[0].world
+    starts = build_scenarios(cfg, load_maps(cfg))[0].starts
+    grounded = prior_region_mask(world, PRIOR, starts)
+    monkeypatch.setattr(scen, "_ground_with_reasoner", lambda *a: None)
+    local = prior_region_mask(world, PRIOR, starts)
+    rows = np.nonzero(local)[0]
+    assert local.any() and rows.min() >= world.corridor_rows[1]  # bottom rooms only
+    assert np.nonzero(local)[1].mean() > np.nonzero(world.reachable)[1].mean()  # deep half
+    assert (local & grounded).sum() >= 0.8 * grounded.sum()  # the grounder is the stricter
+    assert prior_region_mask(world, "gibberish words", starts).sum() == world.reachable.sum()
