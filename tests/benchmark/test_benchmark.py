@@ -396,3 +396,54 @@ def test_local_prior_rule_matches_the_grounder(monkeypatch: pytest.MonkeyPatch) 
     assert np.nonzero(local)[1].mean() > np.nonzero(world.reachable)[1].mean()  # deep half
     assert (local & grounded).sum() >= 0.8 * grounded.sum()  # the grounder is the stricter
     assert prior_region_mask(world, "gibberish words", starts).sum() == world.reachable.sum()
+
+
+class _FakeRay:
+    """Synchronous stand-in with the few Ray calls the executor uses (Ray is not installed)."""
+
+    def __init__(self) -> None:
+        self.inited: dict | None = None
+
+    def is_initialized(self) -> bool:
+        return self.inited is not None
+
+    def init(self, **kw: object) -> None:
+        self.inited = dict(kw)
+
+    def put(self, obj: object) -> object:
+        return obj
+
+    def remote(self, **opts: object):
+        def deco(fn):
+            class _R:
+                @staticmethod
+                def remote(*args: object) -> object:
+                    return fn(*args)
+
+            return _R
+
+        return deco
+
+    def wait(self, refs: list, num_returns: int = 1) -> tuple[list, list]:
+        return refs[:num_returns], refs[num_returns:]
+
+    def get(self, ref: object) -> object:
+        return ref
+
+    def cancel(self, ref: object) -> None:
+        pass
+
+
+def test_ray_executor_plumbing(
+    monkeypatch: pytest.MonkeyPatch, serial_run: Path, tmp_path: Path
+) -> None:
+    fake = _FakeRay()
+    monkeypatch.setitem(sys.modules, "ray", fake)
+    run_experiment(
+        parse_experiment(tiny()), tmp_path, executor="ray", address="auto", progress=False
+    )
+    assert fake.inited is not None and fake.inited["address"] == "auto"
+    with ResultStore.open_existing(serial_run) as a, ResultStore.open_existing(tmp_path) as b:
+        ra = [deterministic_view(r) for r in a.episodes("tiny", with_result=True)]
+        rb = [deterministic_view(r) for r in b.episodes("tiny", with_result=True)]
+    assert ra == rb
