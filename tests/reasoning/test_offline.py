@@ -230,9 +230,45 @@ def test_geodesic_fields_respect_walls_and_unknown():
     assert np.isinf(geodesic_fields(g, [(0, 0)])[0, 0, 6])
 
 
+def test_exploration_values_use_the_near_field_radius():
+    g = corridor_map()
+    near = plan_structural(g, [(0, (19, 1))], starts=[(19, 1)])
+    wide = plan_structural(
+        g, [(0, (19, 1))], starts=[(19, 1)], config=StructuralConfig(explore_gain_radius=8)
+    )
+    assert sum(c.value for c in near.candidates) < sum(c.value for c in wide.candidates)
+    # with a prior the value is the prior mass within gain_radius: explore_gain_radius is unused
+    w = np.zeros(g.shape, np.float32)
+    w[23:, :] = 1.0
+    a = plan_structural(g, [(0, (19, 1))], starts=[(19, 1)], weights=w)
+    b = plan_structural(
+        g,
+        [(0, (19, 1))],
+        starts=[(19, 1)],
+        weights=w,
+        config=StructuralConfig(explore_gain_radius=8),
+    )
+    assert [c.value for c in a.candidates] == [c.value for c in b.candidates]
+
+
+def test_route_extension_chains_the_next_region_behind_the_first():
+    g = tee_map()
+    short = plan_structural(g, [(0, (29, 19))]).waypoints[0]
+    long = plan_structural(g, [(0, (29, 19))], config=StructuralConfig(route_horizon=100))
+    wps = long.waypoints[0]
+    assert len(short) == 1 and wps[0] == short[0]
+    assert len(wps) == 2 and np.sign(wps[0][1] - 20) != np.sign(wps[1][1] - 20)
+    capped = StructuralConfig(route_horizon=100, max_waypoints=1)
+    assert plan_structural(g, [(0, (29, 19))], config=capped).waypoints[0] == short
+
+
 def test_bad_options_raise():
     with pytest.raises(ValueError, match="max_waypoints"):
         StructuralConfig(max_waypoints=0)
+    with pytest.raises(ValueError, match="explore_gain_radius"):
+        StructuralConfig(explore_gain_radius=0)
+    with pytest.raises(ValueError, match="route_horizon"):
+        StructuralConfig(route_horizon=-1.0)
     with pytest.raises(ValueError, match="option"):
         OfflineReasoner(no_such_option=1)
     with pytest.raises(ValueError, match="schema"):

@@ -30,7 +30,7 @@ the VLM does well, made explicit:
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import tcod.path
@@ -56,6 +56,7 @@ class StructuralConfig:
 
     max_waypoints: int = 6
     gain_radius: int = 8
+    explore_gain_radius: int = 4
     tile: int = 8
     group_radius: float = 12.0
     prior_floor: float = 0.05
@@ -67,18 +68,22 @@ class StructuralConfig:
     stale_radius: float = 2.5
     via_spacing: int = 25
     geodesic_gain: bool = True
+    route_horizon: float = 0.0
+    route_rounds: int = 3
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
             raise ValueError(f"max_waypoints must be >= 1, got {self.max_waypoints}")
-        if self.gain_radius < 1 or self.tile < 2:
-            raise ValueError("gain_radius must be >= 1 and tile >= 2")
+        if self.gain_radius < 1 or self.explore_gain_radius < 1 or self.tile < 2:
+            raise ValueError("gain_radius and explore_gain_radius must be >= 1 and tile >= 2")
         if not (0.0 <= self.prior_floor <= 1.0):
             raise ValueError(f"prior_floor must lie in [0, 1], got {self.prior_floor}")
         if not (0.0 < self.share_decay <= 1.0):
             raise ValueError(f"share_decay must lie in (0, 1], got {self.share_decay}")
         if self.unknown_cost < 1.0 or self.cost_offset <= 0 or self.group_radius <= 0:
             raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
+        if self.route_horizon < 0 or self.route_rounds < 0:
+            raise ValueError("route_horizon and route_rounds must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -169,6 +174,8 @@ def _candidates(
     cfg: StructuralConfig,
     starts: Sequence[Position] = (),
 ) -> tuple[list[Candidate], np.ndarray]:
+    if weights is None:  # exploration: the near field, what one look from there reveals
+        cfg = replace(cfg, gain_radius=cfg.explore_gain_radius)
     unknown = grid == UNKNOWN
     w = np.ones(grid.shape, np.float32) if weights is None else weights.astype(np.float32)
     value_map = unknown * (cfg.prior_floor + (1.0 - cfg.prior_floor) * w)
@@ -295,6 +302,63 @@ def _add_via_points(
                 via.append(cell)
         if via:
             out[rid] = (via[: cfg.max_waypoints - 1] + wps)[: cfg.max_waypoints]
+
+
+def _extend_routes(
+    out: dict[int, list[Position]],
+    pos: Sequence[Position],
+    ids: Sequence[int],
+    grid: np.ndarray,
+    cands: list[Candidate],
+    labels: np.ndarray,
+    reg_value: np.ndarray,
+    taken: set[int],
+    cfg: StructuralConfig,
+) -> None:
+    """Chain further regions behind each robot's route until it is about ``route_horizon``
+    moves long (off by default: measured worse, see docs/offline-reasoner.md).
+
+    Each round is one more ``linear_sum_assignment`` of the robots whose routes are short over
+    the regions nobody has yet, from the ends of their routes, with utility
+    ``value / (route length + d_geo(end, region) + cost_offset)``.
+    """
+    cells = np.array([c.cell for c in cands])
+    free = [r for r in range(reg_value.size) if r not in taken]
+    length = np.zeros(len(ids))
+    for k, (rid, here) in enumerate(zip(ids, pos, strict=True)):
+        route = np.array([here] + [p for p in out[rid] if p != here], float)
+        length[k] = float(np.hypot(*np.diff(route, axis=0).T).sum())
+    for _ in range(cfg.route_rounds):
+        active = [
+            k
+            for k, rid in enumerate(ids)
+            if length[k] < cfg.route_horizon and len(out[rid]) < cfg.max_waypoints
+        ]
+        if not active or not free:
+            return
+        fields = geodesic_fields(
+            grid, [out[ids[k]][-1] for k in active], unknown_cost=cfg.unknown_cost
+        )
+        d = fields[:, cells[:, 0], cells[:, 1]].astype(np.float64)  # (A, N)
+        d_reg = np.stack([d[:, labels == r].min(axis=1) for r in free], axis=1)
+        util = reg_value[free][None, :] / (length[active][:, None] + d_reg + cfg.cost_offset)
+        util[~np.isfinite(util)] = 0.0
+        rows, cols = linear_sum_assignment(util, maximize=True)
+        used = []
+        for a, j in zip(rows, cols, strict=True):
+            if util[a, j] <= 0:
+                continue
+            k = active[a]
+            idx = np.flatnonzero(labels == free[j])
+            idx = idx[np.argsort(d[a, idx], kind="stable")]
+            base = [p for p in out[ids[k]] if p != pos[k]]
+            room = cfg.max_waypoints - len(base)
+            out[ids[k]] = base + [cands[int(i)].cell for i in idx[:room]]
+            length[k] += float(d[a, idx[0]])
+            used.append(free[j])
+        if not used:
+            return
+        free = [r for r in free if r not in used]
 
 
 def _group(cands: list[Candidate], grid: np.ndarray, cfg: StructuralConfig) -> np.ndarray:
@@ -426,6 +490,8 @@ def plan_structural(
             mine.sort(key=lambda j: (d_rc[i, j], cands[j].cell))
             if mine:
                 out[ids[i]] = [cands[j].cell for j in mine[: cfg.max_waypoints]]
+    if cfg.route_horizon > 0 and cfg.route_rounds > 0:
+        _extend_routes(out, pos, ids, grid, cands, labels, reg_value, set(region_of.values()), cfg)
     if cfg.via_spacing > 0 and starts:
         _add_via_points(out, pos, ids, grid, starts, cfg)
     srcs = sorted({c.source for c in cands})
