@@ -12,7 +12,8 @@ the VLM does well, made explicit:
    it, each unknown cell weighted by the grounded prior (``prior_floor + (1 - prior_floor) w``,
    so that without a prior it is plain exploration and with one the likely region dominates
    until it is seen, after which the robots sweep outward), plus the cluster size (larger
-   frontier clusters first).
+   frontier clusters first). In exploration (no informative prior) the radius is
+   ``explore_gain_radius``: the near field, what one look from the candidate reveals.
 3. **Regions** — candidates within geodesic distance ``group_radius`` of one another form one
    region (a room, a stretch of corridor, a branch of the skeleton): two robots are not sent to
    expand the same region unless it is worth it.
