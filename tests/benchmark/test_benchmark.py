@@ -382,14 +382,15 @@ def test_heterogeneous_team() -> None:
         load_maps(parse_experiment(bad))
 
 
-def test_local_prior_rule_matches_the_grounder(monkeypatch: pytest.MonkeyPatch) -> None:
-    import comres.benchmark.scenarios as scen
+def test_benchmark_prior_rule_agrees_with_the_grounder() -> None:
+    from comres.reasoning.prior import ground_prior
 
     cfg = parse_experiment(tiny())
     world = load_maps(cfg)[0].world
     starts = build_scenarios(cfg, load_maps(cfg))[0].starts
-    grounded = prior_region_mask(world, PRIOR, starts)
-    monkeypatch.setattr(scen, "_ground_with_reasoner", lambda *a: None)
+    known = np.where(world.free, 0, 100).astype(np.int8)
+    weights = ground_prior(PRIOR, known, tuple(starts), corridor_hint=world.corridor_rows).weights
+    grounded = world.reachable & (weights >= 0.5 * weights.max())
     local = prior_region_mask(world, PRIOR, starts)
     rows = np.nonzero(local)[0]
     assert local.any() and rows.min() >= world.corridor_rows[1]  # bottom rooms only

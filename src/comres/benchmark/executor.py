@@ -160,14 +160,22 @@ def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
         coverage=task.coverage,
         c_max=job.c_max,
     )
-    planner = make_planner(job.planner_name, **job.options)
+    episode = f"{job.planner}__{job.task['kind']}__{job.map_id}__{job.start}__{job.repeat}"
+    options = dict(job.options)
+    if options.get("cassette"):  # one cassette per episode: workers never share a file
+        base = Path(str(options["cassette"]))
+        options["cassette"] = str(base.with_name(f"{base.stem}__{episode}{base.suffix}"))
+    planner = make_planner(job.planner_name, **options)
     log_path = None
     if job.log_dir:
         Path(job.log_dir).mkdir(parents=True, exist_ok=True)
-        log_path = Path(job.log_dir) / (
-            f"{job.planner}__{job.task['kind']}__{job.map_id}__{job.start}__{job.repeat}.jsonl"
-        )
-    res = run_episode(world, planner, config, log_path=log_path)
+        log_path = Path(job.log_dir) / f"{episode}.jsonl"
+    try:
+        res = run_episode(world, planner, config, log_path=log_path)
+    finally:
+        close = getattr(planner, "close", None)
+        if callable(close):
+            close()
     d = res.to_dict()
     cs = list(res.coordination_seconds)
     paths = list(res.path_lengths)

@@ -162,7 +162,15 @@ def _load_paper_dir(
     if not d.is_dir():
         raise ValueError(f"paper map directory {d} does not exist")
     pat = re.compile(r"^generated_(?P<scale>[a-z]+)_map_(?P<i>\d+)\.npy$")
-    found = {int(m["i"]): f for f in sorted(d.iterdir()) if (m := pat.match(f.name)) is not None}
+    matches = [(m, f) for f in sorted(d.iterdir()) if (m := pat.match(f.name)) is not None]
+    if any(m["scale"] == group.scale for m, _ in matches):  # a folder may hold several scales
+        matches = [(m, f) for m, f in matches if m["scale"] == group.scale]
+    elif len({m["scale"] for m, _ in matches}) > 1:
+        raise ValueError(
+            f"{d} holds maps of several scales and none named {group.scale!r}; "
+            "name the map group after one of them"
+        )
+    found = {int(m["i"]): f for m, f in matches}
     if not found:
         raise ValueError(f"{d} holds no generated_<scale>_map_<i>.npy files")
     wanted = sorted(found) if indices is None else indices
@@ -195,18 +203,14 @@ _SIDE_WORDS = {
 def prior_region_mask(world: World, prior: str, starts: Sequence[Position]) -> np.ndarray:
     """Reachable free cells inside the region a prior names, ``(H, W)`` bool.
 
-    Uses :func:`comres.reasoning.prior.ground_prior` when available (cells weighing at least
-    half the maximum). Otherwise a local rule for the paper's phrasing: "bottom"/"top" (and
+    A rule of the benchmark's own, deliberately independent of the prior grounding the COMRES
+    planner uses (so the scenario cannot reward that grounding's quirks): "bottom"/"top" (and
     lower/upper, south/north) pick the rooms on that side of the corridor in the rendered
     orientation (row 0 at the top: bottom = larger rows); "deep"/"far" keeps the half of the
     building farthest (geodesic) from the starts; "room" restricts to rooms. Words combine by
     intersection. An empty result falls back to all reachable free cells.
     """
     reach = world.reachable
-    grounded = _ground_with_reasoner(world, prior, starts)
-    if grounded is not None:
-        region = reach & (grounded >= 0.5 * grounded.max()) if grounded.max() > 0 else reach
-        return region if region.any() else reach
     text = prior.lower()
     words = set(re.findall(r"[a-z]+", text))
     region = reach.copy()
@@ -228,25 +232,6 @@ def prior_region_mask(world: World, prior: str, starts: Sequence[Position]) -> n
         cut = 0.5 * np.nanmax(depth)
         region &= np.nan_to_num(depth, nan=-1.0) >= cut
     return region if region.any() else reach
-
-
-def _ground_with_reasoner(
-    world: World, prior: str, starts: Sequence[Position]
-) -> np.ndarray | None:
-    import importlib
-
-    try:
-        prior_mod = importlib.import_module("comres.reasoning.prior")
-    except ImportError:
-        return None
-    fn = getattr(prior_mod, "ground_prior", None)
-    if fn is None:
-        return None
-    known = np.where(world.free, 0, 100).astype(np.int8)
-    res = fn(prior, known, tuple(starts), corridor_hint=world.corridor_rows)
-    weights = getattr(res, "weights", res)
-    arr = np.asarray(weights, dtype=np.float64)
-    return arr if arr.shape == world.shape else None
 
 
 def _side_rooms(world: World, side: str) -> np.ndarray | None:
