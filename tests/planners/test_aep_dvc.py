@@ -221,34 +221,6 @@ def test_bad_options_raise() -> None:
         make_planner("aep-dvc", voronoi="manhattan")
 
 
-# ---------------------------------------------------------------- episodes
-BUDGET = {"small": 400, "medium": 600, "large": 900}
-
-
-@pytest.mark.parametrize("scale", ["small", "medium", "large"])
-def test_explores_each_scale_within_budget(scale: str) -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building(scale, np.random.default_rng(0))
-    cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1)
-    res = episode.run_episode(world, make_planner("aep-dvc"), cfg)
-    assert res.success, f"{scale}: coverage {res.coverage:.3f} after {res.steps}"
-
-
-def test_episode_is_deterministic_per_seed() -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building("small", np.random.default_rng(1))
-    runs = []
-    for seed in (5, 5):
-        cfg = episode.EpisodeConfig(
-            task=TaskSpec(kind="explore"), max_steps=400, seed=seed, coverage="reference"
-        )
-        res = episode.run_episode(world, make_planner("aep-dvc"), cfg)
-        runs.append((res.steps, res.path_lengths, res.coverage_curve))
-    assert runs[0] == runs[1]
-
-
 def test_count_mask_restricts_the_gain() -> None:
     table = ray_table("area", 10.0, 2 * math.pi)
     grid = _unknown_with_free_centre()

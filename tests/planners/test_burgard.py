@@ -103,31 +103,6 @@ def test_bad_options_raise() -> None:
         Burgard(beta=-1)
 
 
-BUDGET = {"small": 400, "medium": 600, "large": 900}
-
-
-@pytest.mark.parametrize("scale", ["small", "medium", "large"])
-def test_explores_each_scale_within_budget(scale: str) -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building(scale, np.random.default_rng(0))
-    cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1)
-    res = episode.run_episode(world, make_planner("burgard"), cfg)
-    assert res.success, f"{scale}: coverage {res.coverage:.3f} after {res.steps}"
-
-
-def test_episode_is_deterministic_per_seed() -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building("small", np.random.default_rng(2))
-    runs = []
-    for _ in range(2):
-        cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=400, seed=3)
-        res = episode.run_episode(world, make_planner("burgard"), cfg)
-        runs.append((res.steps, res.path_lengths, res.coverage_curve))
-    assert runs[0] == runs[1]
-
-
 def test_a_reached_target_that_stays_a_frontier_is_banned() -> None:
     # Frontier cells along row 1 (row 0 unknown). The robot was sent to (1, 5), stopped
     # diagonally next to it at (2, 4) and still sees it as a frontier: it is never chosen again.

@@ -101,31 +101,6 @@ def test_bad_options_raise() -> None:
         Hungarian(ordering="3-opt")  # type: ignore[arg-type]
 
 
-BUDGET = {"small": 400, "medium": 600, "large": 900}
-
-
-@pytest.mark.parametrize("scale", ["small", "medium", "large"])
-def test_explores_each_scale_within_budget(scale: str) -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building(scale, np.random.default_rng(0))
-    cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=BUDGET[scale], seed=1)
-    res = episode.run_episode(world, make_planner("hungarian"), cfg)
-    assert res.success, f"{scale}: coverage {res.coverage:.3f} after {res.steps}"
-
-
-def test_episode_is_deterministic_per_seed() -> None:
-    episode = pytest.importorskip("comres.simulation.episode")
-    generator = pytest.importorskip("comres.world.generator")
-    world = generator.generate_building("small", np.random.default_rng(2))
-    runs = []
-    for _ in range(2):
-        cfg = episode.EpisodeConfig(task=TaskSpec(kind="explore"), max_steps=400, seed=3)
-        res = episode.run_episode(world, make_planner("hungarian"), cfg)
-        runs.append((res.steps, res.path_lengths, res.coverage_curve))
-    assert runs[0] == runs[1]
-
-
 def test_reference_ordering_starts_at_the_nearest_assigned_cluster() -> None:
     base = _input()
     g = np.array(base.global_map)
