@@ -19,6 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 import tcod.path
 
+from comres.sensing.sensor import ray_table
 from comres.world.cells import Position
 from comres.world.world import GUARANTEED_RADIUS, World
 
@@ -105,31 +106,8 @@ def target_visibility_mask(world: World, target: Position, sensor_range: float) 
 
 def _rays(sensor_range: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(offsets (K,2), line cells (K,L,2), before (K,L))`` of the simulator's sensor."""
-    try:
-        from comres.sensing.sensor import ray_table
-    except ImportError:  # pragma: no cover - the sensor ships with the package
-        return _own_rays(sensor_range)
     table = ray_table(sensor_range)
     return table.targets, table.cells, table.before
-
-
-def _own_rays(sensor_range: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    from skimage.draw import line as draw_line
-
-    r = int(np.floor(sensor_range))
-    dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
-    dist = np.hypot(dr, dc)
-    keep = (dist >= 0.5) & (dist <= sensor_range)
-    targets = np.stack([dr[keep], dc[keep]], axis=1).astype(np.int64)
-    lines = [np.stack(draw_line(0, 0, int(a), int(b)), axis=1)[1:] for a, b in targets]
-    longest = max(len(x) for x in lines)
-    cells = np.empty((len(lines), longest, 2), dtype=np.int64)
-    before = np.zeros((len(lines), longest), dtype=bool)
-    for k, ln in enumerate(lines):
-        cells[k, : len(ln)] = ln
-        cells[k, len(ln) :] = ln[-1]
-        before[k, : len(ln) - 1] = True
-    return targets, cells, before
 
 
 def oracle_search_steps(
