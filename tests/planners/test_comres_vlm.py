@@ -9,7 +9,6 @@ repairs counted and that the plan (or the episode) completes.
 from __future__ import annotations
 
 import json
-import os
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -31,13 +30,6 @@ from comres.reasoning.replay import ReplayBackend
 KEY = "sk-proj-TESTKEY-0123456789abcdefghij"
 GOOD = {"0": [[12, 4], [15, 8]], "1": [[3, 25]]}
 GOOD_TEXT = json.dumps({"assignments": GOOD})
-
-
-@pytest.fixture(autouse=True)
-def _no_openai_env(monkeypatch: pytest.MonkeyPatch) -> None:
-    for k in list(os.environ):
-        if k.startswith("OPENAI_"):
-            monkeypatch.delenv(k)
 
 
 @pytest.fixture

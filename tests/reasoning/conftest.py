@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Iterator
 
 import pytest
@@ -10,13 +9,6 @@ from fake_openai import FakeOpenAI
 from reasoning_maps import tiny_input
 
 from comres.planners.base import CoordinationInput
-
-
-@pytest.fixture(autouse=True)
-def _no_openai_env(monkeypatch: pytest.MonkeyPatch) -> None:
-    for k in list(os.environ):
-        if k.startswith("OPENAI_"):
-            monkeypatch.delenv(k)
 
 
 @pytest.fixture
