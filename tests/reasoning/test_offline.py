@@ -193,11 +193,13 @@ def test_uniform_weights_equal_exploration():
     assert a.waypoints == b.waypoints
 
 
-def test_waypoints_ordered_along_the_branch():
+@pytest.mark.parametrize("joint", ["assignment", "tours"])
+def test_waypoints_ordered_along_the_branch(joint):
     g = np.full((5, 60), OCCUPIED, np.int8)
     g[1:4, 1:59] = UNKNOWN
     g[1:4, 1:6] = FREE
-    cfg = StructuralConfig(max_waypoints=4, corridor_spacing=10)
+    # a 3-cell corridor shows little per look: value it enough for a route down it
+    cfg = StructuralConfig(max_waypoints=4, corridor_spacing=10, joint=joint, tour_prize=1.0)
     plan = plan_structural(g, [(0, (2, 2))], starts=[(2, 2)], config=cfg)
     cols = [c for _, c in plan.waypoints[0]]
     assert cols == sorted(cols) and len(cols) >= 2
@@ -232,9 +234,13 @@ def test_geodesic_fields_respect_walls_and_unknown():
 
 def test_exploration_values_use_the_near_field_radius():
     g = corridor_map()
-    near = plan_structural(g, [(0, (19, 1))], starts=[(19, 1)])
+    geo = StructuralConfig(gain_model="geodesic")
+    near = plan_structural(g, [(0, (19, 1))], starts=[(19, 1)], config=geo)
     wide = plan_structural(
-        g, [(0, (19, 1))], starts=[(19, 1)], config=StructuralConfig(explore_gain_radius=8)
+        g,
+        [(0, (19, 1))],
+        starts=[(19, 1)],
+        config=StructuralConfig(gain_model="geodesic", explore_gain_radius=8),
     )
     assert sum(c.value for c in near.candidates) < sum(c.value for c in wide.candidates)
     # with a prior the value is the prior mass within gain_radius: explore_gain_radius is unused
@@ -251,24 +257,17 @@ def test_exploration_values_use_the_near_field_radius():
     assert [c.value for c in a.candidates] == [c.value for c in b.candidates]
 
 
-def test_route_extension_chains_the_next_region_behind_the_first():
-    g = tee_map()
-    short = plan_structural(g, [(0, (29, 19))]).waypoints[0]
-    long = plan_structural(g, [(0, (29, 19))], config=StructuralConfig(route_horizon=100))
-    wps = long.waypoints[0]
-    assert len(short) == 1 and wps[0] == short[0]
-    assert len(wps) == 2 and np.sign(wps[0][1] - 20) != np.sign(wps[1][1] - 20)
-    capped = StructuralConfig(route_horizon=100, max_waypoints=1)
-    assert plan_structural(g, [(0, (29, 19))], config=capped).waypoints[0] == short
-
-
 def test_bad_options_raise():
     with pytest.raises(ValueError, match="max_waypoints"):
         StructuralConfig(max_waypoints=0)
     with pytest.raises(ValueError, match="explore_gain_radius"):
         StructuralConfig(explore_gain_radius=0)
-    with pytest.raises(ValueError, match="route_horizon"):
-        StructuralConfig(route_horizon=-1.0)
+    with pytest.raises(ValueError, match="tour_horizon"):
+        StructuralConfig(tour_horizon=-1.0)
+    with pytest.raises(ValueError, match="joint"):
+        StructuralConfig(joint="greedy")
+    with pytest.raises(ValueError, match="gain_model"):
+        StructuralConfig(gain_model="box")
     with pytest.raises(ValueError, match="option"):
         OfflineReasoner(no_such_option=1)
     with pytest.raises(ValueError, match="schema"):
@@ -328,7 +327,8 @@ def test_episode_search_with_the_paper_prior_goes_to_the_bottom_rooms():
 
 
 def test_unknown_space_behind_a_known_wall_adds_no_value():
-    from comres.reasoning.structural import Candidate, _geodesic_gain
+    from comres.reasoning.candidates import _geodesic_gain
+    from comres.reasoning.structural import Candidate
 
     g = np.full((21, 21), UNKNOWN, np.int8)
     g[10, :] = FREE

@@ -49,6 +49,15 @@ def schema_limits(schema: Mapping[str, Any]) -> tuple[list[int], int, bool]:
     return ids, k, "frontier_ids" in schema.get("properties", {})
 
 
+def _skeleton_ends(inp: Any) -> list[tuple[int, int]]:
+    """End points of the skeleton graph of ``inp`` (built without the frontier attachment, so
+    that the frontier list stays uncomputed when the view hides it)."""
+    from comres.perception.skeleton import build_skeleton_graph
+
+    graph = build_skeleton_graph(inp.skeleton, inp.global_map, ())
+    return [n.position for n in graph.end_points]
+
+
 @register_backend("offline")
 class OfflineReasoner(Backend):
     """Deterministic structural reasoner behind the :class:`Backend` interface.
@@ -83,7 +92,9 @@ class OfflineReasoner(Backend):
         ids, k_max, with_fids = schema_limits(req.schema)
         inp = req.inp
         sw = req.switches
-        frontiers = [(c.representative, c.size) for c in inp.frontiers] if sw.frontiers else None
+        frontiers = (
+            [(c.representative, c.size, c.cells) for c in inp.frontiers] if sw.frontiers else None
+        )
         weights = req.prior_weights if sw.prior else None
         if weights is not None:
             weights = np.asarray(weights, np.float32)
@@ -96,6 +107,7 @@ class OfflineReasoner(Backend):
             weights=weights,
             starts=inp.start_positions or tuple(r.position for r in inp.robots),
             config=cfg,
+            skeleton_ends=_skeleton_ends(inp) if sw.skeleton and not sw.frontiers else None,
         )
         wps = {i: plan.waypoints.get(i, []) for i in ids}
         for i in ids:  # the schema asks for at least one waypoint per robot

@@ -98,8 +98,8 @@ class Layout:
     def depth_field(self, word: str) -> np.ndarray:
         """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance)."""
         d = self.depth
-        if word == "deep":
-            return ramp(d, 0.45, 0.65)
+        if word == "deep":  # the farther half: membership 0.5 at half the depth
+            return ramp(d, 0.4, 0.6)
         if word == "far":
             return ramp(d, 0.7, 0.85)
         if word == "mid":
@@ -183,25 +183,56 @@ def _band_from_map(grid: np.ndarray, axis: Axis, rs: int, cs: int) -> tuple[int,
     return None
 
 
-def _walled(line: np.ndarray, lo: int, hi: int) -> bool:
-    """Whether the run ``lo..hi-1`` ends at a known wall on both sides (not at the border)."""
-    return bool(lo > 0 and hi < len(line) and line[lo - 1] == OCCUPIED and line[hi] == OCCUPIED)
+def _run_lengths(free: np.ndarray, axis: int) -> np.ndarray:
+    """``(H, W)`` length of the free run through every cell along ``axis`` (0 = down the
+    rows, 1 = along the columns); 0 off ``free``."""
+    structure = np.zeros((3, 3), bool)
+    structure[1, :] = axis == 1
+    structure[:, 1] = axis == 0
+    structure[1, 1] = True
+    labels, _ = ndimage.label(free, structure=structure)
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    out: np.ndarray = sizes[labels]
+    return out
 
 
-def _axis_from_map(grid: np.ndarray, rs: int, cs: int) -> Axis | None:
-    """The corridor runs along the free run through the start when the run across it ends at
-    walls on both sides (its width) and is at most half as long (None when the map does not
-    tell yet, e.g. at step 0 when only a sensor cone is known)."""
-    if grid[rs, cs] != FREE:
+def _seed_from_runs(
+    grid: np.ndarray, pts: np.ndarray, radius: int, min_run: int
+) -> tuple[int, int, Axis] | None:
+    """The cell near the starts on the longest free run, and that run's direction.
+
+    Several robots at an entrance often straddle a doorway, where the run through the median
+    start is the way into a room, not the corridor. Among the known free cells within
+    ``radius`` (Chebyshev) of any start, the corridor is the longest straight free run; it is
+    trusted once it is at least ``min_run`` cells (longer than one sensor cone) and twice the
+    longest run across it, measured on the free space eroded by one cell.
+    """
+    # eroded once: a doorway (two cells wide) no longer joins a room to the corridor, so
+    # aligned doors do not make a long run across it
+    free = ndimage.binary_erosion(grid == FREE, structure=np.ones((3, 3), bool))
+    near = np.zeros_like(free)
+    _h, _w = grid.shape
+    for r, c in np.round(pts).astype(int):
+        near[max(0, r - radius) : r + radius + 1, max(0, c - radius) : c + radius + 1] = True
+    cand = free & near
+    if not cand.any():
         return None
-    v_lo, v_hi, _ = _run(grid[:, cs], rs)
-    h_lo, h_hi, _ = _run(grid[rs, :], cs)
-    v_len, h_len = v_hi - v_lo, h_hi - h_lo
-    if _walled(grid[:, cs], v_lo, v_hi) and h_len >= 2 * v_len:
-        return "horizontal"
-    if _walled(grid[rs, :], h_lo, h_hi) and v_len >= 2 * h_len:
-        return "vertical"
-    return None
+    along_c = np.where(cand, _run_lengths(free, 1), 0)
+    along_r = np.where(cand, _run_lengths(free, 0), 0)
+    best_h, best_v = int(along_c.max()), int(along_r.max())
+    if best_h >= max(min_run, 2 * best_v):
+        axis: Axis = "horizontal"
+        runs = along_c
+    elif best_v >= max(min_run, 2 * best_h):
+        axis = "vertical"
+        runs = along_r
+    else:
+        return None
+    rows, cols = np.nonzero(runs == runs.max())
+    cen = pts.mean(axis=0)
+    k = int(np.argmin((rows - cen[0]) ** 2 + (cols - cen[1]) ** 2))
+    return int(rows[k]), int(cols[k]), axis
 
 
 def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: Any = None) -> Layout:
@@ -227,7 +258,10 @@ def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: An
         axis, lo, hi = _parse_hint(corridor_hint)
         origin = cen_c if axis == "horizontal" else cen_r
         return Layout(grid, axis, (lo, hi), origin, "hint", tuple(notes))
-    axis_m = _axis_from_map(grid, rs, cs)
+    axis_m: Axis | None = None
+    seed = _seed_from_runs(grid, pts, radius=5, min_run=12)
+    if seed is not None:
+        rs, cs, axis_m = seed
     if axis_m is None:
         reach_c = max(cen_c, w - 1 - cen_c)
         reach_r = max(cen_r, h - 1 - cen_r)
@@ -247,8 +281,10 @@ def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: An
             lo, hi = min(lo, run_lo), max(hi, run_hi)
         band = (lo, hi)
     n_cross = h if axis == "horizontal" else w
-    lo = max(0, min(band[0], int(cross_pts.min())))
-    hi = min(n_cross, max(band[1], int(cross_pts.max()) + 1))
+    lo, hi = band
+    if source != "map":  # a guessed band holds the starts; one read off walls stays as read
+        lo, hi = min(lo, int(cross_pts.min())), max(hi, int(cross_pts.max()) + 1)
+    lo, hi = max(0, lo), min(n_cross, hi)
     origin = cen_c if axis == "horizontal" else cen_r
     return Layout(grid, axis, (lo, hi), origin, source, tuple(notes))
 

@@ -1,0 +1,278 @@
+"""Where the structural reasoner could send a robot, and what each place is worth.
+
+Candidates: frontier cluster representatives (when the view shows them) or boundary tiles
+(when it does not: what a model looking at the image has to do), corridor continuation
+points, skeleton branch tips (when the skeleton is shown and the frontier list is not) and,
+with an informative prior, unknown cells of the likely region. Values: in exploration the
+unknown cells one all-round look from the candidate would reveal (``gain_model="visible"``),
+with a prior the prior-weighted unknown mass within geodesic distance ``gain_radius``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+import numpy as np
+from scipy import ndimage
+
+from comres.reasoning.structural_config import Candidate, StructuralConfig, geodesic_fields
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
+
+__all__ = ["build_candidates", "corridor_points", "move_off_robots", "skeleton_tips"]
+
+
+def _box_sum(a: np.ndarray, radius: int) -> np.ndarray:
+    size = 2 * radius + 1
+    out: np.ndarray = ndimage.uniform_filter(a.astype(np.float64), size=size, mode="constant")
+    return (out * size * size).astype(np.float32)
+
+
+def _boundary(grid: np.ndarray) -> np.ndarray:
+    unknown = grid == UNKNOWN
+    near = np.zeros_like(unknown)
+    near[1:, :] |= unknown[:-1, :]
+    near[:-1, :] |= unknown[1:, :]
+    near[:, 1:] |= unknown[:, :-1]
+    near[:, :-1] |= unknown[:, 1:]
+    out: np.ndarray = (grid == FREE) & near
+    return out
+
+
+def _tile_reps(mask: np.ndarray, tile: int) -> list[tuple[Position, int]]:
+    """Per tile of ``tile`` x ``tile`` cells holding mask cells: the one nearest the tile's
+    mask centroid (ties row-major) and the count."""
+    rows, cols = np.nonzero(mask)
+    if rows.size == 0:
+        return []
+    w_tiles = (mask.shape[1] + tile - 1) // tile
+    key = (rows // tile) * w_tiles + cols // tile
+    order = np.lexsort((cols, rows, key))
+    rows, cols, key = rows[order], cols[order], key[order]
+    starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    ends = np.r_[starts[1:], key.size]
+    out = []
+    for s, e in zip(starts, ends, strict=True):
+        rr, cc = rows[s:e], cols[s:e]
+        d2 = (rr - rr.mean()) ** 2 + (cc - cc.mean()) ** 2
+        k = int(np.argmin(d2))
+        out.append(((int(rr[k]), int(cc[k])), int(e - s)))
+    return out
+
+
+def build_candidates(
+    grid: np.ndarray,
+    frontiers: Sequence[tuple[Position, int]] | None,
+    weights: np.ndarray | None,
+    reachable: np.ndarray,
+    cfg: StructuralConfig,
+    starts: Sequence[Position] = (),
+    skeleton_ends: Sequence[Position] | None = None,
+) -> list[Candidate]:
+    """Every candidate with its value (those worth nothing are left out).
+
+    Parameters
+    ----------
+    grid : (H, W) ndarray of int8
+    frontiers : sequence of ((row, col), size) or None
+        None: boundary tiles instead.
+    weights : (H, W) ndarray of float32 or None
+        Informative prior weights, or None in exploration.
+    reachable : (H, W) bool
+        Cells some robot can reach (unknown passable).
+    cfg : StructuralConfig
+    starts : sequence of (row, col)
+        For the corridor continuation.
+    skeleton_ends : sequence of (row, col) or None
+        Skeleton end points (tips next to unknown space become candidates).
+    """
+    if weights is None:  # exploration: the near field, what one look from there reveals
+        cfg = replace(cfg, gain_radius=cfg.explore_gain_radius)
+    unknown = grid == UNKNOWN
+    w = np.ones(grid.shape, np.float32) if weights is None else weights.astype(np.float32)
+    value_map = unknown * (cfg.prior_floor + (1.0 - cfg.prior_floor) * w)
+    if weights is None:
+        value_map = unknown.astype(np.float32)
+    gain = _box_sum(value_map, cfg.gain_radius)
+    cands: list[Candidate] = []
+    if frontiers is not None:
+        pts = [(p, s, "frontier") for p, s in frontiers]
+    else:
+        pts = [(p, s, "boundary") for p, s in _tile_reps(_boundary(grid), cfg.tile)]
+    for p, size, src in pts:
+        if reachable[p]:
+            wp = 1.0 if weights is None else float(w[p])
+            cands.append(Candidate(p, float(gain[p]) + size * wp, src, size))
+    for p in corridor_points(grid, starts, reachable, cfg.corridor_spacing):
+        cands.append(Candidate(p, float(gain[p]), "corridor", 0))
+    if skeleton_ends:
+        have = np.array([c.cell for c in cands], float).reshape(-1, 2)
+        for p in skeleton_tips(grid, skeleton_ends, reachable, cfg.tip_radius):
+            if not have.size or np.hypot(*(have - p).T).min() >= cfg.tip_radius:
+                cands.append(Candidate(p, float(gain[p]), "skeleton", 0))
+    if weights is not None:
+        # unknown cells of the likely region close to known free space or the corridor: where
+        # rooms can be, not deep in the rock around the building
+        anchor = grid == FREE
+        if starts:
+            from comres.reasoning.prior_layout import infer_layout
+
+            anchor = anchor | infer_layout(grid, starts).corridor
+        near = ndimage.distance_transform_edt(~anchor) <= cfg.prior_reach
+        likely = unknown & reachable & (w >= 0.5) & near
+        for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
+            cands.append(Candidate(p, float(gain[p]), "prior", n))
+    if cfg.gain_model == "visible" and weights is None:
+        cands = _visible_gain(cands, grid, cfg.view_range)
+    elif cfg.geodesic_gain:
+        cands = _geodesic_gain(cands, grid, value_map, w if weights is not None else None, cfg)
+    return [c for c in cands if c.value > 0]
+
+
+def skeleton_tips(
+    grid: np.ndarray, ends: Sequence[Position], reachable: np.ndarray, radius: int
+) -> list[Position]:
+    """Skeleton end points within ``radius`` cells of unknown space: where a branch of the
+    free space runs into the unexplored (a corridor's open end, a room seen through its
+    door)."""
+    unknown = grid == UNKNOWN
+    if not ends or not unknown.any():
+        return []
+    near_unknown = ndimage.distance_transform_edt(~unknown) <= radius
+    out = []
+    for p in ends:
+        q = (int(p[0]), int(p[1]))
+        if near_unknown[q] and reachable[q]:
+            out.append(q)
+    return out
+
+
+def _visible_gain(cands: list[Candidate], grid: np.ndarray, view_range: float) -> list[Candidate]:
+    """Each candidate's value: the unknown cells one all-round look from it would reveal
+    (rays of ``view_range`` cells, stopped by known walls, unknown cells see-through), plus the
+    cluster size."""
+    from comres.sensing.sensor import ray_table
+
+    if not cands:
+        return cands
+    rays = ray_table(view_range)
+    h, w = grid.shape
+    pts = np.array([c.cell for c in cands])  # (N, 2)
+    cells = pts[:, None, None, :] + rays.cells[None]  # (N, K, L, 2)
+    inb = (cells[..., 0] >= 0) & (cells[..., 0] < h) & (cells[..., 1] >= 0) & (cells[..., 1] < w)
+    cr = np.clip(cells[..., 0], 0, h - 1)
+    cc = np.clip(cells[..., 1], 0, w - 1)
+    vals = np.where(inb, grid[cr, cc], OCCUPIED)
+    blocked = ((vals == OCCUPIED) & rays.before[None]).any(axis=2)  # (N, K)
+    tgt = pts[:, None, :] + rays.targets[None]
+    tin = (tgt[..., 0] >= 0) & (tgt[..., 0] < h) & (tgt[..., 1] >= 0) & (tgt[..., 1] < w)
+    tv = np.where(tin, grid[np.clip(tgt[..., 0], 0, h - 1), np.clip(tgt[..., 1], 0, w - 1)], 0)
+    seen = (~blocked & tin & (tv == UNKNOWN)).sum(axis=1)
+    return [
+        Candidate(
+            c.cell,
+            float(n) + (c.size if c.source in ("frontier", "boundary") else 0),
+            c.source,
+            c.size,
+        )
+        for c, n in zip(cands, seen, strict=True)
+    ]
+
+
+def _geodesic_gain(
+    cands: list[Candidate],
+    grid: np.ndarray,
+    value_map: np.ndarray,
+    w: np.ndarray | None,
+    cfg: StructuralConfig,
+) -> list[Candidate]:
+    """Recompute each candidate's value over the cells within geodesic distance
+    ``gain_radius`` (through non-occupied cells) instead of the square window: unknown space
+    behind a known wall (the rock around the building, a room seen from the wrong side) cannot
+    be seen from the candidate."""
+    rad = cfg.gain_radius
+    h, w_ = grid.shape
+    out = []
+    for c in cands:
+        r, q = c.cell
+        r0, r1, c0, c1 = max(0, r - rad), min(h, r + rad + 1), max(0, q - rad), min(w_, q + rad + 1)
+        f = geodesic_fields(grid[r0:r1, c0:c1], [(r - r0, q - c0)], unknown_cost=1.0)[0]
+        gain = float(value_map[r0:r1, c0:c1][f <= rad].sum())
+        size_term = 0.0
+        if c.source in ("frontier", "boundary"):
+            size_term = c.size * (1.0 if w is None else float(w[c.cell]))
+        out.append(Candidate(c.cell, gain + size_term, c.source, c.size))
+    return out
+
+
+def corridor_points(
+    grid: np.ndarray, starts: Sequence[Position], reachable: np.ndarray, spacing: int
+) -> list[Position]:
+    """Unknown cells on the corridor's centre line beyond its known open end(s), every
+    ``spacing`` cells: where a model reading the layout would send a robot "down the corridor".
+
+    Only where the known corridor runs into unknown space (not into a wall). While the band is
+    only a guess (step 0: a sensor cone), the line is the row (column) of the band or of a
+    start whose free run from the starts reaches farthest into unknown space.
+    """
+    from comres.reasoning.prior_layout import infer_layout
+
+    if spacing < 1 or not starts:
+        return []
+    lay = infer_layout(grid, starts)
+    lo, hi = lay.band
+    horiz = lay.axis == "horizontal"
+    g = grid if horiz else grid.T
+    reach = reachable if horiz else reachable.T
+    o = round(lay.origin)
+    lines = [(lo + hi - 1) // 2]
+    if lay.source != "map":
+        cross = [p[0] if horiz else p[1] for p in starts]
+        lines += [k for k in (*range(lo, hi), *cross) if k not in lines]
+    best: tuple[int, int, list[tuple[int, int]]] = (-1, 0, [])  # (run length, line, ends)
+    for line in lines:
+        if not (0 <= line < g.shape[0]) or not (0 <= o < g.shape[1]) or g[line, o] != FREE:
+            continue
+        row = g[line]
+        ends, run = [], 0
+        for step in (1, -1):
+            k = o
+            while 0 <= k < row.size and row[k] == FREE:
+                k += step
+            run += abs(k - o)
+            if 0 <= k < row.size and row[k] == UNKNOWN:
+                ends.append((k, step))
+        if ends and run > best[0]:
+            best = (run, line, ends)
+        if lay.source == "map":
+            break
+    out: list[Position] = []
+    _, line, ends = best
+    for k, step in ends:
+        for j in range(k + step * (spacing // 2), -1 if step < 0 else g.shape[1], step * spacing):
+            if g[line, j] == UNKNOWN and reach[line, j]:
+                out.append((line, j) if horiz else (j, line))
+    return out
+
+
+def move_off_robots(
+    frontiers: Sequence[tuple[Position, int] | tuple[Position, int, np.ndarray]],
+    pos: Sequence[Position],
+    radius: float,
+) -> list[tuple[Position, int]]:
+    """A cluster whose representative lies within ``radius`` of a robot is represented by its
+    member cell farthest from the robots instead (when its cells are given and that one is
+    beyond ``radius``): at step 0 every cluster is at the robots' feet."""
+    here = np.array(pos, float).reshape(-1, 2)
+    out = []
+    for f in frontiers:
+        p, size = f[0], f[1]
+        cells = f[2] if len(f) > 2 else None
+        if cells is not None and len(cells) and np.hypot(*(here - p).T).min() < radius:
+            cells = np.asarray(cells, float)
+            d = np.hypot(cells[:, None, 0] - here[None, :, 0], cells[:, None, 1] - here[None, :, 1])
+            k = int(np.argmax(d.min(axis=1)))
+            if d[k].min() >= radius:
+                p = (int(cells[k, 0]), int(cells[k, 1]))
+        out.append((p, size))
+    return out

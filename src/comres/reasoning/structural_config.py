@@ -1,0 +1,122 @@
+"""Shared types of the structural reasoner: its parameters, candidates, plans and the
+geodesic distance fields every step of it measures with."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import tcod.path
+
+from comres.world.cells import OCCUPIED, UNKNOWN, Position
+
+__all__ = ["JOINT_METHODS", "Candidate", "StructuralConfig", "StructuralPlan", "geodesic_fields"]
+
+_SCALE = 2  # integer costs: a free move costs 2, an unknown one 2 * unknown_cost
+
+#: How the joint decision is made: "tours" (team routing), "assignment" (regions and
+#: linear_sum_assignment) or "auto" (tours in exploration, assignment with a prior).
+JOINT_METHODS = ("auto", "tours", "assignment")
+
+
+@dataclass(frozen=True)
+class StructuralConfig:
+    """Parameters of :func:`comres.reasoning.structural.plan_structural` (cells unless
+    stated); docs/offline-reasoner.md gives each one's meaning and the measurements behind the
+    defaults."""
+
+    max_waypoints: int = 6
+    joint: str = "auto"
+    # candidates and their value
+    gain_radius: int = 8
+    explore_gain_radius: int = 4
+    gain_model: str = "visible"
+    view_range: float = 7.0
+    geodesic_gain: bool = True
+    tile: int = 8
+    prior_floor: float = 0.05
+    prior_reach: float = 12.0
+    corridor_spacing: int = 6
+    skeleton_tips: bool = True
+    tip_radius: int = 3
+    stale_radius: float = 2.5
+    unknown_cost: float = 1.0
+    via_spacing: int = 25
+    # joint routing ("tours")
+    tour_prize: float = 0.3
+    tour_span: float = 1.0
+    tour_horizon: float = 60.0
+    tour_candidates: int = 40
+    tour_solutions: int = 200
+    # region assignment ("assignment")
+    group_radius: float = 12.0
+    cost_offset: float = 30.0
+    share_decay: float = 0.35
+
+    def __post_init__(self) -> None:
+        if self.max_waypoints < 1:
+            raise ValueError(f"max_waypoints must be >= 1, got {self.max_waypoints}")
+        if self.joint not in JOINT_METHODS:
+            raise ValueError(f"joint must be one of {JOINT_METHODS}, got {self.joint!r}")
+        if self.gain_model not in ("visible", "geodesic"):
+            raise ValueError(f"gain_model must be visible or geodesic, got {self.gain_model!r}")
+        if self.gain_radius < 1 or self.explore_gain_radius < 1 or self.tile < 2:
+            raise ValueError("gain_radius and explore_gain_radius must be >= 1 and tile >= 2")
+        if self.view_range < 1 or self.tip_radius < 0:
+            raise ValueError("view_range must be >= 1 and tip_radius >= 0")
+        if not (0.0 <= self.prior_floor <= 1.0):
+            raise ValueError(f"prior_floor must lie in [0, 1], got {self.prior_floor}")
+        if not (0.0 < self.share_decay <= 1.0):
+            raise ValueError(f"share_decay must lie in (0, 1], got {self.share_decay}")
+        if self.unknown_cost < 1.0 or self.cost_offset <= 0 or self.group_radius <= 0:
+            raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
+        if self.tour_prize < 0 or self.tour_span < 0 or self.tour_horizon < 0:
+            raise ValueError("tour_prize, tour_span and tour_horizon must be >= 0")
+        if self.tour_candidates < 1 or self.tour_solutions < 1:
+            raise ValueError("tour_candidates and tour_solutions must be >= 1")
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A place a robot could be sent to.
+
+    ``source`` is one of "frontier", "boundary", "corridor", "skeleton" or "prior".
+    """
+
+    cell: Position
+    value: float
+    source: str
+    size: int = 0
+
+
+@dataclass
+class StructuralPlan:
+    """The joint decision: ordered waypoints per robot id and what led to them."""
+
+    waypoints: dict[int, list[Position]]
+    candidates: list[Candidate] = field(default_factory=list)
+    region_of: dict[int, int] = field(default_factory=dict)
+    rationale: str = ""
+
+
+def geodesic_fields(
+    grid: np.ndarray, sources: Sequence[Position], *, unknown_cost: float = 1.5
+) -> np.ndarray:
+    """One geodesic distance field per source, ``(len(sources), H, W)`` float32 in moves.
+
+    8-connected unit moves through non-occupied cells; entering an unknown cell costs
+    ``unknown_cost``; ``inf`` where unreachable.
+    """
+    cost = np.where(grid == UNKNOWN, round(_SCALE * unknown_cost), _SCALE).astype(np.int32)
+    cost[grid == OCCUPIED] = 0
+    big = np.iinfo(np.int32).max
+    out = np.empty((len(sources), *grid.shape), np.float32)
+    for k, (r, c) in enumerate(sources):
+        dist = np.full(grid.shape, big, np.int32)
+        dist[r, c] = 0
+        tcod.path.dijkstra2d(dist, cost, 1, 1, out=dist)
+        f = dist.astype(np.float32) / _SCALE
+        f[dist == big] = np.inf
+        out[k] = f
+    return out

@@ -1,0 +1,153 @@
+"""Joint team routing, the candidate generators and the layout reading behind them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_offline import _episode, corridor_map, tee_map
+
+from comres.reasoning.candidates import (
+    _visible_gain,
+    corridor_points,
+    move_off_robots,
+    skeleton_tips,
+)
+from comres.reasoning.prior_layout import infer_layout
+from comres.reasoning.structural import Candidate, StructuralConfig, plan_structural
+from comres.reasoning.tours import solve_team_routes
+from comres.world.cells import FREE, OCCUPIED, UNKNOWN
+
+
+def _line_costs(xs):
+    x = np.asarray(xs, float)
+    return np.abs(x[:, None] - x[None, :])
+
+
+def test_two_robots_split_a_line_of_stops_and_visit_them_in_order():
+    stops = [-30, -20, -10, 10, 20, 30]
+    start = np.abs(np.array([stops, stops], float))  # both robots at 0
+    routes = solve_team_routes(start, _line_costs(stops), np.full(6, 100.0))
+    sides = sorted(tuple(np.sign([stops[j] for j in r])) for r in routes)
+    assert sides == [(-1, -1, -1), (1, 1, 1)]  # one side each: nobody doubles back
+    for r in routes:
+        assert [abs(stops[j]) for j in r] == [10, 20, 30]  # nearest first, along the line
+
+
+def test_a_stop_worth_less_than_the_detour_is_left_out():
+    stops = [10, 40]
+    start = np.array([[10.0, 40.0]])
+    cost = _line_costs(stops)
+    # the detour is 30 moves, which also lengthens the longest route by 30 (span weight 1)
+    assert solve_team_routes(start, cost, np.array([100.0, 20.0])) == [[0]]
+    assert solve_team_routes(start, cost, np.array([100.0, 80.0])) == [[0, 1]]
+    assert solve_team_routes(start, cost, np.zeros(2)) == [[]]
+
+
+def test_the_horizon_caps_every_route():
+    stops = [10, 20, 30, 40]
+    start = np.array([stops], float)
+    routes = solve_team_routes(start, _line_costs(stops), np.full(4, 100.0), horizon=25)
+    assert routes == [[0, 1]]
+
+
+def test_unreachable_stops_are_never_routed_and_bad_shapes_raise():
+    start = np.array([[5.0, np.inf]])
+    cost = np.array([[0.0, np.inf], [np.inf, 0.0]])
+    assert solve_team_routes(start, cost, np.full(2, 100.0)) == [[0]]
+    with pytest.raises(ValueError, match="prize"):
+        solve_team_routes(start, cost, np.ones(3))
+
+
+def test_tours_send_two_robots_at_a_junction_down_different_arms():
+    g = tee_map()
+    plan = plan_structural(
+        g, [(0, (14, 19)), (1, (14, 20))], config=StructuralConfig(joint="tours")
+    )
+    first = [wps[0] for wps in plan.waypoints.values()]
+    assert np.sign(first[0][1] - 20) != np.sign(first[1][1] - 20)
+
+
+def test_an_idle_robot_is_not_sent_after_a_teammate():
+    g = tee_map()
+    g[8:12, 1:12] = OCCUPIED  # the left arm is a known wall: only the right arm is left
+    robots = [(0, (12, 24)), (1, (29, 19))]
+    plan = plan_structural(g, robots, config=StructuralConfig(joint="tours"))
+    assert plan.waypoints[0][0] != (29, 19)
+    stops0 = np.array(plan.waypoints[0], float)
+    for p in plan.waypoints[1]:
+        if p != (29, 19):  # robot 1 got something: it is away from robot 0's stops
+            assert np.hypot(*(stops0 - p).T).min() >= StructuralConfig().group_radius / 2
+
+
+def test_tours_are_deterministic_and_respect_k():
+    g = corridor_map()
+    robots = [(0, (19, 1)), (1, (20, 3))]
+    cfg = StructuralConfig(joint="tours", max_waypoints=2)
+    a = plan_structural(g, robots, starts=[(19, 1), (20, 3)], config=cfg)
+    b = plan_structural(g, robots, starts=[(19, 1), (20, 3)], config=cfg)
+    assert a.waypoints == b.waypoints
+    assert all(1 <= len(w) <= 2 for w in a.waypoints.values())
+
+
+def test_visible_value_stops_at_known_walls():
+    g = np.full((21, 21), UNKNOWN, np.int8)
+    g[10, :] = FREE
+    g[11, :] = OCCUPIED  # known wall below: the unknown rock behind it cannot be seen
+    (c,) = _visible_gain([Candidate((10, 10), 0.0, "boundary", 0)], g, 7.0)
+    g2 = g.copy()
+    g2[11, :] = UNKNOWN
+    (c2,) = _visible_gain([Candidate((10, 10), 0.0, "boundary", 0)], g2, 7.0)
+    assert 0 < c.value < c2.value
+    above = sum(1 for dr in range(-7, 0) for dc in range(-7, 8) if dr * dr + dc * dc <= 49)
+    assert c.value == above
+
+
+def test_a_representative_at_a_robots_feet_moves_to_the_far_end_of_its_cluster():
+    cells = np.array([(5, 5), (5, 6), (5, 7), (5, 8), (5, 9)])
+    (moved,) = move_off_robots([((5, 5), 5, cells)], [(5, 4)], 2.5)
+    assert moved == ((5, 9), 5)
+    (kept,) = move_off_robots([((5, 5), 5)], [(5, 4)], 2.5)  # no cells given: unchanged
+    assert kept == ((5, 5), 5)
+
+
+def test_skeleton_tips_are_end_points_next_to_unknown_space():
+    g = np.full((9, 30), OCCUPIED, np.int8)
+    g[3:6, 1:20] = FREE
+    g[3:6, 20:29] = UNKNOWN
+    reach = g != OCCUPIED
+    tips = skeleton_tips(g, [(4, 2), (4, 19)], reach, 3)
+    assert tips == [(4, 19)]
+
+
+def test_the_skeleton_switch_changes_the_plans_without_frontiers():
+    # the ablation rows "vision" and "vision+skeleton" must not be the same run
+    _, vision, _ = _episode(view="vision")
+    _, skel, _ = _episode(view="vision+skeleton")
+    wps = [[p.waypoints for p in plans] for plans in (vision, skel)]
+    assert wps[0] != wps[1]
+    assert all(p.diagnostics.answer for p in vision + skel)  # answers, not the fallback
+
+
+def test_corridor_continues_on_the_open_row_while_the_band_is_a_guess():
+    g = np.full((20, 60), UNKNOWN, np.int8)
+    g[9:13, 0:8] = FREE  # a short known stretch: rows 9-12
+    g[12, 3:8] = OCCUPIED  # the lowest row runs into a wall right away
+    g[11, 5:8] = OCCUPIED
+    starts = [(10, 2), (12, 2)]
+    lay = infer_layout(g, starts)
+    assert lay.source != "map"
+    pts = corridor_points(g, starts, g != OCCUPIED, 6)
+    assert pts and all(r in (9, 10) for r, _ in pts)
+    assert [c for _, c in pts] == sorted(c for _, c in pts) and pts[0][1] > 7
+
+
+def test_starts_straddling_a_doorway_still_find_the_corridor():
+    g = np.full((40, 60), OCCUPIED, np.int8)
+    g[17:23, 1:59] = FREE  # the corridor, rows 17-22
+    g[24:35, 1:10] = FREE  # a room below it ...
+    g[23, 3:5] = FREE  # ... through a door at cols 3-4
+    g[10:17, 1:10] = FREE  # and a room above it
+    g[16, 3:5] = FREE
+    starts = [(23, 3), (25, 4)]  # one robot in the door, one in the room
+    lay = infer_layout(g, starts)
+    assert lay.axis == "horizontal" and lay.band == (17, 23) and lay.source == "map"
