@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from test_offline import _episode, corridor_map, tee_map
 
 from comres.reasoning.candidates import (
@@ -14,6 +16,7 @@ from comres.reasoning.candidates import (
 )
 from comres.reasoning.prior_layout import infer_layout
 from comres.reasoning.structural import Candidate, StructuralConfig, plan_structural
+from comres.reasoning.structural_config import geodesic_fields, pairwise_geodesic
 from comres.reasoning.tours import solve_team_routes
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
@@ -151,3 +154,23 @@ def test_starts_straddling_a_doorway_still_find_the_corridor():
     starts = [(23, 3), (25, 4)]  # one robot in the door, one in the room
     lay = infer_layout(g, starts)
     assert lay.axis == "horizontal" and lay.band == (17, 23) and lay.source == "map"
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.floats(0.0, 0.6),
+    st.sampled_from([1.0, 1.5, 2.0]),
+)
+def test_cropped_pairwise_distances_equal_the_full_fields(seed, wall_share, unknown_cost):
+    rng = np.random.default_rng(seed)
+    g = np.full((24, 30), UNKNOWN, np.int8)
+    r0, c0 = rng.integers(0, 12), rng.integers(0, 15)
+    patch = rng.choice([FREE, OCCUPIED], size=(10, 12), p=[1 - wall_share, wall_share])
+    g[r0 : r0 + 10, c0 : c0 + 12] = patch
+    pts = [tuple(int(v) for v in rng.integers(0, (24, 30))) for _ in range(5)]
+    pts = [p for p in pts if g[p] != OCCUPIED] or [(0, 0)]
+    full = geodesic_fields(g, pts, unknown_cost=unknown_cost)
+    want = np.array([[full[i][q] for q in pts] for i in range(len(pts))], np.float64)
+    got = pairwise_geodesic(g, pts, unknown_cost=unknown_cost)
+    np.testing.assert_array_equal(got, want)

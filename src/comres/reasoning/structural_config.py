@@ -11,7 +11,14 @@ import tcod.path
 
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
 
-__all__ = ["JOINT_METHODS", "Candidate", "StructuralConfig", "StructuralPlan", "geodesic_fields"]
+__all__ = [
+    "JOINT_METHODS",
+    "Candidate",
+    "StructuralConfig",
+    "StructuralPlan",
+    "geodesic_fields",
+    "pairwise_geodesic",
+]
 
 _SCALE = 2  # integer costs: a free move costs 2, an unknown one 2 * unknown_cost
 
@@ -119,4 +126,31 @@ def geodesic_fields(
         f = dist.astype(np.float32) / _SCALE
         f[dist == big] = np.inf
         out[k] = f
+    return out
+
+
+def pairwise_geodesic(
+    grid: np.ndarray, points: Sequence[Position], *, unknown_cost: float = 1.5
+) -> np.ndarray:
+    """Geodesic moves between every pair of ``points``, ``(N, N)`` float64 (``inf``:
+    unreachable), as :func:`geodesic_fields` would give them, on a crop of the grid.
+
+    The crop is the bounding box of the known cells and the points plus one cell. It is exact:
+    every cell outside it is unknown, so clamping a path's cells into the box (which keeps
+    each step a unit or diagonal move, or no move) gives a path through cells of the same cost
+    that is no longer.
+    """
+    pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
+    if pts.shape[0] == 0:
+        return np.zeros((0, 0))
+    known = np.argwhere(grid != UNKNOWN)
+    every = np.vstack([known, pts]) if known.size else pts
+    h, w = grid.shape
+    r0, c0 = np.maximum(every.min(axis=0) - 1, 0)
+    r1, c1 = np.minimum(every.max(axis=0) + 2, (h, w))
+    local = pts - (r0, c0)
+    fields = geodesic_fields(
+        grid[r0:r1, c0:c1], [tuple(p) for p in local], unknown_cost=unknown_cost
+    )
+    out: np.ndarray = fields[:, local[:, 0], local[:, 1]].astype(np.float64)
     return out

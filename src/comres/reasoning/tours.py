@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-from comres.reasoning.structural_config import geodesic_fields
+from comres.reasoning.structural_config import pairwise_geodesic
 
 if TYPE_CHECKING:
     from comres.reasoning.structural_config import Candidate, StructuralConfig
@@ -135,8 +135,7 @@ def plan_tours(
     cands = [cands[j] for j in order[: cfg.tour_candidates]]
     cells = np.array([c.cell for c in cands])
     d_rc = dist[:, cells[:, 0], cells[:, 1]].astype(np.float64)
-    fields = geodesic_fields(grid, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
-    cc = fields[:, cells[:, 0], cells[:, 1]].astype(np.float64)
+    cc = pairwise_geodesic(grid, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
     values = np.array([c.value for c in cands], np.float64)
     routes = solve_team_routes(
         d_rc,
