@@ -448,3 +448,34 @@ def test_ray_executor_plumbing(
         ra = [deterministic_view(r) for r in a.episodes("tiny", with_result=True)]
         rb = [deterministic_view(r) for r in b.episodes("tiny", with_result=True)]
     assert ra == rb
+
+
+def test_moved_experiment_folder_resumes_but_a_changed_map_does_not(tmp_path: Path) -> None:
+    import shutil
+
+    src = tmp_path / "a"
+    (src / "maps").mkdir(parents=True)
+    grid = np.zeros((12, 20), np.int8)
+    grid[0, :] = grid[-1, :] = grid[:, 0] = grid[:, -1] = 1
+    np.save(src / "maps" / "box.npy", grid)
+    (src / "e.yaml").write_text(
+        "name: e\nplanners: [greedy]\nmaps:\n  - scale: small\n    files: [maps/box.npy]\n"
+        "    cell_size: 0.4\n    robots: 1\n    horizon: 80\n"
+        "scenarios: {starts_per_map: 1}\ntasks: [{kind: explore}]\n"
+    )
+    first = load_experiment(src / "e.yaml")
+    h0 = first.config_hash()
+    run_experiment(first, src / "out", workers=1, progress=False)
+    dst = tmp_path / "b"
+    shutil.move(src, dst)  # the whole folder, results included, somewhere else
+    moved = load_experiment(dst / "e.yaml")
+    assert moved.maps[0].files != first.maps[0].files  # absolute paths differ ...
+    assert moved.config_hash() == h0  # ... the content does not
+    summary = run_experiment(moved, dst / "out", workers=1, progress=False, resume=True)
+    assert summary.done == 0 and summary.skipped == summary.total == 1
+    grid[5, 5:15] = 1  # the same file name with another map in it
+    np.save(dst / "maps" / "box.npy", grid)
+    changed = load_experiment(dst / "e.yaml")
+    assert changed.config_hash() != h0
+    with pytest.raises(ValueError, match="another configuration"):
+        run_experiment(changed, dst / "out", workers=1, progress=False, resume=True)

@@ -295,8 +295,20 @@ class ExperimentConfig(_Strict):
         return DEFAULT_HORIZON.get(group.scale, 1000)
 
     def config_hash(self) -> str:
-        """SHA-256 (first 16 hex) of the canonical JSON form: identifies what was run."""
-        blob = json.dumps(self.model_dump(mode="json"), sort_keys=True).encode()
+        """SHA-256 (first 16 hex) of the canonical JSON form: identifies what was run.
+
+        Map files and paper directories enter by name and content, not by path, so an
+        experiment folder moved (or checked out elsewhere) with its maps still resumes, and a
+        map file changed in place does not.
+        """
+        data = self.model_dump(mode="json")
+        for group in data["maps"]:
+            if group.get("files"):
+                group["files"] = [_file_fingerprint(Path(f)) for f in group["files"]]
+            if isinstance(group.get("paper_dir"), dict):
+                pd = group["paper_dir"]
+                pd["path"] = _dir_fingerprint(Path(pd["path"]))
+        blob = json.dumps(data, sort_keys=True).encode()
         return hashlib.sha256(blob).hexdigest()[:16]
 
     def with_planners(self, names: list[str]) -> ExperimentConfig:
@@ -352,6 +364,35 @@ def load_experiment(path: str | Path) -> ExperimentConfig:
         raise ValueError(f"cannot parse {p}: {exc}") from None
     cfg = parse_experiment(data, source=str(p))
     return _resolve_paths(cfg, p.parent)
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _file_fingerprint(path: Path) -> Any:
+    """Name and content hash of a map file; a map_server YAML also brings its image's hash.
+    A file that cannot be read enters by its path (loading it will fail with a clear error)."""
+    try:
+        out: dict[str, Any] = {"name": path.name, "sha256": _sha256(path)}
+        if path.suffix.lower() in (".yaml", ".yml"):
+            meta = yaml.safe_load(path.read_text(encoding="utf-8"))
+            image = meta.get("image") if isinstance(meta, dict) else None
+            if isinstance(image, str) and (path.parent / image).is_file():
+                out["image_sha256"] = _sha256(path.parent / image)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return str(path)
+    return out
+
+
+def _dir_fingerprint(path: Path) -> Any:
+    """Names and content hashes of the files directly in a paper directory (or its path when
+    it cannot be listed)."""
+    try:
+        files = sorted(p for p in path.iterdir() if p.is_file())
+        return [[p.name, _sha256(p)] for p in files]
+    except OSError:
+        return str(path)
 
 
 def _resolve_paths(cfg: ExperimentConfig, base: Path) -> ExperimentConfig:
