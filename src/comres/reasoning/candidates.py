@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 from scipy import ndimage
 
+from comres.perception.frontiers import frontier_mask
 from comres.reasoning.structural_config import Candidate, StructuralConfig, geodesic_fields
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
@@ -26,17 +27,6 @@ def _box_sum(a: np.ndarray, radius: int) -> np.ndarray:
     size = 2 * radius + 1
     out: np.ndarray = ndimage.uniform_filter(a.astype(np.float64), size=size, mode="constant")
     return (out * size * size).astype(np.float32)
-
-
-def _boundary(grid: np.ndarray) -> np.ndarray:
-    unknown = grid == UNKNOWN
-    near = np.zeros_like(unknown)
-    near[1:, :] |= unknown[:-1, :]
-    near[:-1, :] |= unknown[1:, :]
-    near[:, 1:] |= unknown[:, :-1]
-    near[:, :-1] |= unknown[:, 1:]
-    out: np.ndarray = (grid == FREE) & near
-    return out
 
 
 def _tile_reps(mask: np.ndarray, tile: int) -> list[tuple[Position, int]]:
@@ -93,23 +83,20 @@ def build_candidates(
     value_map = unknown * (cfg.prior_floor + (1.0 - cfg.prior_floor) * w)
     if weights is None:
         value_map = unknown.astype(np.float32)
-    gain = _box_sum(value_map, cfg.gain_radius)
+    # places first (value 0), then one value model for all of them
     cands: list[Candidate] = []
     if frontiers is not None:
         pts = [(p, s, "frontier") for p, s in frontiers]
     else:
-        pts = [(p, s, "boundary") for p, s in _tile_reps(_boundary(grid), cfg.tile)]
-    for p, size, src in pts:
-        if reachable[p]:
-            wp = 1.0 if weights is None else float(w[p])
-            cands.append(Candidate(p, float(gain[p]) + size * wp, src, size))
+        pts = [(p, s, "boundary") for p, s in _tile_reps(frontier_mask(grid), cfg.tile)]
+    cands += [Candidate(p, 0.0, src, size) for p, size, src in pts if reachable[p]]
     for p in corridor_points(grid, starts, reachable, cfg.corridor_spacing):
-        cands.append(Candidate(p, float(gain[p]), "corridor", 0))
+        cands.append(Candidate(p, 0.0, "corridor", 0))
     if skeleton_ends:
         have = np.array([c.cell for c in cands], float).reshape(-1, 2)
         for p in skeleton_tips(grid, skeleton_ends, reachable, cfg.tip_radius):
             if not have.size or np.hypot(*(have - p).T).min() >= cfg.tip_radius:
-                cands.append(Candidate(p, float(gain[p]), "skeleton", 0))
+                cands.append(Candidate(p, 0.0, "skeleton", 0))
     if weights is not None:
         # unknown cells of the likely region close to known free space or the corridor: where
         # rooms can be, not deep in the rock around the building
@@ -121,12 +108,33 @@ def build_candidates(
         near = ndimage.distance_transform_edt(~anchor) <= cfg.prior_reach
         likely = unknown & reachable & (w >= 0.5) & near
         for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
-            cands.append(Candidate(p, float(gain[p]), "prior", n))
+            cands.append(Candidate(p, 0.0, "prior", n))
+    wp = w if weights is not None else None
     if cfg.gain_model == "visible" and weights is None:
         cands = _visible_gain(cands, grid, cfg.view_range)
     elif cfg.geodesic_gain:
-        cands = _geodesic_gain(cands, grid, value_map, w if weights is not None else None, cfg)
+        cands = _geodesic_gain(cands, grid, value_map, wp, cfg)
+    else:
+        cands = _box_gain(cands, value_map, wp, cfg.gain_radius)
     return [c for c in cands if c.value > 0]
+
+
+def _size_term(c: Candidate, w: np.ndarray | None) -> float:
+    """Larger frontier clusters (boundary tiles) first, weighted by the prior at the cell."""
+    if c.source not in ("frontier", "boundary"):
+        return 0.0
+    return c.size * (1.0 if w is None else float(w[c.cell]))
+
+
+def _box_gain(
+    cands: list[Candidate], value_map: np.ndarray, w: np.ndarray | None, radius: int
+) -> list[Candidate]:
+    """Each candidate's value: the unknown mass in the square window of half-size ``radius``
+    (``geodesic_gain=False``), plus the cluster size."""
+    gain = _box_sum(value_map, radius)
+    return [
+        Candidate(c.cell, float(gain[c.cell]) + _size_term(c, w), c.source, c.size) for c in cands
+    ]
 
 
 def skeleton_tips(
@@ -169,12 +177,7 @@ def _visible_gain(cands: list[Candidate], grid: np.ndarray, view_range: float) -
     tv = np.where(tin, grid[np.clip(tgt[..., 0], 0, h - 1), np.clip(tgt[..., 1], 0, w - 1)], 0)
     seen = (~blocked & tin & (tv == UNKNOWN)).sum(axis=1)
     return [
-        Candidate(
-            c.cell,
-            float(n) + (c.size if c.source in ("frontier", "boundary") else 0),
-            c.source,
-            c.size,
-        )
+        Candidate(c.cell, float(n) + _size_term(c, None), c.source, c.size)
         for c, n in zip(cands, seen, strict=True)
     ]
 
@@ -198,10 +201,7 @@ def _geodesic_gain(
         r0, r1, c0, c1 = max(0, r - rad), min(h, r + rad + 1), max(0, q - rad), min(w_, q + rad + 1)
         f = geodesic_fields(grid[r0:r1, c0:c1], [(r - r0, q - c0)], unknown_cost=1.0)[0]
         gain = float(value_map[r0:r1, c0:c1][f <= rad].sum())
-        size_term = 0.0
-        if c.source in ("frontier", "boundary"):
-            size_term = c.size * (1.0 if w is None else float(w[c.cell]))
-        out.append(Candidate(c.cell, gain + size_term, c.source, c.size))
+        out.append(Candidate(c.cell, gain + _size_term(c, w), c.source, c.size))
     return out
 
 

@@ -212,7 +212,6 @@ def _seed_from_runs(
     # aligned doors do not make a long run across it
     free = ndimage.binary_erosion(grid == FREE, structure=np.ones((3, 3), bool))
     near = np.zeros_like(free)
-    _h, _w = grid.shape
     for r, c in np.round(pts).astype(int):
         near[max(0, r - radius) : r + radius + 1, max(0, c - radius) : c + radius + 1] = True
     cand = free & near
