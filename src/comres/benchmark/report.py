@@ -366,75 +366,6 @@ def _p(v: float) -> str:
     return "—" if math.isnan(v) else (f"{v:.2g}" if v >= 1e-4 else "<1e-4")
 
 
-# ------------------------------------------------------------------------------- plots
-def _plots(out: Path, exp: str, eps: Sequence[dict[str, Any]], order: Sequence[str]) -> list[Path]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    files = []
-    scales = _ordered([e["scale"] for e in eps], _SCALE_ORDER)
-    planners = [p for p in order if any(e["planner"] == p for e in eps)]
-    for task in ("explore", "search"):
-        teps = [e for e in eps if e["task"] == task]
-        if not teps:
-            continue
-        fig, axes = plt.subplots(1, len(scales), figsize=(5 * len(scales), 3.6), squeeze=False)
-        for ax, sc in zip(axes[0], scales, strict=True):
-            for p in planners:
-                curves = [
-                    e["result"]["coverage_curve"]
-                    for e in teps
-                    if e["planner"] == p and e["scale"] == sc and e.get("result")
-                ]
-                curves = [c for c in curves if c]
-                if not curves:
-                    continue
-                n = max(len(c) for c in curves)
-                grid = np.array([np.pad(c, (0, n - len(c)), mode="edge") for c in curves])
-                m, s = grid.mean(axis=0), grid.std(axis=0)
-                x = np.arange(n)
-                ax.plot(x, m, label=p, lw=1.4)
-                ax.fill_between(x, np.clip(m - s, 0, 1), np.clip(m + s, 0, 1), alpha=0.2)
-            ax.set_title(f"{task}, {sc}")
-            ax.set_xlabel("step")
-            ax.set_ylabel("coverage (observable cells known)")
-            ax.set_ylim(0, 1.02)
-            ax.grid(alpha=0.3)
-        axes[0][-1].legend(fontsize=7, loc="lower right")
-        fig.tight_layout()
-        f = out / f"{exp}_coverage_{task}.png"
-        fig.savefig(f, dpi=110)
-        plt.close(fig)
-        files.append(f)
-        fig, axes = plt.subplots(1, len(scales), figsize=(5 * len(scales), 3.6), squeeze=False)
-        for ax, sc in zip(axes[0], scales, strict=True):
-            data = [
-                [e["steps"] for e in teps if e["planner"] == p and e["scale"] == sc]
-                for p in planners
-            ]
-            keep = [(p, d) for p, d in zip(planners, data, strict=True) if d]
-            if keep:
-                ax.boxplot([d for _, d in keep], showmeans=True)
-                ax.set_xticks(
-                    range(1, len(keep) + 1),
-                    [p for p, _ in keep],
-                    rotation=30,
-                    ha="right",
-                    fontsize=7,
-                )
-            ax.set_title(f"{task} steps, {sc}")
-            ax.set_ylabel("steps")
-            ax.grid(alpha=0.3, axis="y")
-        fig.tight_layout()
-        f = out / f"{exp}_steps_{task}.png"
-        fig.savefig(f, dpi=110)
-        plt.close(fig)
-        files.append(f)
-    return files
-
-
 # ------------------------------------------------------------------------------ driver
 def write_report(
     db_or_dir: str | Path,
@@ -512,11 +443,18 @@ def write_report(
             written += [
                 out / f"{name}{s}" for s in (".md", ".tex", ".csv", "_summary.csv", "_episodes.csv")
             ]
-            figs = (
-                _plots(out, name, eps, order or sorted({e["planner"] for e in eps}))
-                if plots
-                else []
-            )
+            figs = []
+            if plots:
+                from comres.viz.report_plots import plot_benchmark
+
+                drawn = order or sorted({e["planner"] for e in eps})
+                figs = plot_benchmark(
+                    out,
+                    name,
+                    eps,
+                    [p for p in drawn if any(e["planner"] == p for e in eps)],
+                    _ordered([e["scale"] for e in eps], _SCALE_ORDER),
+                )
             written += figs
             fails = store.failures(name)
             codes = store.code_versions(name)
