@@ -9,7 +9,10 @@ greedy and to the best of hungarian / racer / aep-dvc, and the median coordinati
 Search: the paper's example prior, targets drawn from the reachable free cells where the prior
 grounded on the ground truth (with the known corridor band) has weight >= 0.5; the offline
 COMRES reasoner with the prior (view "vision+skeleton+prior"; frontiers are off in search, as in
-the paper) against the same reasoner without it ("vision+skeleton").
+the paper) against the same reasoner without it ("vision+skeleton"). Two references: the oracle
+bound (shortest path to a viewpoint of the target, best heading) and ``known-target``
+(:class:`comres.benchmark.known_target.KnownTargetPlanner`: the same simulator, with the map
+and the target known), what no planner that only has the prior can be expected to beat.
 
 Runs that hit the step limit count with the limit and are reported as censored.
 
@@ -34,6 +37,10 @@ PAPER_PRIOR = "the object is likely located deep in the corridor and within the 
 BASELINES = ("hungarian", "racer", "aep-dvc")
 
 
+#: The in-simulator reference that knows the target (comres.benchmark.known_target).
+KNOWN = "known-target"
+
+
 def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tuple[int, int]]]:
     from comres.world.generator import SCALE_ROBOTS, generate_building
     from comres.world.sampling import sample_starts
@@ -45,6 +52,8 @@ def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tup
 
 
 def _run(job: dict[str, Any]) -> dict[str, Any]:
+    from comres.benchmark.known_target import KnownTargetPlanner
+    from comres.benchmark.oracle import oracle_search_steps
     from comres.perception.view import ViewSwitches
     from comres.planners.base import TaskSpec
     from comres.planners.registry import make_planner
@@ -61,7 +70,9 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         task = TaskSpec(kind="explore")
         target = None
         if name == "comres":
-            planner = make_planner("comres", backend="offline", view="full")
+            planner = make_planner(
+                "comres", backend="offline", view="full", backend_options=job["bopts"]
+            )
         else:
             planner = make_planner(name)
     else:
@@ -69,9 +80,14 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
         rng = np.random.default_rng([m, s, 11])
         target = sample_target(world, rng, region=g.weights >= 0.5, starts=starts)
-        prior_on = name == "comres+prior"
-        view = ViewSwitches(vision=True, skeleton=True, prior=prior_on, frontiers=False)
-        planner = make_planner("comres", backend="offline", view=view)
+        if name == KNOWN:
+            planner = KnownTargetPlanner(world, target)
+        else:
+            prior_on = name == "comres+prior"
+            view = ViewSwitches(vision=True, skeleton=True, prior=prior_on, frontiers=False)
+            planner = make_planner(
+                "comres", backend="offline", view=view, backend_options=job["bopts"]
+            )
     cfg = EpisodeConfig(
         task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps
     )
@@ -79,6 +95,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     res = run_episode(world, planner, cfg)
     return {
         **job,
+        "oracle": None if target is None else oracle_search_steps(world, starts, target),
         "steps": int(res.steps),
         "success": bool(res.success),
         "coord_s": [float(x) for x in res.coordination_seconds],
@@ -104,6 +121,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-search", action="store_true")
     ap.add_argument("--no-explore", action="store_true")
     ap.add_argument("--out", default=None, help="write every episode row as JSON")
+    ap.add_argument(
+        "--backend-options",
+        default="{}",
+        help="offline reasoner options for every comres run, as a JSON object",
+    )
     args = ap.parse_args(argv)
 
     from comres.planners.registry import available_planners
@@ -114,17 +136,23 @@ def main(argv: list[str] | None = None) -> int:
     if missing:
         print(f"# planners not present (skipped): {', '.join(missing)}")
     scales = args.scales.split(",")
+    try:
+        bopts = json.loads(args.backend_options)
+    except json.JSONDecodeError as exc:
+        raise SystemExit(f"--backend-options is not JSON: {exc}") from None
+    if not isinstance(bopts, dict):
+        raise SystemExit("--backend-options must be a JSON object")
     jobs: list[dict[str, Any]] = []
     for scale in scales:
         for m in range(args.maps):
             for s in range(args.starts):
-                base = {"scale": scale, "map": m, "start": s}
+                base = {"scale": scale, "map": m, "start": s, "bopts": bopts}
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]
                 if not args.no_search:
                     jobs += [
                         {**base, "task": "search", "planner": p}
-                        for p in ("comres+prior", "comres-noprior")
+                        for p in ("comres+prior", "comres-noprior", KNOWN)
                     ]
     t0 = time.perf_counter()
     if args.jobs > 1:
@@ -168,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
         if not args.no_search:
             print("search with the paper's prior (steps until the target is seen):")
             st = {}
-            for p in ("comres+prior", "comres-noprior"):
+            for p in ("comres+prior", "comres-noprior", KNOWN):
                 sel = [
                     r
                     for r in rows
@@ -176,9 +204,17 @@ def main(argv: list[str] | None = None) -> int:
                 ]
                 st[p] = _summary(sel)
                 mean, std, cens, _ = st[p]
-                print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}")
+                note = "  (reference: knows the map and the target)" if p == KNOWN else ""
+                print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}{note}")
+            sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
+            orc = np.array([r["oracle"] for r in sel], float)
+            k = st[KNOWN][0]
+            print(f"  oracle bound    {orc.mean():7.1f} ± {orc.std():5.1f}")
             a, b = st["comres+prior"][0], st["comres-noprior"][0]
             print(f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%)")
+            print(
+                f"  the goal needs <= {b / 2:.1f} with the prior; knowing the target takes {k:.1f}"
+            )
     if args.out:
         with open(args.out, "w", encoding="utf-8") as fh:
             json.dump(rows, fh)

@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from comres.benchmark.config import ExperimentConfig, PlannerEntry, TaskEntry
 from comres.benchmark.scenarios import (
@@ -32,7 +32,17 @@ from comres.benchmark.scenarios import (
 from comres.benchmark.store import ResultStore
 from comres.world.world import World
 
-__all__ = ["EpisodeJob", "RunSummary", "make_jobs", "run_experiment", "run_job"]
+if TYPE_CHECKING:
+    from comres.simulation.episode import EpisodeConfig
+
+__all__ = [
+    "EpisodeJob",
+    "RunSummary",
+    "episode_config",
+    "make_jobs",
+    "run_experiment",
+    "run_job",
+]
 
 #: File name of the results database inside an output folder.
 DB_NAME = "results.sqlite"
@@ -136,14 +146,13 @@ def make_jobs(
     return jobs
 
 
-def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
-    """Run one episode and return its store row (raises on planner or simulator errors)."""
+def episode_config(job: EpisodeJob) -> EpisodeConfig:
+    """The simulator configuration of one job (task, team, starts, headings, target, seed)."""
     from comres.planners.base import RobotSpec, TaskSpec
-    from comres.planners.registry import make_planner
-    from comres.simulation.episode import EpisodeConfig, run_episode
+    from comres.simulation.episode import EpisodeConfig
 
     task = TaskEntry.model_validate(job.task)
-    config = EpisodeConfig(
+    return EpisodeConfig(
         task=TaskSpec(
             kind=task.kind,
             prior=task.prior if task.kind == "search" else None,
@@ -160,6 +169,14 @@ def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
         coverage=task.coverage,
         c_max=job.c_max,
     )
+
+
+def run_job(job: EpisodeJob, world: World) -> dict[str, Any]:
+    """Run one episode and return its store row (raises on planner or simulator errors)."""
+    from comres.planners.registry import make_planner
+    from comres.simulation.episode import run_episode
+
+    config = episode_config(job)
     episode = f"{job.planner}__{job.task['kind']}__{job.map_id}__{job.start}__{job.repeat}"
     options = dict(job.options)
     if options.get("cassette"):  # one cassette per episode: workers never share a file

@@ -1,0 +1,100 @@
+"""An in-simulator reference for search: a team that knows the map and the target.
+
+The oracle bound (:mod:`comres.benchmark.oracle`) is the shortest path to a viewpoint of the
+target with the best heading. No robot in the simulator can reach it exactly: it moves by A* on
+its own partial map, looks through a field of view, and keeps its distance from teammates.
+:class:`KnownTargetPlanner` is what a planner that *knew* where the target was would do in
+the same simulator: at every coordination step the robot nearest a viewpoint (geodesic, on the
+ground truth) is given the true shortest path there as waypoints, then the target itself (so
+that it faces it); the other robots get no waypoints and follow the local backup rule.
+
+It reads the ground truth, so it is never registered as a planner. What it measures is the
+cost of the simulator itself: a search policy that only has a prior cannot be expected to do
+better on average (``benchmarks/bench_search_bounds.py`` prints both figures).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from comres.benchmark.oracle import geodesic_steps, target_visibility_mask
+from comres.planners.base import CoordinationInput, Coordinator, Plan
+from comres.world.cells import Position
+from comres.world.world import World
+
+__all__ = ["KnownTargetPlanner", "shortest_path"]
+
+_INF = np.iinfo(np.int32).max
+_NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+
+
+def shortest_path(dist: np.ndarray, start: Position) -> list[Position]:
+    """Descend a geodesic distance field from ``start`` to a cell at distance 0.
+
+    Parameters
+    ----------
+    dist : (H, W) ndarray of int32
+        Moves to the goal set (:func:`~comres.benchmark.oracle.geodesic_steps`).
+    start : (row, col)
+
+    Returns
+    -------
+    list of (row, col)
+        The cells after ``start``, the last one in the goal set; ``[]`` when ``start`` is in
+        it.
+
+    Raises
+    ------
+    ValueError
+        When the goal set cannot be reached from ``start``.
+    """
+    h, w = dist.shape
+    cur = (int(start[0]), int(start[1]))
+    if dist[cur] == _INF:
+        raise ValueError(f"no path from {cur} to the goal set")
+    out: list[Position] = []
+    while dist[cur] > 0:
+        nxt = min(
+            (
+                (cur[0] + dr, cur[1] + dc)
+                for dr, dc in _NEIGHBOURS
+                if 0 <= cur[0] + dr < h and 0 <= cur[1] + dc < w
+            ),
+            key=lambda q: int(dist[q]),
+        )
+        cur = (int(nxt[0]), int(nxt[1]))
+        out.append(cur)
+    return out
+
+
+class KnownTargetPlanner(Coordinator):
+    """The nearest robot follows the true shortest path to a viewpoint of the target.
+
+    Parameters
+    ----------
+    world : World
+        Ground truth.
+    target : (row, col)
+    sensor_range : float
+        Detection range in cells (the team's).
+    """
+
+    name = "known-target"
+
+    def __init__(self, world: World, target: Position, sensor_range: float = 10.0) -> None:
+        super().__init__()
+        vis = target_visibility_mask(world, target, sensor_range) & world.reachable
+        if not vis.any():
+            raise ValueError(f"target {target} cannot be seen from any reachable cell")
+        self.target = (int(target[0]), int(target[1]))
+        self._dist = geodesic_steps(world.free, [(int(r), int(c)) for r, c in np.argwhere(vis)])
+
+    def plan(self, inp: CoordinationInput) -> Plan:
+        """The nearest robot: up to ``c_max - 1`` cells spread along its path, then the
+        target; every other robot: nothing (the local rule)."""
+        best = min(inp.robots, key=lambda r: (int(self._dist[r.position]), r.id))
+        path = shortest_path(self._dist, best.position)
+        k = max(inp.c_max - 1, 1)
+        spacing = max(1, -(-len(path) // k))
+        wps = [*path[spacing - 1 :: spacing][:k], self.target]
+        return Plan(waypoints={r.id: (wps if r.id == best.id else []) for r in inp.robots})
