@@ -261,13 +261,23 @@ def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: An
     seed = _seed_from_runs(grid, pts, radius=5, min_run=12)
     if seed is not None:
         rs, cs, axis_m = seed
-    if axis_m is None:
-        reach_c = max(cen_c, w - 1 - cen_c)
-        reach_r = max(cen_r, h - 1 - cen_r)
-        axis = "horizontal" if reach_c >= reach_r else "vertical"
-    else:
-        axis = axis_m
+    # without evidence from the map the corridor runs towards the farther grid border
+    geometry_axis: Axis = (
+        "horizontal" if max(cen_c, w - 1 - cen_c) >= max(cen_r, h - 1 - cen_r) else "vertical"
+    )
+    axis = geometry_axis if axis_m is None else axis_m
     band = _band_from_map(grid, axis, rs, cs)
+    if axis_m is not None and band is None:
+        # a long run with no walls across it is only where the sensor cones pointed (a wide
+        # corridor seen across at step 0): walls across the other axis are better evidence,
+        # and without any walls the geometry decides
+        other: Axis = "vertical" if axis_m == "horizontal" else "horizontal"
+        band = _band_from_map(grid, other, rs, cs)
+        if band is not None:
+            axis = axis_m = other
+        else:
+            axis_m = None
+            axis = geometry_axis
     source = "map" if (band is not None and axis_m is not None) else "geometry"
     cross_pts = pts[:, 0] if axis == "horizontal" else pts[:, 1]
     if band is None:
