@@ -272,9 +272,10 @@ def infer_layout(grid: np.ndarray, starts: Sequence[Position], corridor_hint: An
         # corridor seen across at step 0): walls across the other axis are better evidence,
         # and without any walls the geometry decides
         other: Axis = "vertical" if axis_m == "horizontal" else "horizontal"
-        band = _band_from_map(grid, other, rs, cs)
-        if band is not None:
-            axis = axis_m = other
+        across = _band_from_map(grid, other, rs, cs)
+        n_other = h if other == "horizontal" else w
+        if across is not None and across[0] > 0 and across[1] < n_other:  # walls, not borders
+            axis, axis_m, band = other, other, across
         else:
             axis_m = None
             axis = geometry_axis
