@@ -55,7 +55,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     from comres.benchmark.known_target import KnownTargetPlanner
     from comres.benchmark.oracle import oracle_search_steps
     from comres.perception.view import ViewSwitches
-    from comres.planners.base import TaskSpec
+    from comres.planners.base import RobotSpec, TaskSpec
     from comres.planners.registry import make_planner
     from comres.reasoning.prior import ground_prior
     from comres.simulation.config import DEFAULT_MAX_STEPS
@@ -81,7 +81,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         rng = np.random.default_rng([m, s, 11])
         target = sample_target(world, rng, region=g.weights >= 0.5, starts=starts)
         if name == KNOWN:
-            planner = KnownTargetPlanner(world, target)
+            planner = KnownTargetPlanner(world, target, sensor_range=RobotSpec().sensor_range)
         else:
             prior_on = name == "comres+prior"
             view = ViewSwitches(vision=True, skeleton=True, prior=prior_on, frontiers=False)

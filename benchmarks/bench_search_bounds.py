@@ -36,7 +36,8 @@ def _run(job: Any) -> tuple[str, int, int, int]:
     from comres.simulation.episode import run_episode
 
     world = _WORLDS[job.map_id]
-    planner = KnownTargetPlanner(world, tuple(job.target))
+    sensor_range = min(float(t.get("sensor_range", 10.0)) for t in job.team)
+    planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
     res = run_episode(world, planner, episode_config(job))
     return job.map_id, job.start, int(res.steps), int(res.success)
 

@@ -21,11 +21,9 @@ def test_shortest_path_follows_the_field() -> None:
     world = World.from_array(walls)
     dist = geodesic_steps(world.free, [(0, 11)])
     path = shortest_path(dist, (0, 0))
-    assert len(path) == dist[0, 0]
+    assert len(path) == dist[0, 0]  # a shortest path, around the wall
     assert path[-1] == (0, 11)
-    assert all(world.free[p] for p in path)
-    steps = np.abs(np.diff(np.array([(0, 0), *path]), axis=0))
-    assert steps.max() == 1  # 8-connected moves
+    assert [int(dist[p]) for p in path] == list(range(len(path) - 1, -1, -1))
     assert shortest_path(dist, (0, 11)) == []
 
 
@@ -38,7 +36,7 @@ def test_shortest_path_unreachable_is_an_error() -> None:
         shortest_path(dist, (2, 0))
 
 
-def test_known_target_is_near_the_oracle_and_beats_the_prior() -> None:
+def test_known_target_is_near_the_oracle_and_beats_greedy() -> None:
     """Over a few generated scenarios the reference is never below the oracle bound, close to
     it on average, and faster than a planner that does not know the target."""
     known, oracle, greedy = [], [], []
@@ -68,3 +66,24 @@ def test_known_target_rejects_an_unseeable_target() -> None:
     world = World.from_array(walls)
     with pytest.raises(ValueError, match="cannot be seen"):
         KnownTargetPlanner(world, (5, 5))
+
+
+@pytest.mark.parametrize("length", [1, 5, 10, 11, 13, 19])
+def test_waypoints_end_on_the_viewpoint_then_the_target(length: int) -> None:
+    from comres.planners.base import CoordinationInput, RobotSpec, RobotState
+
+    walls = np.ones((3, length + 30), bool)
+    walls[1, :] = False  # a one-cell-wide corridor: the path is the row itself
+    world = World.from_array(walls)
+    target = (1, length + 29)
+    planner = KnownTargetPlanner(world, target, sensor_range=10.0, n_waypoints=4)
+    start = (1, length + 29 - 10 - length)  # ``length`` moves from the nearest viewpoint
+    robots = (RobotState(0, start, 0.0, RobotSpec()), RobotState(1, (1, 0), 0.0, RobotSpec()))
+    inp = CoordinationInput(
+        step=0, global_map=world.ground_truth, robots=robots, task=TaskSpec(kind="search")
+    )
+    wps = planner.plan(inp).waypoints
+    assert wps[1] == []
+    assert wps[0][-1] == target
+    assert wps[0][-2] == (1, length + 19)  # the nearest cell that sees the target
+    assert len(wps[0]) == min(4, length) + 1

@@ -325,19 +325,26 @@ def test_a_border_to_border_run_is_not_a_corridor_width():
     assert mean_in(g.weights, slice(28, 32), slice(60, 80)) == 1.0
 
 
+@pytest.mark.parametrize("transposed", [False, True])
 @pytest.mark.parametrize("walls_seen", [False, True])
-def test_a_wide_corridor_seen_across_at_step_zero_keeps_its_axis(walls_seen: bool) -> None:
-    """Six robots at the left border of a 20-wide corridor: their cones make a long vertical
-    free run across the corridor. With no walls that is no evidence (the geometry decides);
-    with both walls seen it is the corridor's width."""
+def test_a_wide_corridor_seen_across_at_step_zero_keeps_its_axis(
+    walls_seen: bool, transposed: bool
+) -> None:
+    """Six robots at the border of a 20-wide corridor: their cones make a long free run across
+    the corridor. With no walls that is no evidence (the geometry decides); with both walls
+    seen it is the corridor's width. The same on the transposed map."""
     grid = np.full((150, 150), UNKNOWN, np.int8)
     grid[65:85, 0:10] = FREE
     if walls_seen:
         grid[64, 0:10] = OCCUPIED
         grid[85, 0:10] = OCCUPIED
     starts = [(75, 1), (73, 0), (73, 2), (75, 3), (77, 0), (77, 2)]
+    if transposed:
+        grid = np.ascontiguousarray(grid.T)
+        starts = [(c, r) for r, c in starts]
     g = ground_prior(PAPER, grid, starts)
-    assert g.layout is not None and g.layout.axis == "horizontal"
+    assert g.layout is not None
+    assert g.layout.axis == ("vertical" if transposed else "horizontal")
     if walls_seen:
         assert g.layout.source == "map" and g.layout.band == (65, 85)
     else:

@@ -77,24 +77,41 @@ class KnownTargetPlanner(Coordinator):
     target : (row, col)
     sensor_range : float
         Detection range in cells (the team's).
+    n_waypoints : int
+        Path cells handed to the robot per plan, evenly spaced and ending on the viewpoint;
+        the target itself follows them (so that the robot faces it).
+
+    Raises
+    ------
+    ValueError
+        When no reachable cell sees the target, or ``n_waypoints < 1``.
     """
 
     name = "known-target"
 
-    def __init__(self, world: World, target: Position, sensor_range: float = 10.0) -> None:
+    def __init__(
+        self, world: World, target: Position, sensor_range: float = 10.0, n_waypoints: int = 6
+    ) -> None:
         super().__init__()
+        if n_waypoints < 1:
+            raise ValueError(f"n_waypoints must be >= 1, got {n_waypoints}")
         vis = target_visibility_mask(world, target, sensor_range) & world.reachable
         if not vis.any():
             raise ValueError(f"target {target} cannot be seen from any reachable cell")
         self.target = (int(target[0]), int(target[1]))
+        self.n_waypoints = int(n_waypoints)
         self._dist = geodesic_steps(world.free, [(int(r), int(c)) for r, c in np.argwhere(vis)])
 
     def plan(self, inp: CoordinationInput) -> Plan:
-        """The nearest robot: up to ``c_max - 1`` cells spread along its path, then the
-        target; every other robot: nothing (the local rule)."""
+        """Waypoints along the nearest robot's path, then the target; nothing for the others.
+
+        A team that cannot reach any viewpoint gets an empty plan (the local rule for all).
+        """
         best = min(inp.robots, key=lambda r: (int(self._dist[r.position]), r.id))
+        if self._dist[best.position] == _INF:
+            return Plan()
         path = shortest_path(self._dist, best.position)
-        k = max(inp.c_max - 1, 1)
-        spacing = max(1, -(-len(path) // k))
-        wps = [*path[spacing - 1 :: spacing][:k], self.target]
+        n = len(path)
+        k = min(self.n_waypoints, n)
+        wps = [*(path[(i + 1) * n // k - 1] for i in range(k)), self.target]
         return Plan(waypoints={r.id: (wps if r.id == best.id else []) for r in inp.robots})

@@ -181,7 +181,8 @@ def load_map(
         array is already at ``cell_size``); ignored for map_server and HouseExpo files.
     inclusive : bool
         map_server thresholds with ``>=``/``<=`` (current nav2) instead of ``>``/``<`` (ROS 1).
-    blocked_fraction, min_free_fraction, close_diagonals : see :func:`resample_blocked`.
+    blocked_fraction, min_free_fraction, close_diagonals
+        See :func:`~comres.world.rasterize.resample_blocked`.
     crop : bool, optional
         Cut the grid to the kept free region plus a one-cell wall frame. Default: crop,
         except a ``.npy`` array loaded at its own cell size (its coordinates are kept).
