@@ -6,11 +6,15 @@ shortest path to a viewpoint of the target with the best heading, see
 :mod:`comres.benchmark.oracle`) and the steps of
 :class:`comres.benchmark.known_target.KnownTargetPlanner` (the same simulator, with the map and
 the target known: the nearest robot follows the true shortest path). A planner that only has
-the prior cannot be expected to beat the second figure on average.
+the prior cannot be expected to beat the second figure on average. Unless ``--no-comres`` is
+given it also runs the offline COMRES reasoner on the same scenarios with the prior (view
+``vision+skeleton+prior``, Table I's comres search cell) and without it (``vision+skeleton``,
+the same reasoner: exploration), and prints the ratio (issue 8's goal: at least 50% fewer).
 
 Usage::
 
     python benchmarks/bench_search_bounds.py [--scales small,medium,large] [--jobs 2]
+        [--no-comres]
 """
 
 from __future__ import annotations
@@ -24,28 +28,35 @@ from typing import Any
 import numpy as np
 
 _WORLDS: dict[str, Any] = {}
+KNOWN = "known-target"
+#: comres on the same scenarios: with the paper's prior, and the same reasoner without it.
+COMRES = {"comres+prior": "vision+skeleton+prior", "comres-noprior": "vision+skeleton"}
 
 
 def _init(worlds: dict[str, Any]) -> None:
     _WORLDS.update(worlds)
 
 
-def _run(job: Any) -> tuple[str, int, int, int]:
-    from comres.benchmark.executor import episode_config
+def _run(job: Any) -> tuple[str, str, int, int, int]:
+    from comres.benchmark.executor import episode_config, run_job
     from comres.benchmark.known_target import KnownTargetPlanner
     from comres.simulation.episode import run_episode
 
     world = _WORLDS[job.map_id]
+    if job.planner != KNOWN:
+        row = run_job(job, world)
+        return job.planner, job.map_id, job.start, int(row["steps"]), int(row["success"])
     sensor_range = min(float(t.get("sensor_range", 10.0)) for t in job.team)
     planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
     res = run_episode(world, planner, episode_config(job))
-    return job.map_id, job.start, int(res.steps), int(res.success)
+    return KNOWN, job.map_id, job.start, int(res.steps), int(res.success)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scales", default="small,medium,large")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--no-comres", action="store_true", help="only the two references")
     args = ap.parse_args(argv)
 
     from comres.benchmark.config import PlannerEntry
@@ -66,24 +77,46 @@ def main(argv: list[str] | None = None) -> int:
             raise SystemExit(f"unknown scale {scale!r}")
         maps = load_maps(cfg)
         scen = build_scenarios(cfg, maps)
-        entry = PlannerEntry.model_validate({"name": "known-target", "planner": "greedy"})
-        jobs = make_jobs(cfg, maps, scen, [entry])
+        entries = [PlannerEntry.model_validate({"name": KNOWN, "planner": "greedy"})]
+        if not args.no_comres:
+            entries += [
+                PlannerEntry.model_validate(
+                    {
+                        "name": name,
+                        "planner": "comres",
+                        "options": {"backend": "offline", "view": view},
+                    }
+                )
+                for name, view in COMRES.items()
+            ]
+        jobs = make_jobs(cfg, maps, scen, entries)
         worlds = {m.map_id: m.world for m in maps}
         if args.jobs > 1:
             with ProcessPoolExecutor(args.jobs, initializer=_init, initargs=(worlds,)) as pool:
-                rows = list(pool.map(_run, jobs, chunksize=4))
+                rows = list(pool.map(_run, jobs, chunksize=2))
         else:
             _init(worlds)
             rows = [_run(j) for j in jobs]
         oracle = {(s.map_id, s.start): s.oracle_steps for s in scen}
-        steps = np.array([r[2] for r in rows], float)
-        orc = np.array([oracle[(r[0], r[1])] for r in rows], float)
-        fails = sum(1 - r[3] for r in rows)
-        print(
-            f"{scale:6s} n={len(rows)}  oracle bound {orc.mean():6.2f} ± {orc.std(ddof=1):5.2f}  "
-            f"known target {steps.mean():6.2f} ± {steps.std(ddof=1):5.2f}  "
-            f"(x{steps.mean() / orc.mean():.3f} the bound; censored {fails})"
-        )
+        orc = np.array([oracle[(s.map_id, s.start)] for s in scen], float)
+        print(f"{scale} (n={len(scen)}):")
+        print(f"  oracle bound     {orc.mean():7.2f} ± {orc.std(ddof=1):6.2f}")
+        means = {}
+        for name in [KNOWN, *([] if args.no_comres else COMRES)]:
+            sel = [r for r in rows if r[0] == name]
+            steps = np.array([r[3] for r in sel], float)
+            means[name] = steps.mean()
+            censored = sum(1 - r[4] for r in sel)
+            print(
+                f"  {name:15s}  {steps.mean():7.2f} ± {steps.std(ddof=1):6.2f}  "
+                f"(x{steps.mean() / orc.mean():.3f} the bound; censored {censored})"
+            )
+        if not args.no_comres:
+            a, b = means["comres+prior"], means["comres-noprior"]
+            print(
+                f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%, "
+                f"i.e. <= {b / 2:.2f}; knowing the target takes {means[KNOWN]:.2f})"
+            )
     print(f"# {time.perf_counter() - t0:.0f} s")
     return 0
 
