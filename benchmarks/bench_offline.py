@@ -20,6 +20,7 @@ Usage::
 
     python benchmarks/bench_offline.py [--scales small,medium,large] [--maps 10] [--starts 3]
         [--jobs 2] [--no-search] [--no-explore] [--planners greedy,hungarian,...] [--out f.json]
+        [--backend-options JSON] [--fov RADIANS]
 """
 
 from __future__ import annotations
@@ -88,8 +89,9 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
             planner = make_planner(
                 "comres", backend="offline", view=view, backend_options=job["bopts"]
             )
+    specs = () if job["fov"] is None else tuple(RobotSpec(fov=job["fov"]) for _ in starts)
     cfg = EpisodeConfig(
-        task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps
+        task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps, specs=specs
     )
     t0 = time.perf_counter()
     res = run_episode(world, planner, cfg)
@@ -126,6 +128,12 @@ def main(argv: list[str] | None = None) -> int:
         default="{}",
         help="offline reasoner options for every comres run, as a JSON object",
     )
+    ap.add_argument(
+        "--fov",
+        type=float,
+        default=None,
+        help="field of view of every robot in radians (a diagnostic; default the spec's pi/3)",
+    )
     args = ap.parse_args(argv)
 
     from comres.planners.registry import available_planners
@@ -146,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
     for scale in scales:
         for m in range(args.maps):
             for s in range(args.starts):
-                base = {"scale": scale, "map": m, "start": s, "bopts": bopts}
+                base = {"scale": scale, "map": m, "start": s, "bopts": bopts, "fov": args.fov}
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]
                 if not args.no_search:
