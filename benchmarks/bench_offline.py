@@ -30,6 +30,7 @@ import json
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -89,10 +90,11 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
             planner = make_planner(
                 "comres", backend="offline", view=view, backend_options=job["bopts"]
             )
-    specs = () if job["fov"] is None else tuple(RobotSpec(fov=job["fov"]) for _ in starts)
     cfg = EpisodeConfig(
-        task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps, specs=specs
+        task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps
     )
+    if job["fov"] is not None:  # the --fov diagnostic: the same team, another field of view
+        cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
     t0 = time.perf_counter()
     res = run_episode(world, planner, cfg)
     return {

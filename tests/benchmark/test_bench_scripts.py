@@ -1,0 +1,44 @@
+"""Smoke tests of the benchmark scripts the docs quote (tiny settings, real code paths)."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[2] / "benchmarks"
+
+
+def _load(name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(name, BENCH / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("extra", [[], ["--fov", "6.283185307179586"]])
+def test_bench_offline_runs_and_reports_the_references(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str]
+) -> None:
+    mod = _load("bench_offline")
+    out = tmp_path / "rows.json"
+    args = ["--scales", "small", "--maps", "1", "--starts", "1", "--planners", "greedy"]
+    assert mod.main([*args, "--out", str(out), *extra]) == 0
+    text = capsys.readouterr().out
+    assert "known-target" in text and "oracle bound" in text and "prior / no prior" in text
+    rows = json.loads(out.read_text())
+    search = {r["planner"]: r for r in rows if r["task"] == "search"}
+    assert set(search) == {"comres+prior", "comres-noprior", "known-target"}
+    assert search["known-target"]["steps"] >= search["known-target"]["oracle"]
+
+
+def test_bench_offline_rejects_bad_backend_options() -> None:
+    mod = _load("bench_offline")
+    with pytest.raises(SystemExit, match="JSON"):
+        mod.main(["--scales", "small", "--maps", "1", "--starts", "1", "--backend-options", "{"])
