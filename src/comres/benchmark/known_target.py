@@ -16,6 +16,7 @@ better on average (``benchmarks/bench_search_bounds.py`` prints both figures).
 from __future__ import annotations
 
 import numpy as np
+import tcod.path
 
 from comres.benchmark.oracle import geodesic_steps, target_visibility_mask
 from comres.planners.base import CoordinationInput, Coordinator, Plan
@@ -25,11 +26,11 @@ from comres.world.world import World
 __all__ = ["KnownTargetPlanner", "shortest_path"]
 
 _INF = np.iinfo(np.int32).max
-_NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
 
 
 def shortest_path(dist: np.ndarray, start: Position) -> list[Position]:
-    """Descend a geodesic distance field from ``start`` to a cell at distance 0.
+    """Descend a geodesic distance field from ``start`` to a cell at distance 0
+    (``tcod.path.hillclimb2d``, 8-connected).
 
     Parameters
     ----------
@@ -48,23 +49,11 @@ def shortest_path(dist: np.ndarray, start: Position) -> list[Position]:
     ValueError
         When the goal set cannot be reached from ``start``.
     """
-    h, w = dist.shape
     cur = (int(start[0]), int(start[1]))
     if dist[cur] == _INF:
         raise ValueError(f"no path from {cur} to the goal set")
-    out: list[Position] = []
-    while dist[cur] > 0:
-        nxt = min(
-            (
-                (cur[0] + dr, cur[1] + dc)
-                for dr, dc in _NEIGHBOURS
-                if 0 <= cur[0] + dr < h and 0 <= cur[1] + dc < w
-            ),
-            key=lambda q: int(dist[q]),
-        )
-        cur = (int(nxt[0]), int(nxt[1]))
-        out.append(cur)
-    return out
+    path = tcod.path.hillclimb2d(dist, cur, True, True)
+    return [(int(r), int(c)) for r, c in path[1:]]
 
 
 class KnownTargetPlanner(Coordinator):
