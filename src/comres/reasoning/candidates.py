@@ -17,6 +17,7 @@ import numpy as np
 from scipy import ndimage
 
 from comres.perception.frontiers import frontier_mask
+from comres.reasoning.prior_layout import Layout, infer_layout
 from comres.reasoning.structural_config import Candidate, StructuralConfig, geodesic_fields
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
@@ -58,6 +59,7 @@ def build_candidates(
     cfg: StructuralConfig,
     starts: Sequence[Position] = (),
     skeleton_ends: Sequence[Position] | None = None,
+    layout: Layout | None = None,
 ) -> list[Candidate]:
     """Every candidate with its value (those worth nothing are left out).
 
@@ -75,14 +77,17 @@ def build_candidates(
         For the corridor continuation.
     skeleton_ends : sequence of (row, col) or None
         Skeleton end points (tips next to unknown space become candidates).
+    layout : Layout or None
+        ``infer_layout(grid, starts)`` when the caller has it (read from ``starts`` else).
     """
     if weights is None:  # exploration: the near field, what one look from there reveals
         cfg = replace(cfg, gain_radius=cfg.explore_gain_radius)
     unknown = grid == UNKNOWN
     w = np.ones(grid.shape, np.float32) if weights is None else weights.astype(np.float32)
-    value_map = unknown * (cfg.prior_floor + (1.0 - cfg.prior_floor) * w)
     if weights is None:
         value_map = unknown.astype(np.float32)
+    else:
+        value_map = unknown * (cfg.prior_floor + (1.0 - cfg.prior_floor) * w)
     # places first (value 0), then one value model for all of them
     cands: list[Candidate] = []
     if frontiers is not None:
@@ -90,7 +95,9 @@ def build_candidates(
     else:
         pts = [(p, s, "boundary") for p, s in _tile_reps(frontier_mask(grid), cfg.tile)]
     cands += [Candidate(p, 0.0, src, size) for p, size, src in pts if reachable[p]]
-    for p in corridor_points(grid, starts, reachable, cfg.corridor_spacing):
+    if layout is None and starts:
+        layout = infer_layout(grid, starts)
+    for p in corridor_points(grid, starts, reachable, cfg.corridor_spacing, layout):
         cands.append(Candidate(p, 0.0, "corridor", 0))
     if skeleton_ends:
         have = np.array([c.cell for c in cands], float).reshape(-1, 2)
@@ -101,10 +108,8 @@ def build_candidates(
         # unknown cells of the likely region close to known free space or the corridor: where
         # rooms can be, not deep in the rock around the building
         anchor = grid == FREE
-        if starts:
-            from comres.reasoning.prior_layout import infer_layout
-
-            anchor = anchor | infer_layout(grid, starts).corridor
+        if layout is not None:
+            anchor = anchor | layout.corridor
         near = ndimage.distance_transform_edt(~anchor) <= cfg.prior_reach
         likely = unknown & reachable & (w >= 0.5) & near
         for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
@@ -206,7 +211,11 @@ def _geodesic_gain(
 
 
 def corridor_points(
-    grid: np.ndarray, starts: Sequence[Position], reachable: np.ndarray, spacing: int
+    grid: np.ndarray,
+    starts: Sequence[Position],
+    reachable: np.ndarray,
+    spacing: int,
+    layout: Layout | None = None,
 ) -> list[Position]:
     """Unknown cells on the corridor's centre line beyond its known open end(s), every
     ``spacing`` cells: where a model reading the layout would send a robot "down the corridor".
@@ -215,11 +224,9 @@ def corridor_points(
     only a guess (step 0: a sensor cone), the line is the row (column) of the band or of a
     start whose free run from the starts reaches farthest into unknown space.
     """
-    from comres.reasoning.prior_layout import infer_layout
-
     if spacing < 1 or not starts:
         return []
-    lay = infer_layout(grid, starts)
+    lay = infer_layout(grid, starts) if layout is None else layout
     lo, hi = lay.band
     horiz = lay.axis == "horizontal"
     g = grid if horiz else grid.T

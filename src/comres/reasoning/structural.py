@@ -41,6 +41,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from comres.reasoning.candidates import build_candidates, move_off_robots
+from comres.reasoning.prior_layout import Layout, infer_layout
 from comres.reasoning.structural_config import (
     Candidate,
     StructuralConfig,
@@ -112,7 +113,9 @@ def plan_structural(
     shown = None if frontiers is None else move_off_robots(frontiers, pos, cfg.stale_radius)
     # with the frontier list shown the tips add nothing but clutter (measured worse)
     tips = skeleton_ends if cfg.skeleton_tips and shown is None else None
-    cands = build_candidates(grid, shown, weights, reachable, cfg, starts, tips)
+    # the corridor layout is read once: candidates, corridor points and via points share it
+    layout = infer_layout(grid, starts) if starts else None
+    cands = build_candidates(grid, shown, weights, reachable, cfg, starts, tips, layout)
     # a boundary a robot already stands at and still did not clear is not observable from
     # there (a wall cell just outside the guaranteed disc): do not send it back
     here = np.array(pos, float)
@@ -139,8 +142,8 @@ def plan_structural(
                 region_of[ids[k]] = k
     else:
         region_of, note = _assign_regions(out, ids, dist, cands, grid, cfg)
-    if cfg.via_spacing > 0 and starts:
-        _add_via_points(out, pos, ids, grid, starts, cfg)
+    if cfg.via_spacing > 0 and layout is not None:
+        _add_via_points(out, pos, ids, grid, layout, cfg)
     srcs = sorted({c.source for c in cands})
     return StructuralPlan(
         out, cands, region_of, f"{len(cands)} candidates ({', '.join(srcs)}); {note}"
@@ -236,15 +239,12 @@ def _add_via_points(
     pos: Sequence[Position],
     ids: Sequence[int],
     grid: np.ndarray,
-    starts: Sequence[Position],
+    lay: Layout,
     cfg: StructuralConfig,
 ) -> None:
     """Route long trips along the corridor: prepend centre-line cells every ``via_spacing``
     cells between a robot and a first waypoint far along the axis (A* on a robot's own map
     otherwise follows whatever it happened to see, rooms included)."""
-    from comres.reasoning.prior_layout import infer_layout
-
-    lay = infer_layout(grid, starts)
     lo, hi = lay.band
     line = (lo + hi - 1) // 2
     horiz = lay.axis == "horizontal"
