@@ -9,10 +9,12 @@ greedy and to the best of hungarian / racer / aep-dvc, and the median coordinati
 Search: the paper's example prior, targets drawn from the reachable free cells where the prior
 grounded on the ground truth (with the known corridor band) has weight >= 0.5; the offline
 COMRES reasoner with the prior (view "vision+skeleton+prior"; frontiers are off in search, as in
-the paper) against the same reasoner without it ("vision+skeleton"). Two references: the oracle
-bound (shortest path to a viewpoint of the target, best heading) and ``known-target``
+the paper) against the same reasoner without it ("vision+skeleton"). Three references: the
+oracle bound (shortest path to a viewpoint of the target, best heading), ``known-target``
 (:class:`comres.benchmark.known_target.KnownTargetPlanner`: the same simulator, with the map
-and the target known), what no planner that only has the prior can be expected to beat.
+and the target known), what no planner that only has the prior can be expected to beat, and
+``known-map`` (:class:`comres.benchmark.known_map.KnownMapPlanner`: the map and the region
+known, not the target; a greedy heuristic, not an optimum).
 
 Runs that hit the step limit count with the limit and are reported as censored.
 
@@ -41,6 +43,10 @@ BASELINES = ("hungarian", "racer", "aep-dvc")
 
 #: The in-simulator reference that knows the target (comres.benchmark.known_target).
 KNOWN = "known-target"
+#: The in-simulator reference that knows the map and the region, not the target
+#: (comres.benchmark.known_map).
+KNOWN_MAP = "known-map"
+SEARCH_ROWS = ("comres+prior", "comres-noprior", KNOWN_MAP, KNOWN)
 
 
 def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tuple[int, int]]]:
@@ -54,6 +60,7 @@ def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tup
 
 
 def _run(job: dict[str, Any]) -> dict[str, Any]:
+    from comres.benchmark.known_map import KnownMapPlanner
     from comres.benchmark.known_target import KnownTargetPlanner
     from comres.benchmark.oracle import oracle_search_steps
     from comres.perception.view import ViewSwitches
@@ -81,9 +88,13 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         task = TaskSpec(kind="search", prior=PAPER_PRIOR)
         g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
         rng = np.random.default_rng([m, s, 11])
-        target = sample_target(world, rng, region=g.weights >= 0.5, starts=starts)
+        region = g.weights >= 0.5
+        target = sample_target(world, rng, region=region, starts=starts)
+        spec = RobotSpec() if job["fov"] is None else RobotSpec(fov=job["fov"])
         if name == KNOWN:
-            planner = KnownTargetPlanner(world, target, sensor_range=RobotSpec().sensor_range)
+            planner = KnownTargetPlanner(world, target, sensor_range=spec.sensor_range)
+        elif name == KNOWN_MAP:
+            planner = KnownMapPlanner(world, region, sensor_range=spec.sensor_range, fov=spec.fov)
         else:
             prior_on = name == "comres+prior"
             view = ViewSwitches(vision=True, skeleton=True, prior=prior_on, frontiers=False)
@@ -160,10 +171,7 @@ def main(argv: list[str] | None = None) -> int:
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]
                 if not args.no_search:
-                    jobs += [
-                        {**base, "task": "search", "planner": p}
-                        for p in ("comres+prior", "comres-noprior", KNOWN)
-                    ]
+                    jobs += [{**base, "task": "search", "planner": p} for p in SEARCH_ROWS]
     t0 = time.perf_counter()
     if args.jobs > 1:
         with ProcessPoolExecutor(args.jobs) as pool:
@@ -206,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
         if not args.no_search:
             print("search with the paper's prior (steps until the target is seen):")
             st = {}
-            for p in ("comres+prior", "comres-noprior", KNOWN):
+            for p in SEARCH_ROWS:
                 sel = [
                     r
                     for r in rows
@@ -214,16 +222,20 @@ def main(argv: list[str] | None = None) -> int:
                 ]
                 st[p] = _summary(sel)
                 mean, std, cens, _ = st[p]
-                note = "  (reference: knows the map and the target)" if p == KNOWN else ""
+                note = {
+                    KNOWN: "  (reference: knows the map and the target)",
+                    KNOWN_MAP: "  (reference: knows the map and the region, not the target)",
+                }.get(p, "")
                 print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}{note}")
             sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
             orc = np.array([r["oracle"] for r in sel], float)
-            k = st[KNOWN][0]
+            k, km = st[KNOWN][0], st[KNOWN_MAP][0]
             print(f"  oracle bound    {orc.mean():7.1f} ± {orc.std():5.1f}")
             a, b = st["comres+prior"][0], st["comres-noprior"][0]
             print(f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%)")
             print(
-                f"  the goal needs <= {b / 2:.1f} with the prior; knowing the target takes {k:.1f}"
+                f"  the goal needs <= {b / 2:.1f} with the prior; knowing the map takes "
+                f"{km:.1f}, knowing the target {k:.1f}"
             )
     if args.out:
         with open(args.out, "w", encoding="utf-8") as fh:

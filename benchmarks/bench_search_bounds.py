@@ -6,7 +6,9 @@ shortest path to a viewpoint of the target with the best heading, see
 :mod:`comres.benchmark.oracle`) and the steps of
 :class:`comres.benchmark.known_target.KnownTargetPlanner` (the same simulator, with the map and
 the target known: the nearest robot follows the true shortest path). A planner that only has
-the prior cannot be expected to beat the second figure on average. Unless ``--no-comres`` is
+the prior cannot be expected to beat the second figure on average. Between the two sits
+:class:`comres.benchmark.known_map.KnownMapPlanner`: the map and the target's region known,
+not the target (greedy minimum-latency viewpoints over the region). Unless ``--no-comres`` is
 given it also runs the offline COMRES reasoner on the same scenarios with the prior (view
 ``vision+skeleton+prior``, Table I's comres search cell) and without it (``vision+skeleton``,
 the same reasoner: exploration), and prints the ratio (issue 8's goal: at least 50% fewer).
@@ -14,7 +16,7 @@ the same reasoner: exploration), and prints the ratio (issue 8's goal: at least 
 Usage::
 
     python benchmarks/bench_search_bounds.py [--scales small,medium,large] [--jobs 2]
-        [--no-comres]
+        [--no-comres] [--limit N]
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ import numpy as np
 
 _WORLDS: dict[str, Any] = {}
 KNOWN = "known-target"
+KNOWN_MAP = "known-map"
+REFERENCES = (KNOWN_MAP, KNOWN)
 #: comres on the same scenarios: with the paper's prior, and the same reasoner without it.
 COMRES = {"comres+prior": "vision+skeleton+prior", "comres-noprior": "vision+skeleton"}
 
@@ -39,24 +43,33 @@ def _init(worlds: dict[str, Any]) -> None:
 
 def _run(job: Any) -> tuple[str, str, int, int, int]:
     from comres.benchmark.executor import episode_config, run_job
+    from comres.benchmark.known_map import KnownMapPlanner
     from comres.benchmark.known_target import KnownTargetPlanner
+    from comres.benchmark.scenarios import prior_region_mask
+    from comres.planners.base import Coordinator
     from comres.simulation.episode import run_episode
 
     world = _WORLDS[job.map_id]
-    if job.planner != KNOWN:
+    if job.planner not in REFERENCES:
         row = run_job(job, world)
         return job.planner, job.map_id, job.start, int(row["steps"]), int(row["success"])
     sensor_range = min(float(t.get("sensor_range", 10.0)) for t in job.team)
-    planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
+    planner: Coordinator
+    if job.planner == KNOWN:
+        planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
+    else:  # the region the scenario drew the target from
+        region = prior_region_mask(world, job.task["prior"], job.starts)
+        planner = KnownMapPlanner(world, region, sensor_range=sensor_range)
     res = run_episode(world, planner, episode_config(job))
-    return KNOWN, job.map_id, job.start, int(res.steps), int(res.success)
+    return job.planner, job.map_id, job.start, int(res.steps), int(res.success)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scales", default="small,medium,large")
     ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--no-comres", action="store_true", help="only the two references")
+    ap.add_argument("--no-comres", action="store_true", help="only the references")
+    ap.add_argument("--limit", type=int, default=None, help="first N scenarios per scale only")
     args = ap.parse_args(argv)
 
     from comres.benchmark.config import PlannerEntry
@@ -76,8 +89,10 @@ def main(argv: list[str] | None = None) -> int:
         if not cfg.maps:
             raise SystemExit(f"unknown scale {scale!r}")
         maps = load_maps(cfg)
-        scen = build_scenarios(cfg, maps)
-        entries = [PlannerEntry.model_validate({"name": KNOWN, "planner": "greedy"})]
+        scen = build_scenarios(cfg, maps)[: args.limit]
+        entries = [
+            PlannerEntry.model_validate({"name": name, "planner": "greedy"}) for name in REFERENCES
+        ]
         if not args.no_comres:
             entries += [
                 PlannerEntry.model_validate(
@@ -102,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{scale} (n={len(scen)}):")
         print(f"  oracle bound     {orc.mean():7.2f} ± {orc.std(ddof=1):6.2f}")
         means = {}
-        for name in [KNOWN, *([] if args.no_comres else COMRES)]:
+        for name in [*REFERENCES, *([] if args.no_comres else COMRES)]:
             sel = [r for r in rows if r[0] == name]
             steps = np.array([r[3] for r in sel], float)
             means[name] = steps.mean()
@@ -115,7 +130,8 @@ def main(argv: list[str] | None = None) -> int:
             a, b = means["comres+prior"], means["comres-noprior"]
             print(
                 f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%, "
-                f"i.e. <= {b / 2:.2f}; knowing the target takes {means[KNOWN]:.2f})"
+                f"i.e. <= {b / 2:.2f}; knowing the map takes {means[KNOWN_MAP]:.2f}, "
+                f"knowing the target {means[KNOWN]:.2f})"
             )
     print(f"# {time.perf_counter() - t0:.0f} s")
     return 0

@@ -32,13 +32,23 @@ def test_bench_offline_runs_and_reports_the_references(
     assert mod.main([*args, "--out", str(out), *extra]) == 0
     text = capsys.readouterr().out
     assert "known-target" in text and "oracle bound" in text and "prior / no prior" in text
+    assert "known-map" in text
     rows = json.loads(out.read_text())
     search = {r["planner"]: r for r in rows if r["task"] == "search"}
-    assert set(search) == {"comres+prior", "comres-noprior", "known-target"}
-    assert search["known-target"]["steps"] >= search["known-target"]["oracle"]
+    assert set(search) == {"comres+prior", "comres-noprior", "known-map", "known-target"}
+    for ref in ("known-map", "known-target"):
+        assert search[ref]["success"]
+        assert search[ref]["steps"] >= search[ref]["oracle"]
 
 
 def test_bench_offline_rejects_bad_backend_options() -> None:
     mod = _load("bench_offline")
     with pytest.raises(SystemExit, match="JSON"):
         mod.main(["--scales", "small", "--maps", "1", "--starts", "1", "--backend-options", "{"])
+
+
+def test_bench_search_bounds_prints_both_references(capsys: pytest.CaptureFixture[str]) -> None:
+    mod = _load("bench_search_bounds")
+    assert mod.main(["--scales", "small", "--no-comres", "--limit", "2"]) == 0
+    text = capsys.readouterr().out
+    assert "known-map" in text and "known-target" in text and "oracle bound" in text
