@@ -56,9 +56,10 @@ class KnownMapPlanner(Coordinator):
         Moves planned ahead per robot and coordination step.
     path_spacing : int
         One path cell every this many moves becomes a waypoint.
-    offset : float
-        Added to a viewpoint's moves in its score (unseen cells / (moves + offset)), so that
-        a viewpoint one move away does not win on a handful of cells.
+    offsets : tuple of float
+        Each is added to a viewpoint's moves in its score (unseen cells / (moves + offset));
+        one greedy plan is made per offset and the one with the least expected time to see a
+        region cell is kept (a small offset favours near views, a large one big ones).
     look_ahead : int
         A last waypoint this many cells straight on from each viewpoint (0: none). A robot
         counts a waypoint as reached from a neighbouring cell, so without it a robot often
@@ -82,24 +83,24 @@ class KnownMapPlanner(Coordinator):
         stride: int = 2,
         horizon: int = 400,
         path_spacing: int = 5,
-        offset: float = 5.0,
+        offsets: tuple[float, ...] = (0.0, 2.0, 5.0, 10.0, 20.0),
         look_ahead: int = 3,
     ) -> None:
         super().__init__()
         region = np.asarray(region, bool)
         if region.shape != world.shape:
             raise ValueError(f"region has shape {region.shape}, the map {world.shape}")
-        if stride < 1 or horizon < 1 or path_spacing < 1 or offset < 0 or look_ahead < 0:
-            raise ValueError(
-                "stride, horizon and path_spacing must be >= 1, offset and look_ahead >= 0"
-            )
+        if stride < 1 or horizon < 1 or path_spacing < 1 or look_ahead < 0:
+            raise ValueError("stride, horizon and path_spacing must be >= 1, look_ahead >= 0")
+        if not offsets or min(offsets) < 0:
+            raise ValueError(f"offsets must be a non-empty tuple of values >= 0, got {offsets}")
         cells = np.argwhere(region & world.reachable)
         if not len(cells):
             raise ValueError("the region holds no reachable cell")
         self.world = world
         self.horizon = int(horizon)
         self.path_spacing = int(path_spacing)
-        self.offset = float(offset)
+        self.offsets = tuple(float(x) for x in offsets)
         self.look_ahead = int(look_ahead)
         self._walls = ~world.free
         self._sensor = (float(sensor_range), float(fov))
@@ -156,27 +157,39 @@ class KnownMapPlanner(Coordinator):
         return 1
 
     def plan(self, inp: CoordinationInput) -> Plan:
-        """Viewpoint sequences for every robot over the next ``horizon`` moves.
+        """Viewpoint sequences for every robot over the next ``horizon`` moves: the greedy
+        plan, for each of ``offsets``, with the least expected time to see a region cell.
 
         A robot with nothing left to see gets no waypoints (the local rule takes it).
         """
+        best = min((self._greedy(inp, off) for off in self.offsets), key=lambda x: x[0])
+        cap = max(1, int(inp.c_max))
+        return Plan(waypoints={i: v[:cap] for i, v in best[1].items()})
+
+    def _greedy(
+        self, inp: CoordinationInput, offset: float
+    ) -> tuple[float, dict[int, list[Position]]]:
+        """One greedy plan and its expected latency (mean moves until a still-unknown region
+        cell is seen; cells the plan never sees count twice the horizon)."""
         g = inp.global_map
         rc = self._region_cells
-        left = (g[rc[:, 0], rc[:, 1]] == UNKNOWN).astype(np.float64)
+        unseen = g[rc[:, 0], rc[:, 1]] == UNKNOWN
+        left = unseen.astype(np.float64)
+        when = np.full(len(rc), 2.0 * self.horizon)
         robots = sorted(inp.robots, key=lambda r: r.id)
         clock = {r.id: 0 for r in robots}
         where = {r.id: (int(r.position[0]), int(r.position[1])) for r in robots}
         wps: dict[int, list[Position]] = {r.id: [] for r in robots}
         active = {r.id for r in robots}
         vr, vc, vk = self._vps[:, 0], self._vps[:, 1], self._vps[:, 2]
+        dr = np.array([d[0] for d in _DIRS])[vk]
+        dc = np.array([d[1] for d in _DIRS])[vk]
         while active and left.any():
             rid = min(active, key=lambda i: (clock[i], i))
             dist = geodesic_steps(self.world.free, [where[rid]])
-            dr = np.array([d[0] for d in _DIRS])[vk]
-            dc = np.array([d[1] for d in _DIRS])[vk]
             moves = dist[vr - dr, vc - dc].astype(np.float64) + 1.0
             gain = self._vis @ left
-            score = np.where((moves < _INF) & (gain > 0), gain / (moves + self.offset), -1.0)
+            score = np.where((moves < _INF) & (gain > 0), gain / (moves + offset), -1.0)
             j = int(np.argmax(score))
             if score[j] <= 0 or clock[rid] + moves[j] > self.horizon:
                 active.discard(rid)
@@ -188,13 +201,18 @@ class KnownMapPlanner(Coordinator):
                 path = [(int(r), int(c)) for r, c in back[::-1]]
             path.append((int(vr[j]), int(vc[j])))
             tail = 2 + self._look_ahead(path[-1], int(dr[j]), int(dc[j]), path)
+            t = clock[rid]
             for a, b in itertools.pairwise(path):
-                left[self._seen(b, math.atan2(b[0] - a[0], b[1] - a[1]))] = 0.0
+                t += max(abs(b[0] - a[0]), abs(b[1] - a[1]))
+                cols = self._seen(b, math.atan2(b[0] - a[0], b[1] - a[1]))
+                cols = cols[left[cols] > 0]
+                left[cols] = 0.0
+                when[cols] = t
             step = self.path_spacing
             for p in (*path[step : len(path) - tail : step], *path[-tail:]):
                 if not wps[rid] or wps[rid][-1] != p:
                     wps[rid].append(p)
-            clock[rid] += len(path) - 1
+            clock[rid] = t
             where[rid] = path[-1]
-        cap = max(1, int(inp.c_max))
-        return Plan(waypoints={i: v[:cap] for i, v in wps.items()})
+        latency = float(when[unseen].mean()) if unseen.any() else 0.0
+        return latency, wps
