@@ -23,9 +23,9 @@ import itertools
 import math
 
 import numpy as np
-import tcod.path
-from scipy import sparse
+from scipy import ndimage, sparse
 
+from comres.benchmark.known_target import shortest_path
 from comres.benchmark.oracle import geodesic_steps
 from comres.planners.base import CoordinationInput, Coordinator, Plan
 from comres.sensing.sensor import observe
@@ -110,8 +110,12 @@ class KnownMapPlanner(Coordinator):
         self._index[cells[:, 0] * w + cells[:, 1]] = np.arange(len(cells))
         rows, cols = np.indices(world.shape)
         lattice = (rows % stride == 0) & (cols % stride == 0)
-        vps = np.argwhere(world.reachable & (lattice | region))
+        # a cell farther than the sensor range from every region cell sees none of them
+        reach = 2 * math.ceil(sensor_range) + 1
+        near = ndimage.maximum_filter(region & world.reachable, size=reach)
+        vps = np.argwhere(world.reachable & (lattice | region) & near)
         self._vps, self._vis = self._visibility(vps)
+        self._dirs = np.array(_DIRS, np.int64)[self._vps[:, 2]]  # (V, 2) heading of each
 
     def _seen(self, cell: Position, heading: float) -> np.ndarray:
         """Region columns one look from ``cell`` with ``heading`` observes."""
@@ -146,13 +150,13 @@ class KnownMapPlanner(Coordinator):
     def _look_ahead(self, cell: Position, dr: int, dc: int, path: list[Position]) -> int:
         """Append the cell ``look_ahead`` cells straight on from the viewpoint to ``path`` when
         the straight line there is free; returns how many cells were appended (0 or 1)."""
+        if self.look_ahead == 0:
+            return 0
         h, w = self.world.shape
         for k in range(1, self.look_ahead + 1):
             r, c = cell[0] + k * dr, cell[1] + k * dc
             if not (0 <= r < h and 0 <= c < w and self.world.reachable[r, c]):
                 return 0
-        if self.look_ahead == 0:
-            return 0
         path.append((cell[0] + self.look_ahead * dr, cell[1] + self.look_ahead * dc))
         return 1
 
@@ -162,15 +166,17 @@ class KnownMapPlanner(Coordinator):
 
         A robot with nothing left to see gets no waypoints (the local rule takes it).
         """
-        best = min((self._greedy(inp, off) for off in self.offsets), key=lambda x: x[0])
+        fields: dict[Position, np.ndarray] = {}  # the plans share their distance fields
+        best = min((self._greedy(inp, off, fields) for off in self.offsets), key=lambda x: x[0])
         cap = max(1, int(inp.c_max))
         return Plan(waypoints={i: v[:cap] for i, v in best[1].items()})
 
     def _greedy(
-        self, inp: CoordinationInput, offset: float
+        self, inp: CoordinationInput, offset: float, fields: dict[Position, np.ndarray]
     ) -> tuple[float, dict[int, list[Position]]]:
         """One greedy plan and its expected latency (mean moves until a still-unknown region
-        cell is seen; cells the plan never sees count twice the horizon)."""
+        cell is seen; cells the plan never sees count twice the horizon). ``fields`` caches
+        the geodesic distance field from each cell a robot plans from."""
         g = inp.global_map
         rc = self._region_cells
         unseen = g[rc[:, 0], rc[:, 1]] == UNKNOWN
@@ -181,12 +187,13 @@ class KnownMapPlanner(Coordinator):
         where = {r.id: (int(r.position[0]), int(r.position[1])) for r in robots}
         wps: dict[int, list[Position]] = {r.id: [] for r in robots}
         active = {r.id for r in robots}
-        vr, vc, vk = self._vps[:, 0], self._vps[:, 1], self._vps[:, 2]
-        dr = np.array([d[0] for d in _DIRS])[vk]
-        dc = np.array([d[1] for d in _DIRS])[vk]
+        vr, vc = self._vps[:, 0], self._vps[:, 1]
+        dr, dc = self._dirs[:, 0], self._dirs[:, 1]
         while active and left.any():
             rid = min(active, key=lambda i: (clock[i], i))
-            dist = geodesic_steps(self.world.free, [where[rid]])
+            if where[rid] not in fields:
+                fields[where[rid]] = geodesic_steps(self.world.free, [where[rid]])
+            dist = fields[where[rid]]
             moves = dist[vr - dr, vc - dc].astype(np.float64) + 1.0
             gain = self._vis @ left
             score = np.where((moves < _INF) & (gain > 0), gain / (moves + offset), -1.0)
@@ -195,11 +202,8 @@ class KnownMapPlanner(Coordinator):
                 active.discard(rid)
                 continue
             goal = (int(vr[j] - dr[j]), int(vc[j] - dc[j]))
-            path = [where[rid]]
-            if goal != where[rid]:
-                back = tcod.path.hillclimb2d(dist, goal, True, True)
-                path = [(int(r), int(c)) for r, c in back[::-1]]
-            path.append((int(vr[j]), int(vc[j])))
+            # the true shortest path from the robot to the approach cell, then the viewpoint
+            path = [*shortest_path(dist, goal)[::-1], goal, (int(vr[j]), int(vc[j]))]
             tail = 2 + self._look_ahead(path[-1], int(dr[j]), int(dc[j]), path)
             t = clock[rid]
             for a, b in itertools.pairwise(path):
