@@ -479,3 +479,67 @@ def test_moved_experiment_folder_resumes_but_a_changed_map_does_not(tmp_path: Pa
     assert changed.config_hash() != h0
     with pytest.raises(ValueError, match="another configuration"):
         run_experiment(changed, dst / "out", workers=1, progress=False, resume=True)
+
+
+# ------------------------------------------------------------------- structured priors
+@pytest.mark.parametrize(
+    ("regions", "message"),
+    [
+        ([{"weight": 1.0}], "exactly one of"),
+        ([{"box": [0, 0, 5, 5], "text": "deep"}], "exactly one of"),
+        ([{"heatmap": [[1.0]]}], "must be a file path"),
+    ],
+)
+def test_prior_region_entries_are_checked(regions: list, message: str) -> None:
+    data = tiny()
+    data["tasks"] = [{"kind": "search", "prior_regions": regions}]
+    with pytest.raises(ValueError, match=message):
+        parse_experiment(data)
+
+
+def test_structured_prior_draws_targets_and_reaches_the_episode(tmp_path: Path) -> None:
+    from comres.benchmark.executor import episode_config, make_jobs
+
+    np.save(tmp_path / "far.npy", np.pad(np.ones((60, 20)), ((0, 0), (40, 0))))
+    (tmp_path / "e.yaml").write_text(
+        textwrap.dedent(
+            """
+            name: s
+            maps: [{scale: small, generated: {seeds: [3]}, horizon: 300}]
+            scenarios: {starts_per_map: 3}
+            tasks:
+              - kind: search
+                target_region: prior
+                prior_regions: [{name: far, heatmap: far.npy}]
+            planners: [greedy]
+            """
+        )
+    )
+    cfg = load_experiment(tmp_path / "e.yaml")
+    heat = cfg.tasks[0].prior_regions[0]["heatmap"]
+    assert heat == str((tmp_path / "far.npy").resolve())
+    maps = load_maps(cfg)
+    scen = build_scenarios(cfg, maps)
+    assert all(s.target is not None and s.target[1] >= 40 for s in scen)  # in the heat map
+    job = make_jobs(cfg, maps, scen, cfg.planner_entries())[0]
+    assert episode_config(job).task.prior_regions == ({"name": "far", "heatmap": heat},)
+    h0 = cfg.config_hash()
+    np.save(tmp_path / "far.npy", np.pad(np.ones((60, 30)), ((0, 0), (30, 0))))
+    assert load_experiment(tmp_path / "e.yaml").config_hash() != h0  # the content counts
+
+
+def test_task_region_of_text_is_the_text_rule() -> None:
+    from comres.benchmark.config import TaskEntry
+    from comres.benchmark.scenarios import task_region_mask
+
+    cfg = parse_experiment(tiny())
+    world = load_maps(cfg)[0].world
+    starts = build_scenarios(cfg, load_maps(cfg))[0].starts
+    task = TaskEntry(kind="search", prior=PRIOR, target_region="prior")
+    assert np.array_equal(
+        task_region_mask(world, task, starts), prior_region_mask(world, PRIOR, starts)
+    )
+    both = TaskEntry(kind="search", prior=PRIOR, prior_regions=[{"box": [0, 0, 60, 10]}])
+    union = task_region_mask(world, both, starts)
+    assert np.array_equal(union[:, 10:], prior_region_mask(world, PRIOR, starts)[:, 10:])
+    assert np.array_equal(union[:, :10], world.reachable[:, :10])

@@ -89,3 +89,41 @@ def test_bad_input_is_one_line(
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and "\n" not in err and "Traceback" not in err
+
+
+def test_structured_prior_files_reach_the_episode(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from PIL import Image
+
+    heat = np.zeros((60, 60), np.uint8)
+    heat[34:44, 40:58] = 255
+    Image.fromarray(heat).save(tmp_path / "heat.png")
+    (tmp_path / "regions.yaml").write_text("- {name: far bottom, box: [34, 40, 44, 58]}\n")
+    common = ["run", "--task", "search", "--target", "38,50", "--no-progress"]
+    regions = ["--prior-regions", str(tmp_path / "regions.yaml")]
+    code = main([*common, *regions, "--out", str(tmp_path)])
+    assert code == 0
+    saved = json.loads((tmp_path / "result.json").read_text())
+    assert saved["prior"] is None
+    assert saved["prior_regions"] == [{"name": "far bottom", "box": [34, 40, 44, 58]}]
+    with_box = saved["steps"]
+    capsys.readouterr()
+    assert main([*common, "--prior-heatmap", str(tmp_path / "heat.png"), "--json"]) == 0
+    with_heat = json.loads(capsys.readouterr().out)["steps"]
+    assert main([*common, "--json"]) == 0
+    without = json.loads(capsys.readouterr().out)["steps"]
+    # the same region as a box or a heat map is the same prior; it changes the search
+    assert with_box == with_heat != without
+
+
+@pytest.mark.parametrize(
+    ("flag", "message"),
+    [("--prior-heatmap", "heat-map file"), ("--prior-regions", "prior region file")],
+)
+def test_missing_prior_files_are_one_line(
+    flag: str, message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["run", "--task", "search", flag, "/no/such.png"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "/no/such.png" in err and "\n" not in err

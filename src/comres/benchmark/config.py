@@ -155,18 +155,37 @@ class TeamSpec(_Strict):
 
 
 class TaskEntry(_Strict):
-    """One task. ``target_region="prior"`` draws search targets from the prior's region."""
+    """One task. ``target_region="prior"`` draws search targets from the prior's region.
+
+    ``prior_regions`` is the structured prior (``box``, ``polygon``, ``heatmap`` file or
+    ``text`` entries, see :mod:`comres.reasoning.prior_files`); a relative heat-map path is
+    resolved against the experiment file's directory.
+    """
 
     kind: Literal["explore", "search"]
     coverage_threshold: float = Field(0.95, gt=0, le=1)
     prior: str | None = None
+    prior_regions: list[dict[str, Any]] = Field(default_factory=list)
     target_region: Literal["prior", "anywhere"] = "anywhere"
     coverage: Literal["paper", "reference"] = "paper"
 
+    @field_validator("prior_regions")
+    @classmethod
+    def _regions_have_a_shape(cls, v: list[dict[str, Any]]) -> list[dict[str, Any]]:
+        for k, e in enumerate(v):
+            kinds = [key for key in ("box", "polygon", "heatmap", "text") if key in e]
+            if len(kinds) != 1:
+                raise ValueError(
+                    f"entry {k} needs exactly one of box, polygon, heatmap or text, got {sorted(e)}"
+                )
+            if "heatmap" in e and not isinstance(e["heatmap"], str):
+                raise ValueError(f"entry {k}: heatmap must be a file path (image or .npy)")
+        return v
+
     @model_validator(mode="after")
     def _region_needs_prior(self) -> TaskEntry:
-        if self.target_region == "prior" and not self.prior:
-            raise ValueError("target_region 'prior' needs a 'prior' text")
+        if self.target_region == "prior" and not (self.prior or self.prior_regions):
+            raise ValueError("target_region 'prior' needs a 'prior' text or 'prior_regions'")
         if self.kind == "explore" and self.target_region == "prior":
             raise ValueError("target_region applies to search tasks only")
         return self
@@ -297,11 +316,17 @@ class ExperimentConfig(_Strict):
     def config_hash(self) -> str:
         """SHA-256 (first 16 hex) of the canonical JSON form: identifies what was run.
 
-        Map files and paper directories enter by name and content, not by path, so an
-        experiment folder moved (or checked out elsewhere) with its maps still resumes, and a
-        map file changed in place does not.
+        Map files, paper directories and heat-map files enter by name and content, not by
+        path, so an experiment folder moved (or checked out elsewhere) with its maps still
+        resumes, and a map file changed in place does not.
         """
         data = self.model_dump(mode="json")
+        for task in data["tasks"]:
+            if not task.get("prior_regions"):  # absent before the field existed: same hash
+                task.pop("prior_regions", None)
+            for e in task.get("prior_regions") or ():
+                if isinstance(e.get("heatmap"), str):
+                    e["heatmap"] = _file_fingerprint(Path(e["heatmap"]))
         for group in data["maps"]:
             if group.get("files"):
                 group["files"] = [_file_fingerprint(Path(f)) for f in group["files"]]
@@ -405,7 +430,14 @@ def _resolve_paths(cfg: ExperimentConfig, base: Path) -> ExperimentConfig:
         if pd is not None:
             upd["paper_dir"] = pd.model_copy(update={"path": str(_abs(pd.path, base))})
         groups.append(g.model_copy(update=upd))
-    return cfg.model_copy(update={"maps": groups})
+    tasks = []
+    for t in cfg.tasks:
+        regions = [
+            {**e, "heatmap": str(_abs(e["heatmap"], base))} if "heatmap" in e else e
+            for e in t.prior_regions
+        ]
+        tasks.append(t.model_copy(update={"prior_regions": regions}))
+    return cfg.model_copy(update={"maps": groups, "tasks": tasks})
 
 
 def _abs(path: str, base: Path) -> Path:

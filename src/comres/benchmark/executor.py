@@ -156,6 +156,7 @@ def episode_config(job: EpisodeJob) -> EpisodeConfig:
         task=TaskSpec(
             kind=task.kind,
             prior=task.prior if task.kind == "search" else None,
+            prior_regions=tuple(task.prior_regions) if task.kind == "search" else (),
             coverage_threshold=task.coverage_threshold,
         ),
         n_robots=job.n_robots,

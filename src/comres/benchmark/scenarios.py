@@ -36,6 +36,7 @@ __all__ = [
     "load_maps",
     "prior_region_mask",
     "stable_seed",
+    "task_region_mask",
 ]
 
 _INF = np.iinfo(np.int32).max
@@ -200,6 +201,29 @@ _SIDE_WORDS = {
 }
 
 
+def task_region_mask(world: World, task: TaskEntry, starts: Sequence[Position]) -> np.ndarray:
+    """Reachable free cells a search task's prior names, ``(H, W)`` bool: the union of
+    :func:`prior_region_mask` for its text (and every ``text`` entry of ``prior_regions``) and,
+    for the explicit entries (box, polygon, heat map), the cells they weight at least 0.5. An
+    empty result falls back to all reachable free cells."""
+    from comres.reasoning.prior import ground_prior
+
+    reach = world.reachable
+    region = np.zeros(reach.shape, bool)
+    texts = [task.prior] if task.prior else []
+    texts += [str(e["text"]) for e in task.prior_regions if "text" in e]
+    for text in texts:
+        part = prior_region_mask(world, text, starts)
+        if not (part == reach).all():  # the rule's fallback is no region of its own
+            region |= part
+    explicit = [e for e in task.prior_regions if "text" not in e]
+    if explicit:
+        g = ground_prior(explicit, world.ground_truth, list(starts))
+        if g.source == "structured":
+            region |= reach & (g.weights >= 0.5)
+    return region if region.any() else reach
+
+
 def prior_region_mask(world: World, prior: str, starts: Sequence[Position]) -> np.ndarray:
     """Reachable free cells inside the region a prior names, ``(H, W)`` bool.
 
@@ -340,6 +364,6 @@ def _target_for(
             raise ValueError(f"map {m.map_id} has no observable interested point")
         return ok[k % len(ok)]
     region = None
-    if task.target_region == "prior" and task.prior:
-        region = prior_region_mask(m.world, task.prior, starts)
+    if task.target_region == "prior" and (task.prior or task.prior_regions):
+        region = task_region_mask(m.world, task, starts)
     return _sample_target(m.world, starts, rng, region, min_dist)

@@ -136,6 +136,21 @@ def register(sub: Any) -> None:
         default=None,
         help=f"natural-language prior (Key Initial Information); 'paper' uses {DEFAULT_PRIOR!r}",
     )
+    p.add_argument(
+        "--prior-regions",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="structured prior: a JSON/YAML list of regions (box, polygon, heatmap, text; "
+        "each with an optional weight), combined with --prior",
+    )
+    p.add_argument(
+        "--prior-heatmap",
+        type=Path,
+        default=None,
+        metavar="IMAGE",
+        help="structured prior: a heat-map image or .npy drawn like the map (row 0 = top)",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--t-h", type=int, default=50, help="replanning horizon in steps")
     p.add_argument(
@@ -224,6 +239,21 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
+def _prior_regions(args: argparse.Namespace) -> tuple[dict[str, Any], ...]:
+    """``TaskSpec.prior_regions`` from ``--prior-regions`` and ``--prior-heatmap``."""
+    from comres.reasoning.prior_files import load_prior_regions
+
+    regions: tuple[dict[str, Any], ...] = ()
+    if args.prior_regions is not None:
+        regions = load_prior_regions(args.prior_regions)
+    if args.prior_heatmap is not None:
+        if not args.prior_heatmap.is_file():
+            raise ValueError(f"heat-map file {args.prior_heatmap} does not exist")
+        hm = str(args.prior_heatmap.resolve())
+        regions = (*regions, {"name": args.prior_heatmap.name, "heatmap": hm})
+    return regions
+
+
 def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
     """Say at once when the prior cannot be understood (the run goes on with a uniform one)."""
     import numpy as np
@@ -248,6 +278,7 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
+    regions = _prior_regions(args)
     n: int = args.robots or (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
         n = n or len(args.spec)
@@ -268,7 +299,7 @@ def run(args: argparse.Namespace) -> int:
     if args.spec:
         specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
     config = EpisodeConfig(
-        task=TaskSpec(kind=args.task, prior=prior),
+        task=TaskSpec(kind=args.task, prior=prior, prior_regions=regions),
         n_robots=n,
         specs=specs,
         t_h=args.t_h,
@@ -280,7 +311,7 @@ def run(args: argparse.Namespace) -> int:
         plan_latency=args.plan_latency,
         step_seconds=args.step_seconds,
     )
-    if prior:
+    if prior or regions:
         _warn_about_prior(config, world, starts)
     from comres.simulation.episode import run_episode
 
@@ -330,10 +361,12 @@ def run(args: argparse.Namespace) -> int:
             "cell_size": args.cell_size if args.map is not None else None,
             # what `comres run` needs to redo the episode (keys are never options)
             "planner_options": _planner_options(args),
+            "prior": prior,
+            "prior_regions": [dict(r) for r in regions],
         }
     )
     if args.out is not None:
-        (args.out / "result.json").write_text(json.dumps(summary, indent=1) + "\n")
+        (args.out / "result.json").write_text(json.dumps(summary, indent=1, default=str) + "\n")
     if observer is not None:
         from comres.viz.replay import write_replay
 

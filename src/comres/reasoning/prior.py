@@ -36,10 +36,11 @@ corridor", "rooms along the corridor") does not restrict the region when the gro
 type: "deep in the corridor and within the bottom rooms" is the bottom rooms far from the starts.
 
 Structured form: a sequence of dicts ``{"box": [r0, c0, r1, c1]}`` (rows ``r0..r1-1``, cols
-``c0..c1-1``), ``{"polygon": [[r, c], ...]}`` or ``{"text": "..."}``, each with optional
-``"weight"`` in ``[0, 1]`` (default 1) and ``"name"``; combined by maximum. Or an image heat map:
-an ndarray (2-D, or 3-D image averaged over channels), resized to the grid if needed and scaled
-to ``[0, 1]`` by its maximum.
+``c0..c1-1``), ``{"polygon": [[r, c], ...]}``, ``{"heatmap": array or image/.npy path}`` or
+``{"text": "..."}``, each with optional ``"weight"`` in ``[0, 1]`` (default 1) and ``"name"``;
+combined by maximum (files: :mod:`comres.reasoning.prior_files`). Or an image heat map alone: an
+ndarray (2-D, or 3-D image averaged over channels), resized to the grid if needed and scaled to
+``[0, 1]`` by its maximum.
 """
 
 from __future__ import annotations
@@ -237,6 +238,14 @@ def _ground_structured(
                     raise ValueError("a polygon needs at least 3 [row, col] vertices")
                 rr, cc = draw_polygon(pts[:, 0], pts[:, 1], shape=(h, w))
                 f[rr, cc] = weight
+            elif "heatmap" in e:
+                from comres.reasoning.prior_files import read_heatmap
+
+                hw, hm_warn = _ground_heatmap(read_heatmap(e["heatmap"]), (h, w))
+                warnings += [f"prior region {name!r}: {m}" for m in hm_warn]
+                if hw is None:
+                    continue
+                f = (hw * weight).astype(np.float32)
             elif "text" in e:
                 tw, _, tw_warn = _ground_text(str(e["text"]), lay)
                 warnings += [f"prior region {name!r}: {m}" for m in tw_warn]
@@ -244,7 +253,7 @@ def _ground_structured(
                     continue
                 f = (tw * weight).astype(np.float32)
             else:
-                raise ValueError("needs one of 'box', 'polygon' or 'text'")
+                raise ValueError("needs one of 'box', 'polygon', 'heatmap' or 'text'")
         except (TypeError, ValueError) as exc:
             warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
             continue

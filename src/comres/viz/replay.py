@@ -242,6 +242,10 @@ class EpisodeRecorder:
             "planner": str(getattr(planner, "name", "") or type(planner).__name__),
             "task": str(getattr(task, "kind", "explore")),
             "prior": getattr(task, "prior", None),
+            "prior_regions": [
+                str(r.get("name", f"region {k}")) if isinstance(r, dict) else str(r)
+                for k, r in enumerate(getattr(task, "prior_regions", ()) or ())
+            ],
             "n_robots": len(sim.robots),
             "t_h": int(getattr(cfg, "t_h", 0) or 0),
             "seed": getattr(cfg, "seed", None),
