@@ -12,6 +12,9 @@ not the target (greedy minimum-latency viewpoints over the region). Unless ``--n
 given it also runs the offline COMRES reasoner on the same scenarios with the prior (view
 ``vision+skeleton+prior``, Table I's comres search cell) and without it (``vision+skeleton``,
 the same reasoner: exploration), and prints the ratio (issue 8's goal: at least 50% fewer).
+A third comres row, ``comres+region``, gives the same reasoner the region the target was drawn
+from as a structured heat-map prior instead of the text (its cells and the walls around them:
+the mask dilated by one cell): what a perfect grounding of the text would buy.
 
 Usage::
 
@@ -25,9 +28,11 @@ import argparse
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from scipy import ndimage
 
 _WORLDS: dict[str, Any] = {}
 KNOWN = "known-target"
@@ -35,6 +40,8 @@ KNOWN_MAP = "known-map"
 REFERENCES = (KNOWN_MAP, KNOWN)
 #: comres on the same scenarios: with the paper's prior, and the same reasoner without it.
 COMRES = {"comres+prior": "vision+skeleton+prior", "comres-noprior": "vision+skeleton"}
+#: comres with the target's region itself as the prior (a heat map), not the text.
+COMRES_REGION = "comres+region"
 
 
 def _init(worlds: dict[str, Any]) -> None:
@@ -42,25 +49,36 @@ def _init(worlds: dict[str, Any]) -> None:
 
 
 def _run(job: Any) -> tuple[str, str, int, int, int]:
+    from comres.benchmark.config import TaskEntry
     from comres.benchmark.executor import episode_config, run_job
     from comres.benchmark.known_map import KnownMapPlanner
     from comres.benchmark.known_target import KnownTargetPlanner
-    from comres.benchmark.scenarios import prior_region_mask
+    from comres.benchmark.scenarios import task_region_mask
     from comres.planners.base import Coordinator
+    from comres.planners.registry import make_planner
     from comres.simulation.episode import run_episode
 
     world = _WORLDS[job.map_id]
-    if job.planner not in REFERENCES:
+    if job.planner not in (*REFERENCES, COMRES_REGION):
         row = run_job(job, world)
         return job.planner, job.map_id, job.start, int(row["steps"]), int(row["success"])
     sensor_range = min(float(t.get("sensor_range", 10.0)) for t in job.team)
+    # the region the scenario drew the target from
+    region = task_region_mask(world, TaskEntry.model_validate(job.task), job.starts)
+    config = episode_config(job)
     planner: Coordinator
     if job.planner == KNOWN:
         planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
-    else:  # the region the scenario drew the target from
-        region = prior_region_mask(world, job.task["prior"], job.starts)
+    elif job.planner == KNOWN_MAP:
         planner = KnownMapPlanner(world, region, sensor_range=sensor_range)
-    res = run_episode(world, planner, episode_config(job))
+    else:
+        heat = ndimage.binary_dilation(region).astype(np.float32)
+        task = replace(
+            config.task, prior=None, prior_regions=({"name": "region", "heatmap": heat},)
+        )
+        config = replace(config, task=task)
+        planner = make_planner("comres", backend="offline", view=COMRES["comres+prior"])
+    res = run_episode(world, planner, config)
     return job.planner, job.map_id, job.start, int(res.steps), int(res.success)
 
 
@@ -104,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
                 )
                 for name, view in COMRES.items()
             ]
+            entries.append(
+                PlannerEntry.model_validate({"name": COMRES_REGION, "planner": "greedy"})
+            )
         jobs = make_jobs(cfg, maps, scen, entries)
         worlds = {m.map_id: m.world for m in maps}
         if args.jobs > 1:
@@ -117,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{scale} (n={len(scen)}):")
         print(f"  oracle bound     {orc.mean():7.2f} ± {orc.std(ddof=1):6.2f}")
         means = {}
-        for name in [*REFERENCES, *([] if args.no_comres else COMRES)]:
+        for name in [*REFERENCES, *([] if args.no_comres else [*COMRES, COMRES_REGION])]:
             sel = [r for r in rows if r[0] == name]
             steps = np.array([r[3] for r in sel], float)
             means[name] = steps.mean()
@@ -131,7 +152,8 @@ def main(argv: list[str] | None = None) -> int:
             print(
                 f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%, "
                 f"i.e. <= {b / 2:.2f}; knowing the map takes {means[KNOWN_MAP]:.2f}, "
-                f"knowing the target {means[KNOWN]:.2f})"
+                f"knowing the target {means[KNOWN]:.2f}; the region itself as the prior "
+                f"{means[COMRES_REGION]:.2f})"
             )
     print(f"# {time.perf_counter() - t0:.0f} s")
     return 0

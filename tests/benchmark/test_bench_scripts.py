@@ -52,3 +52,13 @@ def test_bench_search_bounds_prints_both_references(capsys: pytest.CaptureFixtur
     assert mod.main(["--scales", "small", "--no-comres", "--limit", "2"]) == 0
     text = capsys.readouterr().out
     assert "known-map" in text and "known-target" in text and "oracle bound" in text
+
+
+def test_bench_search_bounds_runs_comres_with_text_and_with_the_region(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    mod = _load("bench_search_bounds")
+    assert mod.main(["--scales", "small", "--limit", "2"]) == 0
+    text = capsys.readouterr().out
+    for row in ("comres+prior", "comres-noprior", "comres+region", "prior / no prior"):
+        assert row in text
