@@ -89,3 +89,16 @@ def test_text_without_image(house_input: CoordinationInput) -> None:
     assert "image" not in text.lower()
     assert "Frontier 0:" in text  # the text half stays complete
     assert CONVENTION in text
+
+
+def test_structured_prior_alone_brings_its_guidance(house_input: CoordinationInput) -> None:
+    import dataclasses
+
+    task = dataclasses.replace(house_input.task, prior=None, prior_regions=({"box": [0, 0, 5, 5]},))
+    inp = dataclasses.replace(house_input, task=task)
+    text = build_prompt_text(inp, ABLATIONS["full"], prior_guidance="Rooms 25-34 rows.")
+    assert "Environment description" not in text
+    assert "Spatial guidance:\nRooms 25-34 rows." in text
+    assert "Prioritise the areas named in the spatial guidance." in text
+    off = build_prompt_text(inp, ABLATIONS["vision+skeleton"], prior_guidance="Rooms 25-34 rows.")
+    assert "Spatial guidance" not in off  # the prior switch still decides

@@ -71,3 +71,17 @@ def test_render_grounds_the_prior(tmp_path: Path) -> None:
     assert "Red-tinted" in grounded  # the overlay is drawn and explained
     png_g = (tmp_path / "g" / "map.png").read_bytes()
     assert png_g != (tmp_path / "n" / "map.png").read_bytes()
+
+
+def test_render_shows_a_structured_prior_without_text(tmp_path: Path) -> None:
+    example = Path(__file__).parents[2] / "examples" / "priors" / "small_far_bottom.yaml"
+    args = ["render", "--scale", "small", "--task", "search", "--view", "vision+skeleton+prior"]
+    assert main([*args, "--prior-regions", str(example), "--out", str(tmp_path / "r")]) == 0
+    assert main([*args, "--out", str(tmp_path / "none")]) == 0
+    text = (tmp_path / "r" / "prompt.txt").read_text(encoding="utf-8")
+    assert "Environment description:" not in text
+    assert "Spatial guidance:\nGrounded prior" in text
+    assert "Likely region 'far bottom rooms': rows 33-45, cols 33-59" in text
+    assert "'far end of the corridor': rows 27-32, cols 50-59 (weight up to 0.50)" in text
+    assert "Red-tinted cells are where the spatial guidance suggests" in text
+    assert (tmp_path / "r" / "map.png").read_bytes() != (tmp_path / "none" / "map.png").read_bytes()

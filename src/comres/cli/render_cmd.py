@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.perception.view import ABLATIONS, ViewSwitches
 from comres.planners.base import CoordinationInput, Plan, TaskSpec
 from comres.world.world import World
@@ -52,6 +53,7 @@ def register(sub: Any) -> None:
     p.add_argument("--view", choices=tuple(ABLATIONS), default="full", help="ablation preset")
     p.add_argument("--task", choices=("explore", "search"), default="explore")
     p.add_argument("--prior", default=None, help="natural-language prior (Key Initial Information)")
+    add_prior_file_arguments(p)
     p.add_argument("--robots", type=int, default=None, help="team size (default: the scale's)")
     p.add_argument("--planner", default="greedy", help="planner that drives the run to --step")
     p.add_argument("--t-h", type=int, default=50, help="replanning horizon")
@@ -176,7 +178,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.long_side < 16:
         raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
     world = load_world(args.scale, args.map, args.seed, args.preset)
-    task = TaskSpec(kind=args.task, prior=args.prior)
+    task = TaskSpec(kind=args.task, prior=args.prior, prior_regions=prior_regions_from_args(args))
     inp, plan = state_at_step(
         world,
         args.step,

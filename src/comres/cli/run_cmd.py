@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
@@ -136,21 +137,7 @@ def register(sub: Any) -> None:
         default=None,
         help=f"natural-language prior (Key Initial Information); 'paper' uses {DEFAULT_PRIOR!r}",
     )
-    p.add_argument(
-        "--prior-regions",
-        type=Path,
-        default=None,
-        metavar="FILE",
-        help="structured prior: a JSON/YAML list of regions (box, polygon, heatmap, text; "
-        "each with an optional weight), combined with --prior",
-    )
-    p.add_argument(
-        "--prior-heatmap",
-        type=Path,
-        default=None,
-        metavar="IMAGE",
-        help="structured prior: a heat-map image or .npy drawn like the map (row 0 = top)",
-    )
+    add_prior_file_arguments(p)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--t-h", type=int, default=50, help="replanning horizon in steps")
     p.add_argument(
@@ -239,21 +226,6 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
-def _prior_regions(args: argparse.Namespace) -> tuple[dict[str, Any], ...]:
-    """``TaskSpec.prior_regions`` from ``--prior-regions`` and ``--prior-heatmap``."""
-    from comres.reasoning.prior_files import load_prior_regions
-
-    regions: tuple[dict[str, Any], ...] = ()
-    if args.prior_regions is not None:
-        regions = load_prior_regions(args.prior_regions)
-    if args.prior_heatmap is not None:
-        if not args.prior_heatmap.is_file():
-            raise ValueError(f"heat-map file {args.prior_heatmap} does not exist")
-        hm = str(args.prior_heatmap.resolve())
-        regions = (*regions, {"name": args.prior_heatmap.name, "heatmap": hm})
-    return regions
-
-
 def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
     """Say at once when the prior cannot be understood (the run goes on with a uniform one)."""
     import numpy as np
@@ -278,7 +250,7 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
-    regions = _prior_regions(args)
+    regions = prior_regions_from_args(args)
     n: int = args.robots or (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
         n = n or len(args.spec)

@@ -6,7 +6,8 @@ Structure (a paraphrase of the reference prompt, reference-code.md §8.2, fixed 
    colours and markers that are actually drawn (skeleton hint only with the skeleton switch,
    frontier hint only with the frontier switch).
 2. With the prior switch and a non-empty ``inp.task.prior``: the prior verbatim under the heading
-   ``Environment description:``, then optional grounded guidance under ``Spatial guidance:``.
+   ``Environment description:``; then grounded guidance under ``Spatial guidance:`` when there
+   is any (a structured prior alone, regions or a heat map, has only this part).
 3. Grid size and the coordinate convention, in the same words as the image title
    (:data:`comres.perception.render.CONVENTION`).
 4. Robot states, one line per robot: id, position, heading.
@@ -86,7 +87,7 @@ def build_prompt_text(
         Which parts of Z_t are present; must match the switches used for the image.
     prior_guidance : str, optional
         Spatial guidance grounded from the prior (e.g. named regions); included under its own
-        heading when the prior switch is on and a prior is given.
+        heading when the prior switch is on.
     prior_overlay : bool
         The image carries the prior weight overlay (``render_map_png(prior_weights=...)``);
         the text then explains the red tint (only with the vision and prior switches).
@@ -104,6 +105,13 @@ def build_prompt_text(
     vision, skel = switches.vision, switches.vision and switches.skeleton
     fronts = switches.frontiers
     parts: list[str] = []
+    prior = (inp.task.prior or "").strip()
+    # guidance belongs to a prior of the task's: its text or its structured regions
+    guidance = (prior_guidance or "").strip() if prior or inp.task.prior_regions else ""
+    # a structured prior alone (regions, a heat map) has no text: the guidance carries it
+    described_in = (
+        "the spatial guidance" if guidance and not prior else "the environment description"
+    )
 
     if inp.task.kind == "search":
         mission = (
@@ -113,7 +121,7 @@ def build_prompt_text(
             "likely first."
         )
         if switches.prior:
-            mission += " Prioritise the areas named in the environment description."
+            mission += f" Prioritise the areas named in {described_in}."
     else:
         mission = (
             f"You coordinate {n} robots exploring an unknown indoor environment on a 2-D grid. "
@@ -133,7 +141,7 @@ def build_prompt_text(
         )
     if vision and switches.prior and prior_overlay:
         mission += (
-            " Red-tinted cells are where the environment description suggests looking first "
+            f" Red-tinted cells are where {described_in} suggests looking first "
             "(darker red = more likely)."
         )
     if skel:
@@ -155,11 +163,10 @@ def build_prompt_text(
     )
     parts.append(mission)
 
-    prior = (inp.task.prior or "").strip()
     if switches.prior and prior:
         parts.append("Environment description:\n" + prior)
-        if prior_guidance and prior_guidance.strip():
-            parts.append("Spatial guidance:\n" + prior_guidance.strip())
+    if switches.prior and guidance:
+        parts.append("Spatial guidance:\n" + guidance)
 
     parts.append(f"Grid: {h} rows x {w} cols, 0-indexed; {CONVENTION}.")
 
