@@ -19,12 +19,13 @@ the mask dilated by one cell): what a perfect grounding of the text would buy.
 Usage::
 
     python benchmarks/bench_search_bounds.py [--scales small,medium,large] [--jobs 2]
-        [--no-comres] [--limit N]
+        [--no-comres] [--limit N] [--backend-options JSON]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -77,7 +78,7 @@ def _run(job: Any) -> tuple[str, str, int, int, int]:
             config.task, prior=None, prior_regions=({"name": "region", "heatmap": heat},)
         )
         config = replace(config, task=task)
-        planner = make_planner("comres", backend="offline", view=COMRES["comres+prior"])
+        planner = make_planner(job.planner_name, **job.options)
     res = run_episode(world, planner, config)
     return job.planner, job.map_id, job.start, int(res.steps), int(res.success)
 
@@ -88,7 +89,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--no-comres", action="store_true", help="only the references")
     ap.add_argument("--limit", type=int, default=None, help="first N scenarios per scale only")
+    ap.add_argument(
+        "--backend-options",
+        type=json.loads,
+        default={},
+        help="offline reasoner options for every comres row, as a JSON object",
+    )
     args = ap.parse_args(argv)
+    comres_opts: dict[str, Any] = {"backend": "offline"}
+    if args.backend_options:
+        comres_opts["backend_options"] = args.backend_options
 
     from comres.benchmark.config import PlannerEntry
     from comres.benchmark.executor import make_jobs
@@ -114,16 +124,16 @@ def main(argv: list[str] | None = None) -> int:
         if not args.no_comres:
             entries += [
                 PlannerEntry.model_validate(
-                    {
-                        "name": name,
-                        "planner": "comres",
-                        "options": {"backend": "offline", "view": view},
-                    }
+                    {"name": name, "planner": "comres", "options": {**comres_opts, "view": view}}
                 )
                 for name, view in COMRES.items()
             ]
+            # run by _run itself: the task's prior becomes the region as a heat map
+            region_view = {**comres_opts, "view": COMRES["comres+prior"]}
             entries.append(
-                PlannerEntry.model_validate({"name": COMRES_REGION, "planner": "greedy"})
+                PlannerEntry.model_validate(
+                    {"name": COMRES_REGION, "planner": "comres", "options": region_view}
+                )
             )
         jobs = make_jobs(cfg, maps, scen, entries)
         worlds = {m.map_id: m.world for m in maps}
