@@ -49,6 +49,21 @@ def _init(worlds: dict[str, Any]) -> None:
     _WORLDS.update(worlds)
 
 
+def region_as_prior(config: Any, region: np.ndarray) -> Any:
+    """``config`` with its task's prior replaced by ``region`` (its cells and the walls around
+    them: the mask dilated by one cell) as a structured heat-map prior, and no text."""
+    heat = ndimage.binary_dilation(region).astype(np.float32)
+    task = replace(config.task, prior=None, prior_regions=({"name": "region", "heatmap": heat},))
+    return replace(config, task=task)
+
+
+def _options(text: str) -> dict[str, Any]:
+    value = json.loads(text)
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(f"must be a JSON object, got {text!r}")
+    return value
+
+
 def _run(job: Any) -> tuple[str, str, int, int, int]:
     from comres.benchmark.config import TaskEntry
     from comres.benchmark.executor import episode_config, run_job
@@ -64,21 +79,17 @@ def _run(job: Any) -> tuple[str, str, int, int, int]:
         row = run_job(job, world)
         return job.planner, job.map_id, job.start, int(row["steps"]), int(row["success"])
     sensor_range = min(float(t.get("sensor_range", 10.0)) for t in job.team)
-    # the region the scenario drew the target from
-    region = task_region_mask(world, TaskEntry.model_validate(job.task), job.starts)
     config = episode_config(job)
     planner: Coordinator
     if job.planner == KNOWN:
         planner = KnownTargetPlanner(world, tuple(job.target), sensor_range=sensor_range)
-    elif job.planner == KNOWN_MAP:
-        planner = KnownMapPlanner(world, region, sensor_range=sensor_range)
-    else:
-        heat = ndimage.binary_dilation(region).astype(np.float32)
-        task = replace(
-            config.task, prior=None, prior_regions=({"name": "region", "heatmap": heat},)
-        )
-        config = replace(config, task=task)
-        planner = make_planner(job.planner_name, **job.options)
+    else:  # both need the region the scenario drew the target from
+        region = task_region_mask(world, TaskEntry.model_validate(job.task), job.starts)
+        if job.planner == KNOWN_MAP:
+            planner = KnownMapPlanner(world, region, sensor_range=sensor_range)
+        else:
+            config = region_as_prior(config, region)
+            planner = make_planner(job.planner_name, **job.options)
     res = run_episode(world, planner, config)
     return job.planner, job.map_id, job.start, int(res.steps), int(res.success)
 
@@ -91,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N scenarios per scale only")
     ap.add_argument(
         "--backend-options",
-        type=json.loads,
+        type=_options,
         default={},
         help="offline reasoner options for every comres row, as a JSON object",
     )

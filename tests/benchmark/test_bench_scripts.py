@@ -62,3 +62,23 @@ def test_bench_search_bounds_runs_comres_with_text_and_with_the_region(
     text = capsys.readouterr().out
     for row in ("comres+prior", "comres-noprior", "comres+region", "prior / no prior"):
         assert row in text
+    with pytest.raises(SystemExit):
+        mod.main(["--backend-options", "[1]"])
+
+
+def test_the_region_row_gives_the_reasoner_the_region_and_no_text() -> None:
+    import numpy as np
+
+    from comres.planners.base import TaskSpec
+    from comres.reasoning.prior import ground_task_prior
+    from comres.simulation.episode import EpisodeConfig
+
+    mod = _load("bench_search_bounds")
+    region = np.zeros((20, 30), bool)
+    region[12:16, 20:26] = True
+    config = EpisodeConfig(task=TaskSpec(kind="search", prior="deep in the corridor"))
+    task = mod.region_as_prior(config, region).task
+    assert task.prior is None and len(task.prior_regions) == 1
+    weights = ground_task_prior(task, np.full((20, 30), -1, np.int8), [(5, 2)]).weights
+    assert weights[13, 22] == 1.0 and weights[11, 22] == weights[13, 19] == 1.0  # walls too
+    assert weights[10, 22] == weights[5, 5] == weights[17, 27] == 0.0

@@ -488,6 +488,9 @@ def test_moved_experiment_folder_resumes_but_a_changed_map_does_not(tmp_path: Pa
         ([{"weight": 1.0}], "exactly one of"),
         ([{"box": [0, 0, 5, 5], "text": "deep"}], "exactly one of"),
         ([{"heatmap": [[1.0]]}], "must be a file path"),
+        ([{"box": [1, 2, 3]}], "box must be"),
+        ([{"box": [0, 0, 5, 5], "weight": 3}], r"weight must be a number in \[0, 1\]"),
+        ([{"box": [0, 0, 5, 5], "wieght": 0.2}], "unknown key"),
     ],
 )
 def test_prior_region_entries_are_checked(regions: list, message: str) -> None:
@@ -543,3 +546,24 @@ def test_task_region_of_text_is_the_text_rule() -> None:
     union = task_region_mask(world, both, starts)
     assert np.array_equal(union[:, 10:], prior_region_mask(world, PRIOR, starts)[:, 10:])
     assert np.array_equal(union[:, :10], world.reachable[:, :10])
+
+
+def test_a_prior_that_cannot_be_used_stops_the_benchmark(tmp_path: Path) -> None:
+    spec = """
+        name: s
+        maps: [{scale: small, generated: {seeds: [3]}, horizon: 300}]
+        scenarios: {starts_per_map: 1}
+        tasks: [{kind: search, target_region: prior, prior_regions: [REGION]}]
+        planners: [greedy]
+        """
+    (tmp_path / "e.yaml").write_text(
+        textwrap.dedent(spec).replace("REGION", "{heatmap: nosuch.png}")
+    )
+    with pytest.raises(ValueError, match=r"tasks\.0\.prior_regions\.0: .*nosuch\.png"):
+        load_experiment(tmp_path / "e.yaml")
+    (tmp_path / "e.yaml").write_text(
+        textwrap.dedent(spec).replace("REGION", "{box: [500, 500, 510, 510]}")
+    )
+    cfg = load_experiment(tmp_path / "e.yaml")
+    with pytest.raises(ValueError, match=r"prior_regions\.0 on map .*outside"):
+        build_scenarios(cfg, load_maps(cfg))

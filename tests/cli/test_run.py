@@ -127,3 +127,12 @@ def test_missing_prior_files_are_one_line(
     assert main(["run", "--task", "search", flag, "/no/such.png"]) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and "/no/such.png" in err and "\n" not in err
+
+
+def test_an_unreadable_heat_map_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "not.png").write_text("no image here")
+    assert main(["run", "--task", "search", "--prior-heatmap", str(tmp_path / "not.png")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "cannot read heat-map image" in err and "not.png" in err and "\n" not in err

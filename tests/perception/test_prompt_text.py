@@ -102,3 +102,14 @@ def test_structured_prior_alone_brings_its_guidance(house_input: CoordinationInp
     assert "Prioritise the areas named in the spatial guidance." in text
     off = build_prompt_text(inp, ABLATIONS["vision+skeleton"], prior_guidance="Rooms 25-34 rows.")
     assert "Spatial guidance" not in off  # the prior switch still decides
+
+
+def test_no_pointer_to_a_description_that_is_not_there(house_input: CoordinationInput) -> None:
+    import dataclasses
+
+    inp = dataclasses.replace(house_input, task=dataclasses.replace(house_input.task, prior=None))
+    text = build_prompt_text(inp, ABLATIONS["full"])
+    assert "searching" in text and "Prioritise" not in text
+    assert "Prioritise the areas named in the environment description." in build_prompt_text(
+        house_input, ABLATIONS["full"]
+    )

@@ -42,9 +42,11 @@ def test_heatmap_entry_holds_an_array_scaled_by_its_weight_and_combined_by_max()
     assert g.regions[0].box == (30, 40, 35, 50)
 
 
-def test_heatmap_image_is_resized_to_the_grid_and_alpha_is_not_heat(tmp_path: Path) -> None:
+def test_heatmap_image_is_resized_to_the_grid_and_opaque_alpha_changes_nothing(
+    tmp_path: Path,
+) -> None:
     img = np.zeros((H // 2, W // 2, 4), np.uint8)
-    img[..., 3] = 255  # opaque everywhere: an alpha channel read as heat would flatten the map
+    img[..., 3] = 255  # opaque everywhere: an alpha channel averaged in would flatten the map
     img[15:, 20:, :3] = 200  # bottom right quarter
     Image.fromarray(img, "RGBA").save(tmp_path / "heat.png")
     g = ground_prior([{"heatmap": str(tmp_path / "heat.png")}], GT, STARTS)
@@ -92,7 +94,7 @@ def test_read_heatmap_errors_name_the_file(tmp_path: Path) -> None:
 
 def test_region_file_yaml_mapping_resolves_heatmaps_next_to_it(tmp_path: Path) -> None:
     (tmp_path / "sub").mkdir()
-    np.save(tmp_path / "sub" / "h.npy", np.ones((4, 4)))
+    np.save(tmp_path / "sub" / "h.npy", np.r_[np.zeros((2, 4)), np.ones((2, 4))])  # bottom half
     (tmp_path / "sub" / "r.yaml").write_text(
         "regions:\n  - {name: far, heatmap: h.npy, weight: 0.7}\n  - {box: [0, 0, 5, 5]}\n"
     )
@@ -116,7 +118,15 @@ def test_region_file_json_list(tmp_path: Path) -> None:
         ("r.json", "{nope", "cannot parse"),
         ("r.yaml", "{colour: red}", "needs a 'regions' list"),
         ("r.yaml", "[]", "non-empty list"),
-        ("r.yaml", "- 3\n", "entry 0 is not a mapping"),
+        ("r.yaml", "- 3\n", "entry 0: not a mapping"),
+        ("r.yaml", "- {box: [1, 2, 3]}\n", "entry 0: box must be"),
+        ("r.yaml", "- {box: [0, 0, 5, 5], wieght: 0.2}\n", r"unknown key\(s\) \['wieght'\]"),
+        ("r.yaml", "- {box: [0, 0, 5, 5], weight: 3}\n", r"weight must be a number in \[0, 1\]"),
+        ("r.yaml", "- {box: [0, 0, 5, 5], heatmap: h.png}\n", "exactly one of"),
+        ("r.yaml", "- {polygon: [[0, 0], [1, 1]]}\n", "at least 3"),
+        ("r.yaml", "- {text: '  '}\n", "non-empty string"),
+        ("r.yaml", "- {heatmap: [[1, 2]]}\n", "must be a file path"),
+        ("r.yaml", "- {heatmap: nosuch.png}\n", "nosuch.png does not exist"),
     ],
 )
 def test_region_file_errors_name_the_file(
@@ -142,3 +152,57 @@ def test_the_shipped_example_grounds_on_the_small_building() -> None:
     assert g.source == "structured" and not g.warnings
     assert g.weights[40, 55] == pytest.approx(1.0) and g.weights[40, 5] == 0.0
     assert g.weights[30, 55] == pytest.approx(0.5)  # the corridor's far end, weight 0.5
+
+
+def heat_of(tmp_path: Path, img: Image.Image, name: str = "h.png") -> tuple[np.ndarray, list[str]]:
+    img.save(tmp_path / name)
+    g = ground_prior([{"heatmap": str(tmp_path / name)}], GT, STARTS)
+    return g.weights, g.warnings
+
+
+def test_alpha_multiplies_the_brightness(tmp_path: Path) -> None:
+    img = np.zeros((H, W, 4), np.uint8)
+    img[..., 0] = 255  # red everywhere: the heat is in the alpha channel
+    img[30:35, 40:50, 3] = 255
+    w, warn = heat_of(tmp_path, Image.fromarray(img, "RGBA"))
+    assert w[32, 45] == pytest.approx(1.0) and w[5, 5] == 0.0
+    assert any("in colour" in m for m in warn)
+
+
+def test_a_colour_map_is_read_as_brightness_with_a_warning(tmp_path: Path) -> None:
+    img = np.zeros((H, W, 3), np.uint8)
+    img[..., 2] = 255  # blue background, a red peak: as brightness both are 85
+    img[30:35, 40:50] = (255, 0, 0)
+    _, warn = heat_of(tmp_path, Image.fromarray(img, "RGB"))
+    assert any("in colour" in m and "grey" in m for m in warn)
+    grey = np.zeros((H, W), np.uint8)
+    grey[30:35, 40:50] = 255
+    assert heat_of(tmp_path, Image.fromarray(grey, "L"), "g.png")[1] == []
+
+
+def test_sixteen_bit_big_endian_images_keep_their_levels(tmp_path: Path) -> None:
+    a = np.zeros((H, W))
+    a[30:35, 40:50] = 60000
+    a[0, 0] = 6000
+    img = Image.frombytes("I;16B", (W, H), a.astype(">u2").tobytes())
+    w, _ = heat_of(tmp_path, img, "h.tif")
+    assert w[32, 45] == pytest.approx(1.0) and w[0, 0] == pytest.approx(0.1) and w[5, 5] == 0.0
+
+
+def test_a_large_image_keeps_thin_strokes(tmp_path: Path) -> None:
+    big = np.zeros((H * 10, W * 10), np.uint8)
+    for r in range(50, 400, 50):
+        big[r : r + 2, :] = 255  # 2-pixel strokes, a fifth of a grid cell
+    w, warn = heat_of(tmp_path, Image.fromarray(big, "L"))
+    assert not warn
+    assert all(w[r // 10, 30] == pytest.approx(1.0) for r in range(50, 400, 50))
+    assert w[2, 30] == 0.0
+
+
+def test_a_stretched_or_flat_heat_map_is_said(tmp_path: Path) -> None:
+    wide = np.zeros((H, 2 * W), np.uint8)
+    wide[30:35, 80:100] = 255
+    w, warn = heat_of(tmp_path, Image.fromarray(wide, "L"))
+    assert w[32, 45] == pytest.approx(1.0) and any("stretched" in m for m in warn)
+    g = ground_prior([{"heatmap": np.full((H, W), 0.3)}], GT, STARTS)
+    assert g.source == "rejected" and any("same everywhere" in m for m in g.warnings)

@@ -171,15 +171,14 @@ class TaskEntry(_Strict):
 
     @field_validator("prior_regions")
     @classmethod
-    def _regions_have_a_shape(cls, v: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    def _regions_are_well_formed(cls, v: list[dict[str, Any]]) -> list[dict[str, Any]]:
+        from comres.reasoning.prior_files import check_region_entry
+
         for k, e in enumerate(v):
-            kinds = [key for key in ("box", "polygon", "heatmap", "text") if key in e]
-            if len(kinds) != 1:
-                raise ValueError(
-                    f"entry {k} needs exactly one of box, polygon, heatmap or text, got {sorted(e)}"
-                )
-            if "heatmap" in e and not isinstance(e["heatmap"], str):
-                raise ValueError(f"entry {k}: heatmap must be a file path (image or .npy)")
+            try:
+                check_region_entry(e, files_only=True)
+            except ValueError as exc:
+                raise ValueError(f"entry {k}: {exc}") from None
         return v
 
     @model_validator(mode="after")
@@ -430,12 +429,20 @@ def _resolve_paths(cfg: ExperimentConfig, base: Path) -> ExperimentConfig:
         if pd is not None:
             upd["paper_dir"] = pd.model_copy(update={"path": str(_abs(pd.path, base))})
         groups.append(g.model_copy(update=upd))
+    from comres.reasoning.prior_files import read_heatmap
+
     tasks = []
-    for t in cfg.tasks:
+    for k, t in enumerate(cfg.tasks):
         regions = [
             {**e, "heatmap": str(_abs(e["heatmap"], base))} if "heatmap" in e else e
             for e in t.prior_regions
         ]
+        for j, e in enumerate(regions):
+            if "heatmap" in e:  # a heat map that cannot be read is an error now, not a prior lost
+                try:
+                    read_heatmap(e["heatmap"])
+                except ValueError as exc:
+                    raise ValueError(f"tasks.{k}.prior_regions.{j}: {exc}") from None
         tasks.append(t.model_copy(update={"prior_regions": regions}))
     return cfg.model_copy(update={"maps": groups, "tasks": tasks})
 

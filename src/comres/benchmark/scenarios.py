@@ -201,6 +201,22 @@ _SIDE_WORDS = {
 }
 
 
+def _check_prior_regions(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> None:
+    """Every explicit structured-prior entry must weight some cell of every map: in a
+    benchmark a box off the grid or a blank heat map is an error, not a prior silently lost."""
+    from comres.reasoning.prior import ground_prior
+
+    for k, task in enumerate(cfg.tasks):
+        for j, e in enumerate(task.prior_regions):
+            if "text" in e:
+                continue
+            for m in maps:
+                g = ground_prior([e], m.world.ground_truth, [])
+                if g.source == "rejected":
+                    why = "; ".join(g.warnings)
+                    raise ValueError(f"tasks.{k}.prior_regions.{j} on map {m.map_id}: {why}")
+
+
 def task_region_mask(world: World, task: TaskEntry, starts: Sequence[Position]) -> np.ndarray:
     """Reachable free cells a search task's prior names, ``(H, W)`` bool: the union of
     :func:`prior_region_mask` for its text (and every ``text`` entry of ``prior_regions``) and,
@@ -309,6 +325,7 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
     """
     from comres.world.sampling import sample_starts
 
+    _check_prior_regions(cfg, maps)
     search = next((t for t in cfg.tasks if t.kind == "search"), None)
     st = cfg.scenarios
     min_dist = st.min_target_distance

@@ -24,20 +24,20 @@ def add_prior_file_arguments(p: argparse.ArgumentParser) -> None:
         type=Path,
         default=None,
         metavar="IMAGE",
-        help="structured prior: a heat-map image or .npy drawn like the map (row 0 = top)",
+        help="structured prior: a grey heat-map image or .npy covering the grid (row 0 = top; "
+        "brighter = more likely, black = 0)",
     )
 
 
 def prior_regions_from_args(args: argparse.Namespace) -> tuple[dict[str, Any], ...]:
     """``TaskSpec.prior_regions`` from the two flags (a bad file raises ``ValueError``)."""
-    from comres.reasoning.prior_files import load_prior_regions
+    from comres.reasoning.prior_files import load_prior_regions, read_heatmap
 
     regions: tuple[dict[str, Any], ...] = ()
     if args.prior_regions is not None:
-        regions = load_prior_regions(args.prior_regions)
+        regions = load_prior_regions(args.prior_regions)  # reads its heat maps too
     if args.prior_heatmap is not None:
-        if not args.prior_heatmap.is_file():
-            raise ValueError(f"heat-map file {args.prior_heatmap} does not exist")
+        read_heatmap(args.prior_heatmap)  # missing or unreadable: an error, not a lost prior
         hm = str(args.prior_heatmap.resolve())
         regions = (*regions, {"name": args.prior_heatmap.name, "heatmap": hm})
     return regions

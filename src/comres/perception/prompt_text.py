@@ -120,7 +120,7 @@ def build_prompt_text(
             "of waypoints (row, col) so that the team covers the places where the target is most "
             "likely first."
         )
-        if switches.prior:
+        if switches.prior and (prior or guidance):
             mission += f" Prioritise the areas named in {described_in}."
     else:
         mission = (

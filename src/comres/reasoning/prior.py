@@ -38,9 +38,8 @@ type: "deep in the corridor and within the bottom rooms" is the bottom rooms far
 Structured form: a sequence of dicts ``{"box": [r0, c0, r1, c1]}`` (rows ``r0..r1-1``, cols
 ``c0..c1-1``), ``{"polygon": [[r, c], ...]}``, ``{"heatmap": array or image/.npy path}`` or
 ``{"text": "..."}``, each with optional ``"weight"`` in ``[0, 1]`` (default 1) and ``"name"``;
-combined by maximum (files: :mod:`comres.reasoning.prior_files`). Or an image heat map alone: an
-ndarray (2-D, or 3-D image averaged over channels), resized to the grid if needed and scaled to
-``[0, 1]`` by its maximum.
+combined by maximum (files and the heat-map rules: :mod:`comres.reasoning.prior_files`). Or a
+heat map alone, as an ndarray.
 """
 
 from __future__ import annotations
@@ -51,6 +50,7 @@ from typing import Any, Literal, cast
 
 import numpy as np
 
+from comres.reasoning.prior_files import check_region_entry, heatmap_weights, read_heatmap
 from comres.reasoning.prior_grammar import parse_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, type_field
 from comres.world.cells import Position
@@ -221,12 +221,11 @@ def _ground_structured(
             continue
         name = str(e.get("name", f"region {k}"))
         try:
-            weight = float(e.get("weight", 1.0))
-        except (TypeError, ValueError):
-            weight = float("nan")
-        if not (0.0 <= weight <= 1.0):
-            warnings.append(f"prior region {name!r}: weight must lie in [0, 1]; skipped")
+            check_region_entry(e)
+        except ValueError as exc:
+            warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
             continue
+        weight = float(e.get("weight", 1.0))
         f = np.zeros((h, w), np.float32)
         try:
             if "box" in e:
@@ -234,26 +233,20 @@ def _ground_structured(
                 f[max(r0, 0) : max(r1, 0), max(c0, 0) : max(c1, 0)] = weight
             elif "polygon" in e:
                 pts = np.asarray(e["polygon"], dtype=float)
-                if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 3:
-                    raise ValueError("a polygon needs at least 3 [row, col] vertices")
                 rr, cc = draw_polygon(pts[:, 0], pts[:, 1], shape=(h, w))
                 f[rr, cc] = weight
             elif "heatmap" in e:
-                from comres.reasoning.prior_files import read_heatmap
-
-                hw, hm_warn = _ground_heatmap(read_heatmap(e["heatmap"]), (h, w))
+                hw, hm_warn = heatmap_weights(read_heatmap(e["heatmap"]), (h, w))
                 warnings += [f"prior region {name!r}: {m}" for m in hm_warn]
                 if hw is None:
                     continue
                 f = (hw * weight).astype(np.float32)
-            elif "text" in e:
+            else:
                 tw, _, tw_warn = _ground_text(str(e["text"]), lay)
                 warnings += [f"prior region {name!r}: {m}" for m in tw_warn]
                 if tw is None:
                     continue
                 f = (tw * weight).astype(np.float32)
-            else:
-                raise ValueError("needs one of 'box', 'polygon', 'heatmap' or 'text'")
         except (TypeError, ValueError) as exc:
             warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
             continue
@@ -265,28 +258,6 @@ def _ground_structured(
     if not fields:
         return None, [], [*warnings, "no usable prior region; using uniform weights"]
     return np.maximum.reduce(fields).astype(np.float32), regions, warnings
-
-
-def _ground_heatmap(arr: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray | None, list[str]]:
-    a = np.asarray(arr, dtype=np.float64)
-    if a.ndim == 3:
-        a = a[..., :3].mean(axis=2)
-    if a.ndim != 2 or a.size == 0:
-        return None, [f"a heat-map prior must be a 2-D array (or an image), got shape {arr.shape}"]
-    if not np.isfinite(a).all():
-        return None, ["heat-map prior contains NaN or infinite values; using uniform weights"]
-    warnings = []
-    if (a < 0).any():
-        warnings.append("heat-map prior has negative values; clipped to 0")
-        a = np.clip(a, 0, None)
-    if a.shape != shape:
-        from skimage.transform import resize
-
-        a = resize(a, shape, order=1, mode="edge", anti_aliasing=False)
-    peak = float(a.max())
-    if peak <= 0:
-        return None, [*warnings, "heat-map prior is all zero; using uniform weights"]
-    return (a / peak).astype(np.float32), warnings
 
 
 def _guidance(lay: Layout, regions: Sequence[PriorRegion]) -> str:
@@ -337,7 +308,7 @@ def ground_prior(
     if prior is None or (isinstance(prior, str) and not prior.strip()):
         return _uniform(shape, "none", [], lay)
     if isinstance(prior, np.ndarray):
-        w, hw = _ground_heatmap(prior, shape)
+        w, hw = heatmap_weights(prior, shape)
         warnings += hw
         if w is None:
             return _uniform(shape, "rejected", warnings, lay)

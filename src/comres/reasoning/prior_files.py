@@ -1,4 +1,4 @@
-"""Structured priors from files: region lists (JSON or YAML) and heat-map images.
+"""Structured priors from files: region lists (JSON or YAML) and heat maps.
 
 A region file holds the structured form of :func:`comres.reasoning.prior.ground_prior`, either a
 list of entries or a mapping with a ``regions`` list::
@@ -9,79 +9,217 @@ list of entries or a mapping with a ``regions`` list::
       - {text: the far end of the corridor, weight: 0.5}
       - {heatmap: likely.png, weight: 0.8}                       # relative to this file
 
-A ``heatmap`` entry names an image (PNG, PGM, JPEG, ...: grey levels, or colour averaged over
-its channels) or a ``.npy`` array, drawn in the grid's orientation (row 0 = the top row, as the
-map image); it is resized to the grid and scaled to ``[0, 1]`` by its maximum. In Python the
-entry may hold the array itself.
+Every entry has exactly one of ``box``, ``polygon``, ``heatmap`` or ``text``, and optionally
+``name`` and ``weight`` (in ``[0, 1]``, default 1); any other key is an error (a typo such as
+``wieght`` would otherwise be a silent weight of 1).
 
-Errors in the file itself (missing, unparsable, not a list of mappings) raise ``ValueError``
-naming the file. A bad entry is only a warning when the prior is grounded (nothing is lost).
+A heat map is an image (anything Pillow reads) or a ``.npy`` array that covers exactly the
+grid, row 0 at the top (as the map image, without the rendered title and axes): **brighter =
+more likely, black = 0**. It is resized to the grid (a larger image is max-pooled first, so a
+thin stroke survives) and scaled to ``[0, 1]`` by its maximum. Colour is read as brightness
+(the mean of red, green and blue, with a warning: a colour map such as *jet* does not survive
+that); an alpha channel multiplies the brightness. In Python an entry may hold the array.
+
+Errors in a file (missing, unparsable, not a list of well-formed entries) raise ``ValueError``
+naming the file; when a prior is grounded, a bad entry is a warning and is skipped.
 """
 
 from __future__ import annotations
 
 import json
+import math
+import numbers
 from collections.abc import Mapping
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
-__all__ = ["load_prior_regions", "read_heatmap"]
+__all__ = [
+    "REGION_KINDS",
+    "check_region_entry",
+    "heatmap_weights",
+    "load_prior_regions",
+    "read_heatmap",
+]
 
-_ARRAY_SUFFIXES = (".npy",)
+#: The keys that say what a structured prior entry is; each entry has exactly one.
+REGION_KINDS = ("box", "polygon", "heatmap", "text")
+_KEYS = {*REGION_KINDS, "name", "weight"}
+
+
+def check_region_entry(entry: Any, *, files_only: bool = False) -> None:
+    """Raise ``ValueError`` saying what is wrong with one structured prior entry.
+
+    ``files_only``: a heat map must be a file path (experiment and region files), not an
+    array.
+    """
+    if not isinstance(entry, Mapping):
+        raise ValueError(f"not a mapping: {entry!r}")
+    kinds = [k for k in REGION_KINDS if k in entry]
+    if len(kinds) != 1:
+        raise ValueError(f"needs exactly one of box, polygon, heatmap or text, got {sorted(entry)}")
+    unknown = sorted(set(entry) - _KEYS)
+    if unknown:
+        raise ValueError(f"unknown key(s) {unknown}; allowed: {sorted(_KEYS)}")
+    weight = entry.get("weight", 1.0)
+    if (
+        isinstance(weight, bool)
+        or not isinstance(weight, numbers.Real)
+        or not 0 <= float(weight) <= 1
+    ):
+        raise ValueError(f"weight must be a number in [0, 1], got {weight!r}")
+    value = entry[kinds[0]]
+    if kinds[0] == "box":
+        if not _numbers(value, 4):
+            raise ValueError(f"box must be [r0, c0, r1, c1], got {value!r}")
+    elif kinds[0] == "polygon":
+        if not (isinstance(value, list | tuple | np.ndarray) and len(value) >= 3) or not all(
+            _numbers(p, 2) for p in value
+        ):
+            raise ValueError(f"polygon must be at least 3 [row, col] vertices, got {value!r}")
+    elif kinds[0] == "text":
+        if not isinstance(value, str) or not value.strip():
+            raise ValueError(f"text must be a non-empty string, got {value!r}")
+    elif files_only and not isinstance(value, str | Path):
+        raise ValueError("heatmap must be a file path (image or .npy)")
+
+
+def _numbers(value: Any, n: int) -> bool:
+    return (
+        isinstance(value, list | tuple | np.ndarray)
+        and len(value) == n
+        and all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in value)
+        and all(math.isfinite(v) for v in value)
+    )
 
 
 def read_heatmap(source: Any) -> np.ndarray:
-    """A heat map as a float64 array, ``(h, w)`` or ``(h, w, c)``.
+    """A heat map as a float64 array, ``(h, w)`` or ``(h, w, c)`` (an alpha channel kept last).
 
     Parameters
     ----------
     source : str, Path, ndarray or nested sequence
-        An image file (anything Pillow reads), a ``.npy`` file, or the values themselves.
+        An image file (anything Pillow reads; the EXIF orientation is applied), a ``.npy``
+        file, or the values themselves. Files are read once per content (path, size and
+        modification time), not once per coordination step.
 
     Raises
     ------
     ValueError
-        The file does not exist or cannot be read as an image or array.
+        The file does not exist or cannot be read as an image or a numeric array.
     """
     if isinstance(source, str | Path):
-        p = Path(source).expanduser()
-        if not p.is_file():
-            raise ValueError(f"heat-map file {p} does not exist")
-        if p.suffix.lower() in _ARRAY_SUFFIXES:
-            try:
-                return np.asarray(np.load(p, allow_pickle=False), dtype=np.float64)
-            except (OSError, ValueError) as exc:
-                raise ValueError(f"cannot read heat-map array {p}: {exc}") from None
-        from PIL import Image, UnidentifiedImageError
-
+        p = Path(source).expanduser().resolve()
         try:
-            with Image.open(p) as opened:
-                keep = opened.mode in ("L", "I", "I;16", "F", "RGB", "RGBA", "LA")
-                arr = np.asarray(opened if keep else opened.convert("RGBA"), dtype=np.float64)
-        except (OSError, UnidentifiedImageError) as exc:
-            raise ValueError(f"cannot read heat-map image {p}: {exc}") from None
-        if arr.ndim == 3 and arr.shape[2] in (2, 4):  # alpha is not heat
-            arr = arr[..., : arr.shape[2] - 1]
-        return arr
+            st = p.stat()
+        except OSError:
+            raise ValueError(f"heat-map file {p} does not exist") from None
+        if not p.is_file():
+            raise ValueError(f"heat-map file {p} is not a file")
+        return _read_file(str(p), st.st_mtime_ns, st.st_size)
     try:
         return np.asarray(source, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"heat map is not numeric: {exc}") from None
 
 
+@lru_cache(maxsize=16)
+def _read_file(path: str, mtime_ns: int, size: int) -> np.ndarray:
+    p = Path(path)
+    if p.suffix.lower() == ".npy":
+        try:
+            arr = np.asarray(np.load(p, allow_pickle=False), dtype=np.float64)
+        except (OSError, TypeError, ValueError) as exc:
+            raise ValueError(f"cannot read heat-map array {p}: {exc}") from None
+    else:
+        from PIL import Image, ImageOps, UnidentifiedImageError
+
+        try:
+            with Image.open(p) as opened:
+                im = ImageOps.exif_transpose(opened) or opened
+                mode = im.mode
+                keep = mode.startswith(("I", "F")) or mode in ("L", "LA", "RGB", "RGBA")
+                arr = np.asarray(im if keep else im.convert("RGBA"), dtype=np.float64)
+        except (OSError, UnidentifiedImageError, ValueError) as exc:
+            raise ValueError(f"cannot read heat-map image {p}: {exc}") from None
+    arr.setflags(write=False)  # shared by every caller of the cache
+    return arr
+
+
+def heatmap_weights(arr: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray | None, list[str]]:
+    """Weights in ``[0, 1]`` of shape ``shape`` from a heat map, and warnings.
+
+    ``(h, w)`` values, or ``(h, w, c)``: 1 or 3 channels are brightness or colour, 2 or 4 end
+    in alpha, which multiplies the brightness. None (with the reason) when the map says
+    nothing: not 2-D, NaN or infinite values, all zero, or the same value everywhere.
+    """
+    a = np.asarray(arr, dtype=np.float64)
+    warnings: list[str] = []
+    if a.ndim == 3 and a.shape[2] >= 1:
+        alpha = a[..., -1] if a.shape[2] in (2, 4) else None
+        colour = a[..., :-1] if alpha is not None else a[..., :3]
+        if colour.shape[2] >= 3 and np.isfinite(colour).all():
+            spread = float((colour.max(axis=2) - colour.min(axis=2)).max())
+            if spread > 0.1 * max(float(colour.max() - colour.min()), 1e-12):
+                warnings.append(
+                    "heat map is in colour; read as brightness (the mean of red, green and "
+                    "blue): draw it in grey, brighter = more likely"
+                )
+        a = colour.mean(axis=2)
+        if alpha is not None and np.isfinite(alpha).all() and alpha.max() > alpha.min():
+            a = a * (alpha / alpha.max())
+    if a.ndim != 2 or a.size == 0:
+        return None, [f"a heat-map prior must be a 2-D array (or an image), got shape {arr.shape}"]
+    if not np.isfinite(a).all():
+        return None, ["heat-map prior contains NaN or infinite values; using uniform weights"]
+    if (a < 0).any():
+        warnings.append("heat-map prior has negative values; clipped to 0")
+        a = np.clip(a, 0, None)
+    if a.shape != shape:
+        ratio = (a.shape[1] / a.shape[0]) / (shape[1] / shape[0])
+        if abs(ratio - 1) > 0.05:
+            warnings.append(
+                f"heat map is {a.shape[0]}x{a.shape[1]} and the grid {shape[0]}x{shape[1]}: "
+                "stretched to fit (it must cover exactly the grid)"
+            )
+        a = _resize(a, shape)
+    peak, low = float(a.max()), float(a.min())
+    if peak <= 0:
+        return None, [*warnings, "heat-map prior is all zero; using uniform weights"]
+    if peak == low:
+        return None, [*warnings, "heat-map prior is the same everywhere; using uniform weights"]
+    return (a / peak).astype(np.float32), warnings
+
+
+def _resize(a: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """Bilinear resize to ``shape``; a map at least twice as large is max-pooled first, so
+    a stroke thinner than a grid cell is not averaged away."""
+    from skimage.measure import block_reduce
+    from skimage.transform import resize
+
+    fy, fx = a.shape[0] // shape[0], a.shape[1] // shape[1]
+    if fy >= 2 or fx >= 2:
+        a = block_reduce(a, (max(fy, 1), max(fx, 1)), np.max)
+    if a.shape == shape:
+        return a
+    out: np.ndarray = resize(a, shape, order=1, mode="edge", anti_aliasing=False)
+    return out
+
+
 def load_prior_regions(path: str | Path) -> tuple[dict[str, Any], ...]:
     """Read a region file (``.json``, ``.yaml`` or ``.yml``) into ``TaskSpec.prior_regions``.
 
-    Relative ``heatmap`` paths are made absolute against the file's directory.
+    Relative ``heatmap`` paths are made absolute against the file's directory, and every
+    heat map is read once here, so a missing or unreadable one is an error now.
 
     Raises
     ------
     ValueError
-        The file is missing, cannot be parsed, or is not a list of mappings (or a mapping with
-        a ``regions`` list).
+        The file is missing or cannot be parsed, it is not a list of entries (or a mapping
+        with a ``regions`` list), or an entry is malformed (see :func:`check_region_entry`).
     """
     p = Path(path).expanduser()
     if not p.is_file():
@@ -102,11 +240,18 @@ def load_prior_regions(path: str | Path) -> tuple[dict[str, Any], ...]:
         raise ValueError(f"prior region file {p}: expected a non-empty list of regions")
     out = []
     for k, entry in enumerate(data):
-        if not isinstance(entry, Mapping):
-            raise ValueError(f"prior region file {p}: entry {k} is not a mapping: {entry!r}")
+        try:
+            check_region_entry(entry, files_only=True)
+        except ValueError as exc:
+            raise ValueError(f"prior region file {p}: entry {k}: {exc}") from None
         e = dict(entry)
         hm = e.get("heatmap")
-        if isinstance(hm, str) and not Path(hm).expanduser().is_absolute():
-            e["heatmap"] = str((p.parent / hm).resolve())
+        if isinstance(hm, str):
+            if not Path(hm).expanduser().is_absolute():
+                e["heatmap"] = str((p.parent / hm).resolve())
+            try:
+                read_heatmap(e["heatmap"])
+            except ValueError as exc:
+                raise ValueError(f"prior region file {p}: entry {k}: {exc}") from None
         out.append(e)
     return tuple(out)
