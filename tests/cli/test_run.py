@@ -136,3 +136,15 @@ def test_an_unreadable_heat_map_is_one_line(
     assert main(["run", "--task", "search", "--prior-heatmap", str(tmp_path / "not.png")]) == 2
     err = capsys.readouterr().err.strip()
     assert "cannot read heat-map image" in err and "not.png" in err and "\n" not in err
+
+
+def test_a_map_is_named_by_its_folder_when_its_file_name_says_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    walls = np.ones((12, 20), int)
+    walls[1:11, 1:19] = 0
+    (tmp_path / "large").mkdir()
+    np.save(tmp_path / "large" / "map.npy", walls)
+    assert main(["run", "--planner", "greedy", "--map", str(tmp_path / "large" / "map.npy")]) == 0
+    # the folder names the map, but "large" is no scale: not 6 robots, not its step limit
+    assert "greedy on large with 2 robots" in capsys.readouterr().out

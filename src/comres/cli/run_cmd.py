@@ -183,13 +183,22 @@ def register(sub: Any) -> None:
     p.set_defaults(func=run)
 
 
+def _map_label(path: Path) -> str:
+    """A map's name for the summary: the file stem, or its folder's name when the stem says
+    nothing (``aws_small_house/map.yaml`` is "aws_small_house")."""
+    generic = {"map", "maps", "occupancy", "grid", "floor", "floorplan"}
+    if path.stem.lower() in generic and path.resolve().parent.name:
+        return path.resolve().parent.name
+    return path.stem
+
+
 def load_world(args: argparse.Namespace) -> tuple[World, str]:
     """The world named by ``--map`` or ``--scale`` and a label for it."""
     if args.map is not None:
         if not args.map.exists():
             raise ValueError(f"map file {args.map} does not exist")
         if args.map.suffix.lower() == ".npy" and args.cell_size == 0.4:
-            return World.from_npy(args.map), args.map.stem
+            return World.from_npy(args.map), _map_label(args.map)
         from comres.world.mapfiles import load_map
 
         world = load_map(args.map, cell_size=args.cell_size)
@@ -201,7 +210,7 @@ def load_world(args: argparse.Namespace) -> tuple[World, str]:
                 f"{meta.get('dropped_fraction', 0.0):.1%} of the free cells",
                 file=sys.stderr,
             )
-        return world, args.map.stem
+        return world, _map_label(args.map)
     seed = args.seed if args.map_seed is None else args.map_seed
     return generate_building(args.scale, seed, preset=args.preset), args.scale
 
@@ -256,8 +265,9 @@ def run(args: argparse.Namespace) -> int:
         n = n or len(args.spec)
     if not n:
         default = int(world.meta.get("robots", 2))  # type: ignore[call-overload]
-        n = SCALE_ROBOTS.get(label, default)
-    max_steps = args.max_steps or DEFAULT_MAX_STEPS.get(label, 2000)
+        n = SCALE_ROBOTS.get(label, default) if args.map is None else default
+    # a map file's defaults never come from its name (a folder called "large" is no scale)
+    max_steps = args.max_steps or (DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000)
     starts = tuple(args.start) if args.start else None
     target = args.target
     if starts is None and world.entrance is None:
