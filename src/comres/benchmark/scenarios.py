@@ -229,8 +229,8 @@ def task_region_mask(world: World, task: TaskEntry, starts: Sequence[Position]) 
     texts = [task.prior] if task.prior else []
     texts += [str(e["text"]) for e in task.prior_regions if "text" in e]
     for text in texts:
-        part = prior_region_mask(world, text, starts)
-        if not (part == reach).all():  # the rule's fallback is no region of its own
+        part = _text_rule(world, text, starts)
+        if part is not None:
             region |= part
     explicit = [e for e in task.prior_regions if "text" not in e]
     if explicit:
@@ -250,10 +250,17 @@ def prior_region_mask(world: World, prior: str, starts: Sequence[Position]) -> n
     building farthest (geodesic) from the starts; "room" restricts to rooms. Words combine by
     intersection. An empty result falls back to all reachable free cells.
     """
+    region = _text_rule(world, prior, starts)
+    return world.reachable if region is None else region
+
+
+def _text_rule(world: World, prior: str, starts: Sequence[Position]) -> np.ndarray | None:
+    """The region of :func:`prior_region_mask`, or None when the text names nothing the rule
+    knows or the region is empty (no region of its own)."""
     reach = world.reachable
-    text = prior.lower()
-    words = set(re.findall(r"[a-z]+", text))
+    words = set(re.findall(r"[a-z]+", prior.lower()))
     region = reach.copy()
+    named = False
     rows = np.arange(world.shape[0])[:, None]
     for side, keys in _SIDE_WORDS.items():
         if words & set(keys):
@@ -264,14 +271,17 @@ def prior_region_mask(world: World, prior: str, starts: Sequence[Position]) -> n
                     rows > mid if side == "bottom" else rows < mid, reach.shape
                 )
             region &= side_mask
+            named = True
     if words & {"room", "rooms"} and world.rooms:
         region &= _all_rooms(world)
+        named = True
     if words & {"deep", "far", "farthest", "end"}:
         depth = geodesic_steps(reach, list(starts)).astype(np.float64)
         depth[depth == _INF] = np.nan
         cut = 0.5 * np.nanmax(depth)
         region &= np.nan_to_num(depth, nan=-1.0) >= cut
-    return region if region.any() else reach
+        named = True
+    return region if named and region.any() else None
 
 
 def _side_rooms(world: World, side: str) -> np.ndarray | None:
