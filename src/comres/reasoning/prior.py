@@ -50,7 +50,7 @@ from typing import Any, Literal, cast
 
 import numpy as np
 
-from comres.reasoning.prior_files import check_region_entry, heatmap_weights, read_heatmap
+from comres.reasoning.prior_files import check_region_entry, heatmap_field, heatmap_weights
 from comres.reasoning.prior_grammar import parse_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, type_field
 from comres.world.cells import Position
@@ -236,7 +236,7 @@ def _ground_structured(
                 rr, cc = draw_polygon(pts[:, 0], pts[:, 1], shape=(h, w))
                 f[rr, cc] = weight
             elif "heatmap" in e:
-                hw, hm_warn = heatmap_weights(read_heatmap(e["heatmap"]), (h, w))
+                hw, hm_warn = heatmap_field(e["heatmap"], (h, w))
                 warnings += [f"prior region {name!r}: {m}" for m in hm_warn]
                 if hw is None:
                     continue

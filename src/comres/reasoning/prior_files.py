@@ -40,6 +40,7 @@ import yaml
 __all__ = [
     "REGION_KINDS",
     "check_region_entry",
+    "heatmap_field",
     "heatmap_weights",
     "load_prior_regions",
     "read_heatmap",
@@ -112,18 +113,43 @@ def read_heatmap(source: Any) -> np.ndarray:
         The file does not exist or cannot be read as an image or a numeric array.
     """
     if isinstance(source, str | Path):
-        p = Path(source).expanduser().resolve()
-        try:
-            st = p.stat()
-        except OSError:
-            raise ValueError(f"heat-map file {p} does not exist") from None
-        if not p.is_file():
-            raise ValueError(f"heat-map file {p} is not a file")
-        return _read_file(str(p), st.st_mtime_ns, st.st_size)
+        return _read_file(*_file_key(source))
     try:
         return np.asarray(source, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"heat map is not numeric: {exc}") from None
+
+
+def heatmap_field(source: Any, shape: tuple[int, int]) -> tuple[np.ndarray | None, list[str]]:
+    """:func:`heatmap_weights` of :func:`read_heatmap` ``(source)``; for a file, computed once
+    per content and grid shape (a planner grounds its prior at every coordination step, and
+    resizing a large image is the costly part). The weights may be read-only."""
+    if isinstance(source, str | Path):
+        weights, warnings = _file_field(*_file_key(source), shape)
+        return weights, list(warnings)
+    return heatmap_weights(read_heatmap(source), shape)
+
+
+def _file_key(source: str | Path) -> tuple[str, int, int]:
+    """(resolved path, modification time, size) of a heat-map file: its cache key."""
+    p = Path(source).expanduser().resolve()
+    try:
+        st = p.stat()
+    except OSError:
+        raise ValueError(f"heat-map file {p} does not exist") from None
+    if not p.is_file():
+        raise ValueError(f"heat-map file {p} is not a file")
+    return str(p), st.st_mtime_ns, st.st_size
+
+
+@lru_cache(maxsize=16)
+def _file_field(
+    path: str, mtime_ns: int, size: int, shape: tuple[int, int]
+) -> tuple[np.ndarray | None, tuple[str, ...]]:
+    weights, warnings = heatmap_weights(_read_file(path, mtime_ns, size), shape)
+    if weights is not None:
+        weights.setflags(write=False)  # shared by every caller of the cache
+    return weights, tuple(warnings)
 
 
 @lru_cache(maxsize=16)
