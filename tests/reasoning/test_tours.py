@@ -16,7 +16,12 @@ from comres.reasoning.candidates import (
 )
 from comres.reasoning.prior_layout import infer_layout
 from comres.reasoning.structural import Candidate, StructuralConfig, plan_structural
-from comres.reasoning.structural_config import geodesic_fields, pairwise_geodesic
+from comres.reasoning.structural_config import (
+    geodesic_fields,
+    pairwise_geodesic,
+    point_distances,
+    reachable_from,
+)
 from comres.reasoning.tours import solve_team_routes
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
@@ -174,3 +179,24 @@ def test_cropped_pairwise_distances_equal_the_full_fields(seed, wall_share, unkn
     want = np.array([[full[i][q] for q in pts] for i in range(len(pts))], np.float64)
     got = pairwise_geodesic(g, pts, unknown_cost=unknown_cost)
     np.testing.assert_array_equal(got, want)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(0.0, 0.6))
+def test_point_distances_and_reach_equal_the_full_fields(seed, wall_share):
+    """The reasoner's robot-to-candidate costs (on the known crop) and its reachable mask
+    (from components) are what the full-grid fields give, points in the unknown included."""
+    rng = np.random.default_rng(seed)
+    g = np.full((26, 32), UNKNOWN, np.int8)
+    r0, c0 = rng.integers(0, 14), rng.integers(0, 18)
+    patch = rng.choice([FREE, OCCUPIED], size=(10, 12), p=[1 - wall_share, wall_share])
+    g[r0 : r0 + 10, c0 : c0 + 12] = patch
+    free = np.argwhere(g == FREE)
+    if len(free) == 0:
+        return
+    srcs = [tuple(int(v) for v in free[i]) for i in rng.integers(0, len(free), 3)]
+    pts = [tuple(int(v) for v in rng.integers(0, (26, 32))) for _ in range(8)]
+    full = geodesic_fields(g, srcs, unknown_cost=1.5)
+    want = np.array([[full[i][q] for q in pts] for i in range(len(srcs))], np.float64)
+    np.testing.assert_array_equal(point_distances(g, srcs, pts, unknown_cost=1.5), want)
+    np.testing.assert_array_equal(reachable_from(g, srcs), np.isfinite(full).any(axis=0))

@@ -47,6 +47,8 @@ from comres.reasoning.structural_config import (
     StructuralConfig,
     StructuralPlan,
     geodesic_fields,
+    point_distances,
+    reachable_from,
 )
 from comres.world.cells import OCCUPIED, Position
 
@@ -108,8 +110,7 @@ def plan_structural(
     pos = [(int(p[0]), int(p[1])) for _, p in robots]
     if not ids:
         return StructuralPlan({}, rationale="no robots")
-    dist = geodesic_fields(grid, pos, unknown_cost=cfg.unknown_cost)
-    reachable = np.isfinite(dist).any(axis=0)
+    reachable = reachable_from(grid, pos)
     shown = None if frontiers is None else move_off_robots(frontiers, pos, cfg.stale_radius)
     # with the frontier list shown the tips add nothing but clutter (measured worse)
     tips = skeleton_ends if cfg.skeleton_tips and shown is None else None
@@ -128,20 +129,22 @@ def plan_structural(
     out: dict[int, list[Position]] = {i: [p] for i, p in zip(ids, pos, strict=True)}
     if not cands:
         return StructuralPlan(out, [], {}, "nothing left to explore")
+    # path costs are needed at the candidates only: measured on the known part of the map
+    d_rc = point_distances(grid, pos, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
     joint = cfg.joint
     if joint == "auto":
         joint = "assignment" if weights is not None else "tours"
     if joint == "tours":
         from comres.reasoning.tours import plan_tours
 
-        cands, routes, note = plan_tours(cands, dist, grid, cfg)
+        cands, routes, note = plan_tours(cands, d_rc, grid, cfg)
         region_of: dict[int, int] = {}
         for k, r in enumerate(routes):
             if r:
                 out[ids[k]] = [cands[j].cell for j in r[: cfg.max_waypoints]]
                 region_of[ids[k]] = k
     else:
-        region_of, note = _assign_regions(out, ids, dist, cands, grid, cfg)
+        region_of, note = _assign_regions(out, ids, d_rc, cands, grid, cfg)
     if cfg.via_spacing > 0 and layout is not None:
         _add_via_points(out, pos, ids, grid, layout, cfg)
     srcs = sorted({c.source for c in cands})
@@ -153,17 +156,17 @@ def plan_structural(
 def _assign_regions(
     out: dict[int, list[Position]],
     ids: Sequence[int],
-    dist: np.ndarray,
+    d_rc: np.ndarray,
     cands: list[Candidate],
     grid: np.ndarray,
     cfg: StructuralConfig,
 ) -> tuple[dict[int, int], str]:
-    """The ``"assignment"`` joint decision; fills ``out`` and returns robot id -> region."""
+    """The ``"assignment"`` joint decision; fills ``out`` and returns robot id -> region.
+
+    ``d_rc`` is ``(M, N)``: moves from every robot to every candidate."""
     labels = _group(cands, grid, cfg)
     n_reg = int(labels.max()) + 1
-    cells = np.array([c.cell for c in cands])
     values = np.array([c.value for c in cands], np.float64)
-    d_rc = dist[:, cells[:, 0], cells[:, 1]].astype(np.float64)  # (M, N)
     reg_value = np.bincount(labels, weights=values, minlength=n_reg)
     d_reg = np.full((len(ids), n_reg), np.inf)
     for r in range(n_reg):

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import tcod.path
 
+from comres.navigation.astar import passable_components
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
 
 __all__ = [
@@ -17,7 +18,10 @@ __all__ = [
     "StructuralConfig",
     "StructuralPlan",
     "geodesic_fields",
+    "known_crop",
     "pairwise_geodesic",
+    "point_distances",
+    "reachable_from",
 ]
 
 _SCALE = 2  # integer costs: a free move costs 2, an unknown one 2 * unknown_cost
@@ -129,28 +133,61 @@ def geodesic_fields(
     return out
 
 
+def reachable_from(grid: np.ndarray, sources: Sequence[Position]) -> np.ndarray:
+    """``(H, W)`` bool: the cells some source reaches, where :func:`geodesic_fields` is
+    finite (8-connected moves through cells that are not occupied), found by labelling."""
+    labels = passable_components(grid)
+    src = np.asarray(sources, dtype=np.int64).reshape(-1, 2)
+    out: np.ndarray = np.isin(labels, labels[src[:, 0], src[:, 1]]) & (labels > 0)
+    return out
+
+
+def known_crop(grid: np.ndarray, points: np.ndarray) -> tuple[int, int, int, int]:
+    """``(r0, c0, r1, c1)``: the bounding box of the known cells and ``points`` ``(N, 2)``
+    plus one cell, clipped to the grid.
+
+    Geodesic distances between cells of this box are the same on the box as on the whole
+    grid: every cell outside it is unknown, so clamping a path's cells into the box (which
+    keeps each step a unit or diagonal move, or no move) gives a path through cells of the
+    same cost that is no longer.
+    """
+    known = np.argwhere(grid != UNKNOWN)
+    every = np.vstack([known, points]) if known.size else points
+    h, w = grid.shape
+    r0, c0 = np.maximum(every.min(axis=0) - 1, 0)
+    r1, c1 = np.minimum(every.max(axis=0) + 2, (h, w))
+    return int(r0), int(c0), int(r1), int(c1)
+
+
+def point_distances(
+    grid: np.ndarray,
+    sources: Sequence[Position] | np.ndarray,
+    points: Sequence[Position] | np.ndarray,
+    *,
+    unknown_cost: float = 1.5,
+) -> np.ndarray:
+    """Geodesic moves from every source to every point, ``(S, N)`` float64 (``inf``:
+    unreachable), exactly as :func:`geodesic_fields` on the whole grid gives them, computed
+    on :func:`known_crop` of the sources and points (a fraction of the grid while most of it
+    is unknown)."""
+    src = np.asarray(sources, dtype=np.int64).reshape(-1, 2)
+    pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
+    if src.shape[0] == 0 or pts.shape[0] == 0:
+        return np.zeros((src.shape[0], pts.shape[0]))
+    r0, c0, r1, c1 = known_crop(grid, np.vstack([src, pts]))
+    fields = geodesic_fields(
+        grid[r0:r1, c0:c1], [(int(r) - r0, int(c) - c0) for r, c in src], unknown_cost=unknown_cost
+    )
+    out: np.ndarray = fields[:, pts[:, 0] - r0, pts[:, 1] - c0].astype(np.float64)
+    return out
+
+
 def pairwise_geodesic(
     grid: np.ndarray, points: Sequence[Position], *, unknown_cost: float = 1.5
 ) -> np.ndarray:
     """Geodesic moves between every pair of ``points``, ``(N, N)`` float64 (``inf``:
-    unreachable), as :func:`geodesic_fields` would give them, on a crop of the grid.
-
-    The crop is the bounding box of the known cells and the points plus one cell. It is exact:
-    every cell outside it is unknown, so clamping a path's cells into the box (which keeps
-    each step a unit or diagonal move, or no move) gives a path through cells of the same cost
-    that is no longer.
-    """
+    unreachable), as :func:`geodesic_fields` would give them (see :func:`point_distances`)."""
     pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
     if pts.shape[0] == 0:
         return np.zeros((0, 0))
-    known = np.argwhere(grid != UNKNOWN)
-    every = np.vstack([known, pts]) if known.size else pts
-    h, w = grid.shape
-    r0, c0 = np.maximum(every.min(axis=0) - 1, 0)
-    r1, c1 = np.minimum(every.max(axis=0) + 2, (h, w))
-    local = pts - (r0, c0)
-    fields = geodesic_fields(
-        grid[r0:r1, c0:c1], [tuple(p) for p in local], unknown_cost=unknown_cost
-    )
-    out: np.ndarray = fields[:, local[:, 0], local[:, 1]].astype(np.float64)
-    return out
+    return point_distances(grid, pts, pts, unknown_cost=unknown_cost)

@@ -111,15 +111,15 @@ def solve_team_routes(
 
 
 def plan_tours(
-    cands: list[Candidate], dist: np.ndarray, grid: np.ndarray, cfg: StructuralConfig
+    cands: list[Candidate], d_rc: np.ndarray, grid: np.ndarray, cfg: StructuralConfig
 ) -> tuple[list[Candidate], list[list[int]], str]:
     """The ``"tours"`` joint decision over the ``tour_candidates`` most valuable candidates.
 
     Parameters
     ----------
     cands : list of Candidate
-    dist : (M, H, W) ndarray of float
-        Geodesic distance field of every robot.
+    d_rc : (M, N) ndarray of float
+        Moves from every robot to every candidate.
     grid : (H, W) ndarray of int8
     cfg : StructuralConfig
 
@@ -132,9 +132,10 @@ def plan_tours(
         fallback does not send it after a teammate.
     """
     order = sorted(range(len(cands)), key=lambda j: (-cands[j].value, cands[j].cell))
-    cands = [cands[j] for j in order[: cfg.tour_candidates]]
+    keep = order[: cfg.tour_candidates]
+    cands = [cands[j] for j in keep]
     cells = np.array([c.cell for c in cands])
-    d_rc = dist[:, cells[:, 0], cells[:, 1]].astype(np.float64)
+    d_rc = d_rc[:, keep]
     cc = pairwise_geodesic(grid, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
     values = np.array([c.value for c in cands], np.float64)
     routes = solve_team_routes(
