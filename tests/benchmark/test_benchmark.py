@@ -194,6 +194,29 @@ def test_oracle_open_room_and_wall() -> None:
     assert steps == int(d[vis].min()) and steps > 20
 
 
+def test_scenario_oracle_follows_the_teams_top_speed() -> None:
+    slow = parse_experiment(tiny())
+    fast = parse_experiment({**tiny(), "team": {"v_max": 3}})
+    maps = load_maps(slow)
+    a, b = build_scenarios(slow, maps), build_scenarios(fast, maps)
+    pairs = [(x.oracle_steps, y.oracle_steps) for x, y in zip(a, b, strict=True) if x.target]
+    assert pairs and all(y == -(-x // 3) for x, y in pairs)
+    assert any(y < x for x, y in pairs)
+
+
+def test_oracle_counts_steps_at_each_robots_top_speed() -> None:
+    """A robot making 3 moves a step needs a third of the steps; the bound takes the best
+    robot of a mixed team, and bad speeds are an error."""
+    world = World.from_array(np.zeros((21, 41), dtype=np.int64))
+    assert oracle_search_steps(world, [(10, 0)], (10, 15), speeds=2) == 3  # 5 moves
+    assert oracle_search_steps(world, [(10, 0)], (10, 15), speeds=[3]) == 2
+    # the slow robot is nearer (4 moves = 4 steps), the fast one farther (5 moves = 2 steps)
+    assert oracle_search_steps(world, [(10, 1), (10, 0)], (10, 15), speeds=[1, 3]) == 2
+    assert oracle_search_steps(world, [(10, 1), (10, 0)], (10, 15), speeds=[1, 1]) == 4
+    with pytest.raises(ValueError, match="speeds"):
+        oracle_search_steps(world, [(10, 1), (10, 0)], (10, 15), speeds=[1])
+
+
 # -------------------------------------------------------------- running, resume, report
 @pytest.fixture(scope="module")
 def serial_run(tmp_path_factory: pytest.TempPathFactory) -> Path:

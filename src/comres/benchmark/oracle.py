@@ -1,9 +1,10 @@
 """Oracle bounds computed from the ground truth (never available to a planner).
 
 For search, :func:`oracle_search_steps` is the fewest steps after which *any* robot of the team
-could see the target if the map were known in advance: a multi-source geodesic distance
-(8-connected, one step per move, diagonals included, other robots ignored) from the start cells
-to the nearest cell from which the sensor observes the target with the best possible heading.
+could see the target if the map were known in advance: a geodesic distance (8-connected moves,
+diagonals included, other robots ignored) from each start cell to the nearest cell from which
+the sensor observes the target with the best possible heading, divided by that robot's top
+speed (moves per step) and rounded up.
 Every planner's search steps are bounded below by it, so results are reported as ratios to it.
 
 The sensor model is the simulator's (:mod:`comres.sensing.sensor`): a cell ``q`` is observed
@@ -116,8 +117,19 @@ def oracle_search_steps(
     target: Position,
     *,
     sensor_range: float = 10.0,
+    speeds: int | Sequence[int] = 1,
 ) -> int | None:
     """Oracle lower bound on search steps (ground truth used; see the module docstring).
+
+    Parameters
+    ----------
+    world : World
+    starts : sequence of (row, col)
+    target : (row, col)
+    sensor_range : float
+        The team's largest sensor range (cells).
+    speeds : int or sequence of int
+        Top speed (moves per step) of every robot, or one for all.
 
     Returns
     -------
@@ -125,10 +137,17 @@ def oracle_search_steps(
         Fewest steps, 0 when a robot sees the target at spawn; ``None`` if no start can ever
         reach a viewpoint of the target.
     """
-    dist = geodesic_steps(world.free, starts)
+    v = [int(speeds)] * len(starts) if isinstance(speeds, int | np.integer) else list(speeds)
+    if len(v) != len(starts) or min(v, default=1) < 1:
+        raise ValueError(f"speeds must be one positive int per start, got {speeds!r}")
     vis = target_visibility_mask(world, target, sensor_range)
-    vals = dist[vis]
-    if vals.size == 0:
+    if not vis.any():
         return None
-    best = int(vals.min())
-    return None if best == _INF else best
+    best: int | None = None
+    for speed in sorted(set(v)):
+        group = [p for p, s in zip(starts, v, strict=True) if s == speed]
+        moves = int(geodesic_steps(world.free, group)[vis].min())
+        if moves != _INF:
+            steps = -(-moves // speed)
+            best = steps if best is None else min(best, steps)
+    return best

@@ -364,8 +364,9 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
             target = oracle = None
             if search is not None:
                 target = _target_for(m, search, starts, rng, k, min_dist)
+                speeds = [t.v_max for t in cfg.team_specs(len(starts))]
                 oracle = oracle_search_steps(
-                    m.world, starts, target, sensor_range=cfg.max_sensor_range
+                    m.world, starts, target, sensor_range=cfg.max_sensor_range, speeds=speeds
                 )
             out.append(Scenario(m.map_id, k, seed, tuple(starts), headings, target, oracle))
     return out
