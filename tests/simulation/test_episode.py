@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from comres.planners.base import CoordinationInput, Coordinator, Plan, RobotSpec, TaskSpec
 from comres.simulation.episode import EpisodeConfig, Simulator, run_episode
 from comres.world.generator import generate_building
+from comres.world.world import World
 
 
 class Scripted(Coordinator):
@@ -144,3 +146,32 @@ def test_an_older_plan_never_overrides_a_newer_one() -> None:
     sim.step = 4
     sim._apply_due_plans()
     assert sim.robots[0].waypoints == [(30, 20)]
+
+
+def test_fast_robots_do_not_pass_through_each_other_within_a_step() -> None:
+    """Two robots with v_max 2 whose shortest paths cross at (4, 4): they move in lockstep,
+    so the second one may not take (4, 4) at its first move while the first stands there
+    (before, the first made both its moves, then the second went through (4, 4))."""
+
+    class Fixed(Coordinator):
+        name = "fixed"
+
+        def plan(self, inp: object) -> Plan:
+            return Plan({0: [(2, 4)], 1: [(5, 1)]})
+
+        def local_plan(self, inp: object) -> list:
+            return []
+
+    arr = np.ones((7, 7), int)
+    arr[1:6, 1:6] = 0
+    cfg = EpisodeConfig(
+        specs=(RobotSpec(v_max=2),) * 2, starts=((5, 5), (3, 5)), headings=(0.0, 0.0)
+    )
+    sim = Simulator(World.from_array(arr), Fixed(), cfg)
+    moves: list[tuple[int, tuple[int, int]]] = []
+    sense = sim.mover.on_move
+    sim.mover.on_move = lambda robot: (moves.append((robot.id, robot.position)), sense(robot))
+    sim.advance()
+    assert [rid for rid, _ in moves] == [0, 1, 0, 1]  # first moves of both, then second moves
+    assert moves[0] == (0, (4, 4)) and moves[1][1] != (4, 4)
+    assert all(p != (4, 4) for rid, p in moves if rid == 1)

@@ -24,14 +24,17 @@ class InvariantChecker:
         self.prev: list[tuple[int, int]] | None = None
         self.prev_cov = -1.0
         self.visited: set[tuple[int, int]] = set()
+        self.tracks: dict[int, list[tuple[int, int]]] = {}  # cells after each move this step
 
     def on_start(self, sim: Simulator) -> None:
         self.prev = [r.position for r in sim.robots]
+        self.tracks = {r.id: [r.position] for r in sim.robots}
         self.visited.update(self.prev)
         sense = sim.mover.on_move
 
         def record_and_sense(robot: Any) -> None:  # every pose a robot senses from
             self.visited.add(robot.position)
+            self.tracks[robot.id].append(robot.position)
             sense(robot)
 
         sim.mover.on_move = record_and_sense
@@ -42,9 +45,33 @@ class InvariantChecker:
         for robot, before in zip(sim.robots, self.prev, strict=True):
             step = max(abs(robot.position[0] - before[0]), abs(robot.position[1] - before[1]))
             assert step <= robot.spec.v_max, f"robot {robot.id} moved {step} cells"
+        self.check_moves(sim)
         self.prev = [r.position for r in sim.robots]
+        self.tracks = {r.id: [r.position] for r in sim.robots}
         self.visited.update(self.prev)
         self.check(sim)
+
+    def check_moves(self, sim: Simulator) -> None:
+        """Within a step, robots move at the same time: the k-th cells of all robots (a robot
+        that stopped stays where it stopped) are apart, and no two robots swap cells or cross
+        diagonals between their (k-1)-th and k-th cells."""
+        specs = {r.id: r.spec for r in sim.robots}
+        ids = sorted(self.tracks)
+        length = max(len(t) for t in self.tracks.values())
+        at = {i: t + [t[-1]] * (length - len(t)) for i, t in self.tracks.items()}
+        for k in range(1, length):
+            for a in ids:
+                for b in ids:
+                    if a >= b:
+                        continue
+                    need = max(specs[a].d_safe, specs[b].d_safe, 1.0)
+                    d = math.dist(at[a][k], at[b][k])
+                    assert d >= need - 1e-9, f"robots {a}, {b} are {d:.2f} apart at move {k}"
+                    pa, qa, pb, qb = at[a][k - 1], at[a][k], at[b][k - 1], at[b][k]
+                    assert not (pa == qb and pb == qa), f"robots {a}, {b} swap at move {k}"
+                    if pa[0] != qa[0] and pa[1] != qa[1]:
+                        cross = {(pa[0], qa[1]), (qa[0], pa[1])}
+                        assert {pb, qb} != cross, f"robots {a}, {b} cross at move {k}"
 
     def check(self, sim: Simulator) -> None:
         walls = sim.walls
@@ -87,7 +114,7 @@ def _visible_superset(walls: np.ndarray, visited: set[tuple[int, int]], rng_: fl
     map_seed=st.integers(0, 1000),
     seed=st.integers(0, 1000),
     n=st.integers(1, 4),
-    v_max=st.integers(1, 2),
+    v_max=st.integers(1, 3),
     d_safe=st.sampled_from([1.0, 1.5, 2.0]),
 )
 def test_invariants_hold(map_seed: int, seed: int, n: int, v_max: int, d_safe: float) -> None:

@@ -306,15 +306,25 @@ class Simulator:
             self._coordinate(observer)
         self._apply_due_plans()
         n = len(self.robots)
-        self.mover.begin_step()
-        for k in range(n):
-            robot = self.robots[(self.step + k) % n]
-            self._ensure_queue(robot)
-            others = [o for o in self.robots if o is not robot]
-            before = robot.position
-            self.mover.advance(robot, others)
-            if robot.position == before and not robot.waypoints:
-                self._look_around(robot)
+        order = [self.robots[(self.step + k) % n] for k in range(n)]
+        before = {r.id: r.position for r in order}
+        # the k-th moves of all robots before anyone's (k+1)-th, so fast robots never pass
+        # through each other within a step; with v_max = 1 this is one round, as it always was
+        moving = order
+        for k in range(max(r.spec.v_max for r in order)):
+            self.mover.begin_step()
+            still = []
+            for robot in moving:
+                if k == 0:
+                    self._ensure_queue(robot)
+                others = [o for o in self.robots if o is not robot]
+                if self.mover.advance(robot, others) and k + 1 < robot.spec.v_max:
+                    still.append(robot)
+                elif robot.position == before[robot.id] and not robot.waypoints:
+                    self._look_around(robot)
+            moving = still
+            if not moving:
+                break
         self.step += 1
         self.coverage_curve.append(self.coverage)
 

@@ -2,9 +2,11 @@
 
 Rules (DESIGN.md "Time and motion"): at most ``v_max`` 8-connected moves per step; never into a
 wall, never onto another robot, never closer than ``d_safe`` to one, never crossing a diagonal
-another robot took in the same step (no passing through each other). Robots move one after the
+another robot took in the same move (no passing through each other). A step is ``max(v_max)``
+moves in lockstep: in each, every robot that still has a move left makes one, one after the
 other against already-updated positions, in an order that rotates every step, so no robot loses
-its turn forever; a robot blocked for ``SIDESTEP_AFTER`` steps steps aside.
+its turn forever and two fast robots never pass through each other within a step; a robot
+blocked for ``SIDESTEP_AFTER`` steps steps aside.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ class Mover:
         self._moves: set[tuple[Position, Position]] = set()
 
     def begin_step(self) -> None:
-        """Forget the moves of the previous step."""
+        """Forget the moves of the previous lockstep move."""
         self._moves.clear()
 
     def _pop_reached(self, robot: Robot) -> None:
@@ -109,13 +111,19 @@ class Mover:
             robot.path = []
             robot.blocked_steps = 0
 
-    def advance(self, robot: Robot, others: list[Robot]) -> None:
-        """Move ``robot`` up to ``v_max`` cells towards its first waypoint."""
-        moves = 0
-        while moves < robot.spec.v_max:
+    def advance(self, robot: Robot, others: list[Robot]) -> bool:
+        """Make at most one move of ``robot`` towards its first waypoint.
+
+        Returns
+        -------
+        bool
+            True if it moved; False if it cannot move again this step (no waypoint left, no
+            path, or blocked).
+        """
+        while True:
             self._pop_reached(robot)
             if not robot.waypoints:
-                return
+                return False
             goal = robot.waypoints[0]
             if not self._path_valid(robot, goal):
                 if robot.local_map[goal] == OCCUPIED:  # seen to be a wall: drop, try the next
@@ -136,7 +144,7 @@ class Mover:
                         robot.waypoints.pop(0)
                         robot.failures = 0
                         self.dropped += 1
-                    return
+                    return False
                 robot.path = path
                 robot.path_goal = goal
                 robot.failures = 0
@@ -146,7 +154,7 @@ class Mover:
                 robot.blocked_steps += 1
                 if robot.blocked_steps >= SIDESTEP_AFTER and others:
                     self._sidestep(robot, others)
-                return
+                return False
             self._move(robot, nxt)
             robot.blocked_steps = 0
-            moves += 1
+            return True
