@@ -1,0 +1,173 @@
+"""Statistics of a benchmark's episodes per (experiment, planner, task, scale).
+
+See :mod:`comres.benchmark.report` for what each statistic is; :func:`summarize` computes them
+and :mod:`comres.benchmark.report_tables` prints them.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections import defaultdict
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = ["ORACLE", "SCALE_ORDER", "GroupStats", "summarize"]
+
+ORACLE = "oracle (lower bound)"
+SCALE_ORDER = {"small": 0, "medium": 1, "large": 2}
+
+
+@dataclass
+class GroupStats:
+    """Statistics of one (experiment, planner, task, scale) group; see the module docstring."""
+
+    experiment: str
+    planner: str
+    task: str
+    scale: str
+    n: int
+    mean: float
+    std: float
+    ci_low: float
+    ci_high: float
+    median: float
+    success_rate: float
+    censored: int
+    coord_mean: float = math.nan
+    coord_std: float = math.nan
+    n_cycles: int = 0
+    baseline: str | None = None
+    improvement_pct: float = math.nan
+    n_pairs: int = 0
+    p_wilcoxon: float = math.nan
+    p_ttest: float = math.nan
+    oracle_ratio: float = math.nan
+
+
+def _describe(x: np.ndarray) -> tuple[float, float, float, float, float]:
+    from scipy import stats
+
+    n = len(x)
+    mean = float(x.mean())
+    std = float(x.std(ddof=1)) if n > 1 else 0.0
+    half = 0.0
+    if n > 1 and std > 0:
+        half = float(stats.t.ppf(0.975, n - 1)) * std / math.sqrt(n)
+    return mean, std, mean - half, mean + half, float(np.median(x))
+
+
+def _paired(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+    """p-values (Wilcoxon, paired t) for a vs b; NaN when undefined."""
+    from scipy import stats
+
+    d = a - b
+    if len(d) < 2 or not np.any(d != 0):
+        return math.nan, math.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            pw = float(stats.wilcoxon(a, b).pvalue)
+        except ValueError:
+            pw = math.nan
+        pt = float(stats.ttest_rel(a, b).pvalue) if np.std(d) > 0 else math.nan
+    return pw, pt
+
+
+def summarize(
+    episodes: Sequence[dict[str, Any]],
+    scenarios: Sequence[dict[str, Any]] = (),
+    *,
+    baseline: str | None = None,
+    cycles: dict[tuple[str, str], list[float]] | None = None,
+) -> list[GroupStats]:
+    """Group statistics of one experiment's episode rows (plus oracle rows for search)."""
+    groups: dict[tuple[str, str, str, str], list[dict[str, Any]]] = defaultdict(list)
+    for r in episodes:
+        groups[(r["experiment"], r["planner"], r["task"], r["scale"])].append(r)
+    oracle = {
+        (s["experiment"], s["map"], s["start"]): s["oracle_steps"]
+        for s in scenarios
+        if s.get("oracle_steps") is not None
+    }
+    out = []
+    for (exp, planner, task, scale), rows in groups.items():
+        steps = np.array([r["steps"] for r in rows], dtype=float)
+        mean, std, lo, hi, med = _describe(steps)
+        st = GroupStats(
+            exp,
+            planner,
+            task,
+            scale,
+            len(rows),
+            mean,
+            std,
+            lo,
+            hi,
+            med,
+            float(np.mean([r["success"] for r in rows])),
+            int(sum(r["censored"] for r in rows)),
+        )
+        if cycles is not None:
+            cyc = np.array(cycles.get((planner, scale), []), dtype=float)
+            if len(cyc):
+                st.coord_mean = float(cyc.mean())
+                st.coord_std = float(cyc.std(ddof=1)) if len(cyc) > 1 else 0.0
+                st.n_cycles = len(cyc)
+        if task == "search":
+            ratios = [
+                r["steps"] / o
+                for r in rows
+                if (o := oracle.get((exp, r["map"], r["start"]))) is not None and o > 0
+            ]
+            if ratios:
+                st.oracle_ratio = float(np.mean(ratios))
+        if baseline is not None and baseline != planner and (exp, baseline, task, scale) in groups:
+            base = {
+                (r["map"], r["start"], r["repeat"]): r["steps"]
+                for r in groups[(exp, baseline, task, scale)]
+            }
+            pairs = [
+                (base[k], r["steps"])
+                for r in rows
+                if (k := (r["map"], r["start"], r["repeat"])) in base
+            ]
+            if pairs:
+                b, a = (np.array(v, dtype=float) for v in zip(*pairs, strict=True))
+                st.baseline, st.n_pairs = baseline, len(pairs)
+                st.improvement_pct = (
+                    float(100.0 * (b.mean() - a.mean()) / b.mean()) if b.mean() else math.nan
+                )
+                st.p_wilcoxon, st.p_ttest = _paired(a, b)
+        out.append(st)
+    # Oracle rows for search: one value per scenario.
+    by_scale: dict[tuple[str, str], list[int]] = defaultdict(list)
+    for s in scenarios:
+        if s.get("oracle_steps") is not None and any(
+            k[0] == s["experiment"] and k[2] == "search" and k[3] == s["scale"] for k in groups
+        ):
+            by_scale[(s["experiment"], s["scale"])].append(int(s["oracle_steps"]))
+    for (exp, scale), vals in by_scale.items():
+        x = np.array(vals, dtype=float)
+        mean, std, lo, hi, med = _describe(x)
+        out.append(
+            GroupStats(
+                exp,
+                ORACLE,
+                "search",
+                scale,
+                len(x),
+                mean,
+                std,
+                lo,
+                hi,
+                med,
+                1.0,
+                0,
+                oracle_ratio=1.0,
+            )
+        )
+    return out

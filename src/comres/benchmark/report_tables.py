@@ -1,0 +1,192 @@
+"""Table writers of the benchmark report: Markdown, LaTeX and CSV from :class:`GroupStats`."""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats
+
+__all__ = ["build_table", "detail_table", "latex_table", "markdown_table", "ordered", "write_csv"]
+
+
+def _fmt(st: GroupStats | None, digits: int = 2) -> str:
+    if st is None:
+        return "—"
+    s = f"{st.mean:.{digits}f} ± {st.std:.{digits}f}"
+    if st.censored:
+        s += f" ({st.censored} cens.)"
+    return s
+
+
+def ordered(values: Sequence[str], order: dict[str, int]) -> list[str]:
+    """Distinct values, those named in ``order`` first (by rank), the rest alphabetically."""
+    return sorted(set(values), key=lambda v: (order.get(v, 99), v))
+
+
+def build_table(
+    stats: Sequence[GroupStats], layout: str, planners_order: Sequence[str]
+) -> tuple[list[str], list[list[str]], list[list[GroupStats | None]]]:
+    """Header, text rows and the stats behind each cell for one experiment's table."""
+    idx = {(s.planner, s.task, s.scale): s for s in stats}
+    scales = ordered([s.scale for s in stats], SCALE_ORDER)
+    tasks = [t for t in ("explore", "search") if any(s.task == t for s in stats)]
+    rows_order = [p for p in planners_order if any(s.planner == p for s in stats)]
+    rows_order += sorted({s.planner for s in stats} - set(rows_order) - {ORACLE})
+    if any(s.planner == ORACLE for s in stats):
+        rows_order.append(ORACLE)
+    if layout == "table2":
+        header = [
+            "Method",
+            *[
+                f"{t.capitalize()} ({sc})" if len(scales) > 1 else t.capitalize()
+                for t in tasks
+                for sc in scales
+            ],
+            "Comp. (s)",
+        ]
+    else:
+        header = [
+            "Strategy" if layout == "table1" else "Configuration",
+            *[
+                f"{t.capitalize()} {sc}"
+                if len(scales) > 1 or layout == "table1"
+                else t.capitalize()
+                for t in tasks
+                for sc in scales
+            ],
+        ]
+    text, cells = [], []
+    for p in rows_order:
+        cs = [idx.get((p, t, sc)) for t in tasks for sc in scales]
+        row = [p, *[_fmt(c) for c in cs]]
+        if layout == "table2":
+            pooled = [c for c in cs if c is not None and c.n_cycles]
+            row.append(f"{pooled[0].coord_mean:.3f} ± {pooled[0].coord_std:.3f}" if pooled else "—")
+        text.append(row)
+        cells.append(cs)
+    return header, text, cells
+
+
+def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """A GitHub-flavoured Markdown table."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def _latex_escape(s: str) -> str:
+    return (
+        s.replace("\\", r"\textbackslash{}")
+        .replace("&", r"\&")
+        .replace("%", r"\%")
+        .replace("_", r"\_")
+        .replace("#", r"\#")
+        .replace("±", r"$\pm$")
+        .replace("—", "--")
+    )
+
+
+def latex_table(
+    header: Sequence[str],
+    rows: Sequence[Sequence[str]],
+    cells: Sequence[Sequence[Any]],
+    caption: str,
+) -> str:
+    """A LaTeX ``table`` (booktabs) of a layout table; the best mean per column in bold."""
+    # Bold the best (lowest) mean of each column, ignoring the oracle row.
+    best: dict[int, float] = {}
+    for j in range(len(header) - 1):
+        vals = [
+            c[j].mean
+            for i, c in enumerate(cells)
+            if j < len(c) and c[j] is not None and rows[i][0] != ORACLE
+        ]
+        if vals:
+            best[j] = min(vals)
+    body = []
+    for i, r in enumerate(rows):
+        out = [_latex_escape(r[0])]
+        for j, txt in enumerate(r[1:]):
+            c = cells[i][j] if j < len(cells[i]) else None
+            t = _latex_escape(txt)
+            if c is not None and r[0] != ORACLE and best.get(j) == c.mean:
+                t = r"\textbf{" + t + "}"
+            out.append(t)
+        body.append(" & ".join(out) + r" \\")
+    cols = "l" + "c" * (len(header) - 1)
+    return "\n".join(
+        [
+            r"\begin{table}[t]",
+            r"\centering",
+            rf"\caption{{{_latex_escape(caption)}}}",
+            rf"\begin{{tabular}}{{{cols}}}",
+            r"\toprule",
+            " & ".join(rf"\textbf{{{_latex_escape(h)}}}" for h in header) + r" \\",
+            r"\midrule",
+            *body,
+            r"\bottomrule",
+            r"\end{tabular}",
+            r"\end{table}",
+            "",
+        ]
+    )
+
+
+def write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[Any]]) -> None:
+    """Write a header and rows as UTF-8 CSV."""
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of the details table: every statistic of every group."""
+    header = [
+        "planner",
+        "task",
+        "scale",
+        "n",
+        "mean ± std",
+        "95% CI",
+        "median",
+        "success",
+        "censored",
+        "vs baseline",
+        "pairs",
+        "p (Wilcoxon)",
+        "p (t)",
+        "steps / oracle",
+    ]
+    rows = []
+    for s in sorted(
+        stats,
+        key=lambda s: (s.task, SCALE_ORDER.get(s.scale, 99), s.planner == ORACLE, s.planner),
+    ):
+        rows.append(
+            [
+                s.planner,
+                s.task,
+                s.scale,
+                str(s.n),
+                f"{s.mean:.2f} ± {s.std:.2f}",
+                f"[{s.ci_low:.1f}, {s.ci_high:.1f}]",
+                f"{s.median:.1f}",
+                f"{100 * s.success_rate:.0f}%",
+                str(s.censored),
+                f"{s.improvement_pct:+.1f}%" if not math.isnan(s.improvement_pct) else "—",
+                str(s.n_pairs) if s.n_pairs else "—",
+                _p(s.p_wilcoxon),
+                _p(s.p_ttest),
+                f"{s.oracle_ratio:.2f}" if not math.isnan(s.oracle_ratio) else "—",
+            ]
+        )
+    return header, rows
+
+
+def _p(v: float) -> str:
+    return "—" if math.isnan(v) else (f"{v:.2g}" if v >= 1e-4 else "<1e-4")
