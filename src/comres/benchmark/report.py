@@ -140,8 +140,10 @@ def write_report(
                 f"{len(eps)} episodes; {n_cens} censored (horizon reached; counted at the "
                 f"horizon, so their means are lower bounds); {len(fails)} failed with an error "
                 "(not in the table; rerun with --resume).",
-                "± is one sample standard deviation over episodes; the oracle row is the "
-                "ground-truth lower bound on search steps (map known in advance).",
+                "± is one sample standard deviation over episodes"
+                + (" (— where n < 2: undefined)" if any(s.n < 2 for s in stats) else "")
+                + "; the oracle row is the ground-truth lower bound on search steps (map known "
+                "in advance).",
                 f"Code: {'; '.join(codes) or 'unknown'}"
                 + (" (more than one version wrote these rows)" if len(codes) > 1 else "."),
             ]

@@ -49,14 +49,15 @@ class GroupStats:
 
 
 def _describe(x: np.ndarray) -> tuple[float, float, float, float, float]:
+    """Mean, sample std, 95% t interval and median; std and interval are NaN when n < 2."""
     from scipy import stats
 
     n = len(x)
     mean = float(x.mean())
-    std = float(x.std(ddof=1)) if n > 1 else 0.0
-    half = 0.0
-    if n > 1 and std > 0:
-        half = float(stats.t.ppf(0.975, n - 1)) * std / math.sqrt(n)
+    if n < 2:
+        return mean, math.nan, math.nan, math.nan, float(np.median(x))
+    std = float(x.std(ddof=1))
+    half = float(stats.t.ppf(0.975, n - 1)) * std / math.sqrt(n) if std > 0 else 0.0
     return mean, std, mean - half, mean + half, float(np.median(x))
 
 
@@ -115,7 +116,7 @@ def summarize(
             cyc = np.array(cycles.get((planner, scale), []), dtype=float)
             if len(cyc):
                 st.coord_mean = float(cyc.mean())
-                st.coord_std = float(cyc.std(ddof=1)) if len(cyc) > 1 else 0.0
+                st.coord_std = float(cyc.std(ddof=1)) if len(cyc) > 1 else math.nan
                 st.n_cycles = len(cyc)
         if task == "search":
             ratios = [

@@ -13,10 +13,15 @@ from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats
 __all__ = ["build_table", "detail_table", "latex_table", "markdown_table", "ordered", "write_csv"]
 
 
+def _num(v: float, digits: int = 2) -> str:
+    """``v`` with ``digits`` decimals, or "—" when it is NaN (undefined, e.g. a std of n < 2)."""
+    return "—" if math.isnan(v) else f"{v:.{digits}f}"
+
+
 def _fmt(st: GroupStats | None, digits: int = 2) -> str:
     if st is None:
         return "—"
-    s = f"{st.mean:.{digits}f} ± {st.std:.{digits}f}"
+    s = f"{_num(st.mean, digits)} ± {_num(st.std, digits)}"
     if st.censored:
         s += f" ({st.censored} cens.)"
     return s
@@ -65,7 +70,9 @@ def build_table(
         row = [p, *[_fmt(c) for c in cs]]
         if layout == "table2":
             pooled = [c for c in cs if c is not None and c.n_cycles]
-            row.append(f"{pooled[0].coord_mean:.3f} ± {pooled[0].coord_std:.3f}" if pooled else "—")
+            row.append(
+                f"{pooled[0].coord_mean:.3f} ± {_num(pooled[0].coord_std, 3)}" if pooled else "—"
+            )
         text.append(row)
         cells.append(cs)
     return header, text, cells
@@ -173,9 +180,9 @@ def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]
                 s.task,
                 s.scale,
                 str(s.n),
-                f"{s.mean:.2f} ± {s.std:.2f}",
-                f"[{s.ci_low:.1f}, {s.ci_high:.1f}]",
-                f"{s.median:.1f}",
+                f"{_num(s.mean)} ± {_num(s.std)}",
+                "—" if math.isnan(s.ci_low) else f"[{s.ci_low:.1f}, {s.ci_high:.1f}]",
+                _num(s.median, 1),
                 f"{100 * s.success_rate:.0f}%",
                 str(s.censored),
                 f"{s.improvement_pct:+.1f}%" if not math.isnan(s.improvement_pct) else "—",

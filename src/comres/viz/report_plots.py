@@ -19,7 +19,7 @@ def plot_benchmark(
     planners: Sequence[str],
     scales: Sequence[str],
 ) -> list[Path]:
-    """Coverage curves (mean ± std per planner) and step box plots per task and scale.
+    """Coverage curves (mean ± sample std per planner) and step box plots per task and scale.
 
     Parameters
     ----------
@@ -61,10 +61,11 @@ def plot_benchmark(
                     continue
                 n = max(len(c) for c in curves)
                 grid = np.array([np.pad(c, (0, n - len(c)), mode="edge") for c in curves])
-                m, s = grid.mean(axis=0), grid.std(axis=0)
-                x = np.arange(n)
+                m, x = grid.mean(axis=0), np.arange(n)
                 ax.plot(x, m, label=p, lw=1.4)
-                ax.fill_between(x, np.clip(m - s, 0, 1), np.clip(m + s, 0, 1), alpha=0.2)
+                if len(curves) > 1:  # sample std (ddof 1), as in the tables; none for one curve
+                    s = grid.std(axis=0, ddof=1)
+                    ax.fill_between(x, np.clip(m - s, 0, 1), np.clip(m + s, 0, 1), alpha=0.2)
             ax.set_title(f"{task}, {sc}")
             ax.set_xlabel("step")
             ax.set_ylabel("coverage (observable cells known)")
