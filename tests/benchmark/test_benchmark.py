@@ -351,7 +351,7 @@ def test_statistics_improvement_and_layouts() -> None:
         {"experiment": "x", "map": "m", "start": i, "scale": "medium", "oracle_steps": o}
         for i, o in enumerate((50, 50, 70))
     ]
-    stats = summarize(eps, scn, baseline="base", cycles={("new", "medium"): [0.5, 1.5]})
+    stats = summarize(eps, scn, baseline="base", cycles={("new", "explore", "medium"): [0.5, 1.5]})
     by = {(s.planner, s.task): s for s in stats}
     new = by[("new", "search")]
     assert new.n_pairs == 3
@@ -361,9 +361,11 @@ def test_statistics_improvement_and_layouts() -> None:
     assert by[("new", "explore")].censored == 1 and by[("new", "explore")].success_rate == 0.5
     assert by[(ORACLE, "search")].mean == pytest.approx(170 / 3)
     header, rows, _ = build_table(stats, "table2", ["base", "new"])
-    assert header == ["Method", "Explore", "Search", "Comp. (s)"]
+    assert header == ["Method", "Explore", "Search", "Comp. (ms)"]
     assert (
-        rows[1][0] == "new" and rows[1][1].endswith("(1 cens.)") and rows[1][3] == "1.000 ± 0.707"
+        rows[1][0] == "new"
+        and rows[1][1].endswith("(1 cens.)")
+        and rows[1][3] == "1000.00 ± 707.11"
     )
     header, rows, _ = build_table(stats, "table3", ["new", "base"])
     assert header[0] == "Configuration" and [r[0] for r in rows] == ["new", "base", ORACLE]

@@ -83,3 +83,108 @@ def test_coverage_band_is_the_sample_std(tmp_path: Path, monkeypatch: pytest.Mon
     m, s = grid.mean(axis=0), grid.std(axis=0, ddof=1)
     np.testing.assert_allclose(bands[0][0], np.clip(m - s, 0, 1))
     np.testing.assert_allclose(bands[0][1], np.clip(m + s, 0, 1))
+
+
+# ------------------------------------------------------------- coordination seconds
+def _store(tmp_path: Path, layout: str, planners: list[str], scales: list[str], n: int) -> Any:
+    """A results database with one experiment ``x``: ``n`` scenarios per scale, no episode."""
+    from comres.benchmark.store import ResultStore
+
+    st = ResultStore(tmp_path / "db" / "results.sqlite")
+    st.register_experiment("x", {"planners": planners}, "h", layout, None, resume=False)
+    st.save_scenarios(
+        "x",
+        [
+            {
+                "map": f"m-{sc}",
+                "start": i,
+                "scale": sc,
+                "seed": i,
+                "n_robots": 2,
+                "horizon": 500,
+                "starts": [[0, 0]],
+                "headings": [0.0],
+                "target": [5, 5],
+                "oracle_steps": 20 + i,
+            }
+            for sc in scales
+            for i in range(n)
+        ],
+    )
+    return st
+
+
+def _add(st: Any, planner: str, task: str, scale: str, start: int, steps: int, **res: Any) -> None:
+    st.add_episode(
+        {
+            **_row(planner, task, start, steps, scale),
+            "map": f"m-{scale}",
+            "planner_name": planner,
+            "seed": start,
+            "n_robots": 2,
+            "horizon": 500,
+            "result": res or None,
+        }
+    )
+
+
+def _summary(path: Path) -> dict[tuple[str, str, str], dict[str, str]]:
+    import csv
+
+    with path.open(encoding="utf-8") as fh:
+        return {(r["planner"], r["task"], r["scale"]): r for r in csv.DictReader(fh)}
+
+
+def test_coordination_seconds_are_kept_apart_per_task(tmp_path: Path) -> None:
+    from comres.benchmark.report import write_report
+
+    st = _store(tmp_path, "table2", ["a"], ["medium"], 2)
+    for i in range(2):
+        _add(st, "a", "explore", "medium", i, 100, coordination_seconds=[0.010, 0.030])
+        _add(st, "a", "search", "medium", i, 50, coordination_seconds=[0.002])
+    st.close()
+    write_report(tmp_path / "db", tmp_path / "r", plots=False)
+    rows = _summary(tmp_path / "r" / "x_summary.csv")
+    assert float(rows[("a", "explore", "medium")]["coord_mean"]) == pytest.approx(0.020)
+    assert rows[("a", "explore", "medium")]["n_cycles"] == "4"
+    assert float(rows[("a", "search", "medium")]["coord_mean"]) == pytest.approx(0.002)
+    assert rows[("a", "search", "medium")]["n_cycles"] == "2"
+    assert float(rows[("a", "search", "medium")]["coord_std"]) == 0.0
+    report = (tmp_path / "r" / "report.md").read_text(encoding="utf-8")
+    assert "| a | explore | medium |" in report and "| 20.00 ± 11.55 |" in report
+    assert "| 2.00 ± 0.00 |" in report
+    # Table II pools both tasks' cycles: [10, 30, 10, 30, 2, 2] ms.
+    pooled = np.array([10, 30, 10, 30, 2, 2], dtype=float)
+    md = (tmp_path / "r" / "x.md").read_text(encoding="utf-8")
+    assert f"| {pooled.mean():.2f} ± {pooled.std(ddof=1):.2f} |" in md
+
+
+def test_table2_has_one_computation_column_per_scale() -> None:
+    eps = [
+        _row("a", t, i, 100 + i, sc)
+        for t in ("explore", "search")
+        for sc in ("small", "large")
+        for i in range(2)
+    ]
+    cycles = {
+        ("a", "explore", "small"): [0.0001, 0.0003],
+        ("a", "search", "small"): [0.0002],
+        ("a", "explore", "large"): [0.5, 0.7],
+    }
+    stats = summarize(eps, cycles=cycles)
+    header, rows, _ = build_table(stats, "table2", ["a"])
+    assert header[-2:] == ["Comp. small (ms)", "Comp. large (ms)"]
+    # sub-millisecond: three significant digits, not 0.000 ± 0.000
+    assert rows[0][-2] == "0.200 ± 0.100"
+    assert rows[0][-1] == "600.00 ± 141.42"
+    one = {
+        s.task: s
+        for s in summarize(eps, cycles={("a", "search", "small"): [0.1]})
+        if s.scale == "small"
+    }
+    assert one["search"].n_cycles == 1 and math.isnan(one["search"].coord_std)
+    assert one["explore"].n_cycles == 0
+    small = [e for e in eps if e["scale"] == "small"]
+    stats = summarize(small, cycles={("a", "explore", "small"): [0.1]})
+    header, rows, _ = build_table(stats, "table2", ["a"])
+    assert header[-1] == "Comp. (ms)" and rows[0][-1] == "100.00 ± —"

@@ -11,7 +11,8 @@ Statistics per (planner, task, scale), over every stored episode:
   ``scipy.stats.ttest_rel``);
 * search only: the oracle lower bound (:mod:`comres.benchmark.oracle`) as its own row and each
   planner's mean ratio steps / oracle (scenarios with oracle 0 excluded from the ratio);
-* coordination seconds per replanning cycle (mean ± std over all cycles).
+* coordination seconds per replanning cycle (mean ± std over the group's cycles); Table II
+  pools a planner's tasks per scale and prints milliseconds.
 
 Table layouts: ``table1`` (planners x {explore, search} x scales, the paper's Table I),
 ``table2`` (explore, search and coordination seconds, Table II), ``table3`` (Table III: the same
@@ -23,12 +24,17 @@ The statistics live in :mod:`comres.benchmark.report_stats`, the table writers i
 
 from __future__ import annotations
 
-from collections import defaultdict
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
 
-from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats, summarize
+from comres.benchmark.report_stats import (
+    ORACLE,
+    SCALE_ORDER,
+    GroupStats,
+    coordination_cycles,
+    summarize,
+)
 from comres.benchmark.report_tables import (
     build_table,
     detail_table,
@@ -88,12 +94,7 @@ def write_report(
                         f"planners: {', '.join(sorted({e['planner'] for e in eps}))}"
                     )
                 base = None
-            cycles: dict[tuple[str, str], list[float]] = defaultdict(list)
-            for e in eps:
-                cycles[(e["planner"], e["scale"])].extend(
-                    (e.get("result") or {}).get("coordination_seconds", [])
-                )
-            stats = summarize(eps, sc, baseline=base, cycles=cycles)
+            stats = summarize(eps, sc, baseline=base, cycles=coordination_cycles(eps))
             header, rows, cells = build_table(stats, layout, order)
             caption = {
                 "table1": "Average completion time (timesteps), mean ± std",

@@ -9,13 +9,20 @@ from __future__ import annotations
 import math
 import warnings
 from collections import defaultdict
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-__all__ = ["ORACLE", "SCALE_ORDER", "GroupStats", "summarize"]
+__all__ = [
+    "ORACLE",
+    "SCALE_ORDER",
+    "GroupStats",
+    "coordination_cycles",
+    "pool_moments",
+    "summarize",
+]
 
 ORACLE = "oracle (lower bound)"
 SCALE_ORDER = {"small": 0, "medium": 1, "large": 2}
@@ -83,9 +90,23 @@ def summarize(
     scenarios: Sequence[dict[str, Any]] = (),
     *,
     baseline: str | None = None,
-    cycles: dict[tuple[str, str], list[float]] | None = None,
+    cycles: Mapping[tuple[str, str, str], Sequence[float]] | None = None,
 ) -> list[GroupStats]:
-    """Group statistics of one experiment's episode rows (plus oracle rows for search)."""
+    """Group statistics of one experiment's episode rows (plus oracle rows for search).
+
+    Parameters
+    ----------
+    episodes : sequence of dict
+        Episode rows of one experiment (``planner``, ``task``, ``scale``, ``map``, ``start``,
+        ``repeat``, ``steps``, ``success``, ``censored``).
+    scenarios : sequence of dict
+        Scenario rows (``experiment``, ``map``, ``start``, ``scale``, ``oracle_steps``).
+    baseline : str, optional
+        Planner the improvements and paired tests compare against.
+    cycles : mapping, optional
+        Coordination seconds of every cycle per (planner, task, scale)
+        (:func:`coordination_cycles`).
+    """
     groups: dict[tuple[str, str, str, str], list[dict[str, Any]]] = defaultdict(list)
     for r in episodes:
         groups[(r["experiment"], r["planner"], r["task"], r["scale"])].append(r)
@@ -113,7 +134,7 @@ def summarize(
             int(sum(r["censored"] for r in rows)),
         )
         if cycles is not None:
-            cyc = np.array(cycles.get((planner, scale), []), dtype=float)
+            cyc = np.array(cycles.get((planner, task, scale), []), dtype=float)
             if len(cyc):
                 st.coord_mean = float(cyc.mean())
                 st.coord_std = float(cyc.std(ddof=1)) if len(cyc) > 1 else math.nan
@@ -172,3 +193,33 @@ def summarize(
             )
         )
     return out
+
+
+def coordination_cycles(
+    episodes: Iterable[dict[str, Any]],
+) -> dict[tuple[str, str, str], list[float]]:
+    """Coordination seconds of every cycle per (planner, task, scale), from the full results."""
+    out: dict[tuple[str, str, str], list[float]] = defaultdict(list)
+    for e in episodes:
+        out[(e["planner"], e["task"], e["scale"])].extend(
+            (e.get("result") or {}).get("coordination_seconds", [])
+        )
+    return out
+
+
+def pool_moments(parts: Iterable[tuple[float, float, int]]) -> tuple[float, float, int]:
+    """Mean, sample std (ddof 1) and count of the union of groups given as (mean, std, n).
+
+    The std is NaN when the union has fewer than 2 values; a group of one value (std NaN)
+    adds nothing to the within-group sum of squares.
+    """
+    ps = [(m, s, n) for m, s, n in parts if n > 0]
+    total = sum(n for _, _, n in ps)
+    if total == 0:
+        return math.nan, math.nan, 0
+    mean = sum(m * n for m, _, n in ps) / total
+    if total < 2:
+        return mean, math.nan, total
+    ss = sum((n - 1) * s * s for _, s, n in ps if n > 1)
+    ss += sum(n * (m - mean) ** 2 for m, _, n in ps)
+    return mean, math.sqrt(ss / (total - 1)), total

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats
+from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats, pool_moments
 
 __all__ = ["build_table", "detail_table", "latex_table", "markdown_table", "ordered", "write_csv"]
 
@@ -16,6 +16,15 @@ __all__ = ["build_table", "detail_table", "latex_table", "markdown_table", "orde
 def _num(v: float, digits: int = 2) -> str:
     """``v`` with ``digits`` decimals, or "—" when it is NaN (undefined, e.g. a std of n < 2)."""
     return "—" if math.isnan(v) else f"{v:.{digits}f}"
+
+
+def _ms(mean_s: float, std_s: float) -> str:
+    """Seconds as milliseconds "mean ± std": 2 decimals, more below 1 ms (3 significant)."""
+    if math.isnan(mean_s):
+        return "—"
+    m = 1000.0 * mean_s
+    digits = 2 if m <= 0 else min(6, max(2, 2 - math.floor(math.log10(m))))
+    return f"{m:.{digits}f} ± {_num(1000.0 * std_s, digits)}"
 
 
 def _fmt(st: GroupStats | None, digits: int = 2) -> str:
@@ -51,7 +60,7 @@ def build_table(
                 for t in tasks
                 for sc in scales
             ],
-            "Comp. (s)",
+            *([f"Comp. {sc} (ms)" for sc in scales] if len(scales) > 1 else ["Comp. (ms)"]),
         ]
     else:
         header = [
@@ -68,11 +77,13 @@ def build_table(
     for p in rows_order:
         cs = [idx.get((p, t, sc)) for t in tasks for sc in scales]
         row = [p, *[_fmt(c) for c in cs]]
-        if layout == "table2":
-            pooled = [c for c in cs if c is not None and c.n_cycles]
-            row.append(
-                f"{pooled[0].coord_mean:.3f} ± {_num(pooled[0].coord_std, 3)}" if pooled else "—"
-            )
+        if layout == "table2":  # per scale, every cycle of the planner's tasks pooled
+            for sc in scales:
+                at = [idx.get((p, t, sc)) for t in tasks]
+                m, sd, n = pool_moments(
+                    (c.coord_mean, c.coord_std, c.n_cycles) for c in at if c and c.n_cycles
+                )
+                row.append(_ms(m, sd) if n else "—")
         text.append(row)
         cells.append(cs)
     return header, text, cells
@@ -168,6 +179,7 @@ def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]
         "p (Wilcoxon)",
         "p (t)",
         "steps / oracle",
+        "coord. (ms)",
     ]
     rows = []
     for s in sorted(
@@ -190,6 +202,7 @@ def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]
                 _p(s.p_wilcoxon),
                 _p(s.p_ttest),
                 f"{s.oracle_ratio:.2f}" if not math.isnan(s.oracle_ratio) else "—",
+                _ms(s.coord_mean, s.coord_std) if s.n_cycles else "—",
             ]
         )
     return header, rows
