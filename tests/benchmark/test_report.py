@@ -188,3 +188,20 @@ def test_table2_has_one_computation_column_per_scale() -> None:
     stats = summarize(small, cycles={("a", "explore", "small"): [0.1]})
     header, rows, _ = build_table(stats, "table2", ["a"])
     assert header[-1] == "Comp. (ms)" and rows[0][-1] == "100.00 ± —"
+
+
+# ------------------------------------------------------------------ failed episodes
+def test_failures_are_one_row_per_episode_with_the_latest_error(tmp_path: Path) -> None:
+    st = _store(tmp_path, "table1", ["a"], ["medium"], 3)
+    key = ("x", "a", "search", "m-medium", 0, 0)
+    for i in range(3):  # a first run and two --resume retries, failing each time
+        st.add_failure(key, f"error {i}", "tb")
+    st.add_failure(("x", "a", "search", "m-medium", 1, 0), "flaky", None)
+    _add(st, "a", "search", "medium", 1, 50)  # ... which succeeded on the retry
+    st.add_failure(("x", "a", "explore", "m-medium", 2, 0), "once", None)
+    fails = st.failures("x")
+    st.close()
+    assert [(f["task"], f["start"], f["error"], f["attempts"]) for f in fails] == [
+        ("explore", 2, "once", 1),
+        ("search", 0, "error 2", 3),
+    ]

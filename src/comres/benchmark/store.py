@@ -11,7 +11,8 @@ Tables
     summary columns plus the full :class:`~comres.simulation.config.EpisodeResult` as
     zlib-compressed JSON (``result``).
 ``failures``
-    episodes that raised, with the traceback; they are retried by ``--resume``.
+    one row per failed attempt of an episode, with the traceback; failed episodes are retried
+    by ``--resume`` (:meth:`ResultStore.failures` gives one row per episode still failing).
 
 Every episode is written in its own transaction as soon as it ends (WAL journal), so killing a
 run at any moment loses at most the episodes in flight; the primary key makes a duplicate row
@@ -432,16 +433,26 @@ class ResultStore:
             )
 
     def failures(self, experiment: str | None = None) -> list[dict[str, Any]]:
-        """Failure rows whose key has no stored episode (still failing)."""
+        """Episodes still failing: one row per key with no stored episode, in key order.
+
+        ``--resume`` retries a failed episode and records every attempt; the row is the latest
+        attempt's (error, traceback, created) plus ``attempts``, the number of attempts.
+        """
+        keys = ", ".join(f"f.{k}" for k in KEY_COLUMNS)
+        where = "e.steps IS NULL" + (" AND f.experiment=?" if experiment is not None else "")
         sql = (
-            "SELECT f.* FROM failures f LEFT JOIN episodes e USING "
-            "(experiment, planner, task, map, start, repeat) WHERE e.steps IS NULL"
+            "SELECT * FROM (SELECT f.*, "
+            f"COUNT(*) OVER (PARTITION BY {keys}) AS attempts, "
+            f"ROW_NUMBER() OVER (PARTITION BY {keys} ORDER BY f.created DESC, f.rowid DESC) "
+            "AS latest FROM failures f LEFT JOIN episodes e USING "
+            f"({', '.join(KEY_COLUMNS)}) WHERE {where}) WHERE latest = 1 "
+            f"ORDER BY {', '.join(KEY_COLUMNS)}"
         )
-        args: tuple[Any, ...] = ()
-        if experiment is not None:
-            sql += " AND f.experiment=?"
-            args = (experiment,)
-        return [dict(r) for r in self._db.execute(sql, args).fetchall()]
+        args: tuple[Any, ...] = (experiment,) if experiment is not None else ()
+        rows = [dict(r) for r in self._db.execute(sql, args).fetchall()]
+        for r in rows:
+            del r["latest"]
+        return rows
 
     def episodes(
         self, experiment: str | None = None, *, with_result: bool = False
