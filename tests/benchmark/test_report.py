@@ -205,3 +205,95 @@ def test_failures_are_one_row_per_episode_with_the_latest_error(tmp_path: Path) 
         ("explore", 2, "once", 1),
         ("search", 0, "error 2", 3),
     ]
+
+
+def _fail(planner: str, task: str, start: int) -> dict[str, Any]:
+    return {
+        "experiment": "x",
+        "planner": planner,
+        "task": task,
+        "map": "m",
+        "start": start,
+        "repeat": 0,
+        "error": "boom",
+    }
+
+
+def test_a_cell_with_failed_episodes_says_so() -> None:
+    # "b" raised on its two longest search episodes: its mean alone would look best.
+    eps = [_row("a", "search", i, s) for i, s in enumerate((60, 70, 80, 200))]
+    eps += [_row("b", "search", i, s) for i, s in enumerate((50, 55))]
+    eps += [_row(p, "explore", i, 100 + i) for p in ("a", "b") for i in range(4)]
+    fails = [_fail("b", "search", 2), _fail("b", "search", 3), _fail("b", "search", 3)]
+    stats = summarize(eps, _scn(4), baseline="a", failures=fails)
+    by = {(s.planner, s.task): s for s in stats}
+    b = by[("b", "search")]
+    assert (b.n, b.n_failed, b.n_max) == (2, 2, 4) and b.incomplete
+    assert (by[("a", "search")].n_failed, by[("a", "search")].n_max) == (0, 4)
+    assert not by[("a", "search")].incomplete and not by[("b", "explore")].incomplete
+    assert not by[(ORACLE, "search")].incomplete
+    # Paired comparison and oracle ratio: only the scenarios both sides have.
+    assert b.n_pairs == 2
+    assert b.improvement_pct == pytest.approx(100 * (65 - 52.5) / 65)
+    assert b.oracle_ratio == pytest.approx((50 / 40 + 55 / 40) / 2)
+    header, rows, cells = build_table(stats, "table1", ["a", "b"])
+    assert rows[1][2] == "52.50 ± 3.54† (n = 2 of 4, 2 failed)"
+    assert rows[0][2] == f"102.50 ± {np.std([60, 70, 80, 200], ddof=1):.2f}"
+    assert rows[1][1] == "101.50 ± 1.29"
+    from comres.benchmark.report_tables import footnote, latex_table
+
+    assert footnote(cells) is not None and footnote(cells[:1]) is None
+    tex = latex_table(header, rows, cells, "c", note=footnote(cells))
+    assert r"52.50 $\pm$ 3.54$^\dagger$ (n = 2 of 4, 2 failed)" in tex
+    assert r"\textbf{52.50" not in tex and r"\textbf{102.50" in tex  # never bold an incomplete cell
+    _, drows = detail_table(stats)
+    assert [r[3] for r in drows if r[0] == "b" and r[1] == "search"] == ["2 of 4† (2 failed)"]
+
+
+def test_a_cell_with_fewer_episodes_says_so_and_one_with_only_failures_shows() -> None:
+    eps = [_row("a", "explore", i, 100 + i) for i in range(3)]
+    eps += [_row("b", "explore", i, 100 + i) for i in range(2)]  # run interrupted, no failure
+    stats = summarize(eps, failures=[_fail("c", "explore", i) for i in range(3)])
+    _, rows, _ = build_table(stats, "table1", ["a", "b", "c"])
+    assert rows[0][1] == "101.00 ± 1.00"
+    assert rows[1][1] == "100.50 ± 0.71† (n = 2 of 3)"
+    assert rows[2][1] == "—† (n = 0 of 3, 3 failed)"
+    _, drows = detail_table(stats)
+    assert [r[3:8] for r in drows if r[0] == "c"] == [
+        ["0 of 3† (3 failed)", "— ± —", "—", "—", "—"]
+    ]
+
+
+def test_report_marks_failed_cells_and_counts_each_episode_once(tmp_path: Path) -> None:
+    import csv
+
+    from comres.benchmark.report import write_report
+
+    st = _store(tmp_path, "table1", ["a", "b"], ["medium"], 3)
+    for i in range(3):
+        _add(st, "a", "explore", "medium", i, 100 + 10 * i)
+    _add(st, "b", "explore", "medium", 0, 90)
+    for _ in range(3):  # two episodes of b, each tried three times (two --resume retries)
+        for i in (1, 2):
+            st.add_failure(("x", "b", "explore", "m-medium", i, 0), f"RuntimeError: {i}", None)
+    st.close()
+    write_report(tmp_path / "db", tmp_path / "r", plots=False)
+    r = tmp_path / "r"
+    md = (r / "x.md").read_text(encoding="utf-8")
+    assert "| b | 90.00 ± —† (n = 1 of 3, 2 failed) |" in md and "\n† " in md
+    assert "| a | 110.00 ± 10.00 |" in md
+    report = (r / "report.md").read_text(encoding="utf-8")
+    assert "2 failed with an error" in report and "6 failed" not in report
+    assert "b / explore / medium: 2 failed (6 attempts); latest error: RuntimeError: 2" in report
+    assert "$^\\dagger$" in (r / "x.tex").read_text(encoding="utf-8")
+    with (r / "x.csv").open(encoding="utf-8") as fh:
+        assert "90.00 ± —† (n = 1 of 3, 2 failed)" in [c for row in csv.reader(fh) for c in row]
+    rows = _summary(r / "x_summary.csv")
+    assert (
+        rows[("b", "explore", "medium")]["n"],
+        rows[("b", "explore", "medium")]["n_failed"],
+    ) == (
+        "1",
+        "2",
+    )
+    assert rows[("a", "explore", "medium")]["n_failed"] == "0"

@@ -24,9 +24,11 @@ The statistics live in :mod:`comres.benchmark.report_stats`, the table writers i
 
 from __future__ import annotations
 
+from collections import defaultdict
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
+from typing import Any
 
 from comres.benchmark.report_stats import (
     ORACLE,
@@ -36,8 +38,10 @@ from comres.benchmark.report_stats import (
     summarize,
 )
 from comres.benchmark.report_tables import (
+    MARK,
     build_table,
     detail_table,
+    footnote,
     latex_table,
     markdown_table,
     ordered,
@@ -77,7 +81,9 @@ def write_report(
             name, layout = exp["name"], exp["layout"]
             eps = store.episodes(name, with_result=True)
             if not eps:
-                index += [f"## {name}", "", "no episodes stored yet", ""]
+                n_failed = len(store.failures(name))
+                failed = f"; {n_failed} failed with an error" if n_failed else ""
+                index += [f"## {name}", "", f"no episodes stored yet{failed}", ""]
                 continue
             sc = [{**s, "experiment": name} for s in store.scenarios(name)]
             cfg = exp["config"]
@@ -94,17 +100,21 @@ def write_report(
                         f"planners: {', '.join(sorted({e['planner'] for e in eps}))}"
                     )
                 base = None
-            stats = summarize(eps, sc, baseline=base, cycles=coordination_cycles(eps))
+            fails = store.failures(name)
+            stats = summarize(
+                eps, sc, baseline=base, cycles=coordination_cycles(eps), failures=fails
+            )
             header, rows, cells = build_table(stats, layout, order)
             caption = {
                 "table1": "Average completion time (timesteps), mean ± std",
                 "table2": "Fixed scenario: steps and coordination seconds per cycle",
                 "table3": "Ablation of the planner's view: steps, mean ± std",
             }[layout]
-            md = markdown_table(header, rows)
+            note = footnote(cells)
+            md = markdown_table(header, rows) + (f"\n{note}\n" if note else "")
             (out / f"{name}.md").write_text(md, encoding="utf-8")
             (out / f"{name}.tex").write_text(
-                latex_table(header, rows, cells, caption), encoding="utf-8"
+                latex_table(header, rows, cells, caption, note), encoding="utf-8"
             )
             write_csv(out / f"{name}.csv", header, rows)
             dh, drows = detail_table(stats)
@@ -134,13 +144,16 @@ def write_report(
                     ordered([e["scale"] for e in eps], SCALE_ORDER),
                 )
             written += figs
-            fails = store.failures(name)
             codes = store.code_versions(name)
             n_cens = sum(e["censored"] for e in eps)
             notes = [
                 f"{len(eps)} episodes; {n_cens} censored (horizon reached; counted at the "
                 f"horizon, so their means are lower bounds); {len(fails)} failed with an error "
-                "(not in the table; rerun with --resume).",
+                + (
+                    f"(not in the means, their cells are marked {MARK}; rerun with --resume)."
+                    if fails
+                    else "(not in the table; rerun with --resume)."
+                ),
                 "± is one sample standard deviation over episodes"
                 + (" (— where n < 2: undefined)" if any(s.n < 2 for s in stats) else "")
                 + "; the oracle row is the ground-truth lower bound on search steps (map known "
@@ -160,6 +173,7 @@ def write_report(
                 "",
                 md,
                 *notes,
+                *(["", *_failure_lines(fails, sc)] if fails else []),
                 "",
                 "### Details",
                 "",
@@ -175,6 +189,26 @@ def write_report(
     if html_page:
         written.append(_write_html(out, html_parts))
     return written
+
+
+def _failure_lines(
+    fails: Sequence[dict[str, Any]], scenarios: Sequence[dict[str, Any]]
+) -> list[str]:
+    """One Markdown list item per (planner, task, scale) with failed episodes."""
+    scale = {(s["map"], s["start"]): s["scale"] for s in scenarios}
+    cells: dict[tuple[str, str, str], list[dict[str, Any]]] = defaultdict(list)
+    for f in fails:
+        cells[(f["planner"], f["task"], scale.get((f["map"], f["start"]), "?"))].append(f)
+    lines = []
+    for (planner, task, sc), fs in sorted(cells.items()):
+        last = max(fs, key=lambda f: f["created"])
+        error = (last["error"].strip().splitlines() or [""])[0][:200]
+        attempts = sum(f.get("attempts", 1) for f in fs)
+        lines.append(
+            f"- {planner} / {task} / {sc}: {len(fs)} failed ({attempts} attempts); "
+            f"latest error: {error}"
+        )
+    return lines
 
 
 def _write_html(out: Path, parts: Sequence[tuple[str, str, list[Path]]]) -> Path:

@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from comres.benchmark.store import KEY_COLUMNS
+
 __all__ = [
     "ORACLE",
     "SCALE_ORDER",
@@ -30,7 +32,13 @@ SCALE_ORDER = {"small": 0, "medium": 1, "large": 2}
 
 @dataclass
 class GroupStats:
-    """Statistics of one (experiment, planner, task, scale) group; see the module docstring."""
+    """Statistics of one (experiment, planner, task, scale) group.
+
+    ``n`` counts the stored episodes the statistics are over, ``n_failed`` the episodes of the
+    group still failing with an error, ``n_max`` the most episodes (stored plus failed) of any
+    planner's group of the same (experiment, task, scale). std and the interval are NaN when
+    n < 2; a group with failures only has n = 0 and NaN statistics.
+    """
 
     experiment: str
     planner: str
@@ -53,6 +61,13 @@ class GroupStats:
     p_wilcoxon: float = math.nan
     p_ttest: float = math.nan
     oracle_ratio: float = math.nan
+    n_failed: int = 0
+    n_max: int = 0
+
+    @property
+    def incomplete(self) -> bool:
+        """Fewer episodes than another planner's group of the same task and scale, or failures."""
+        return self.n < self.n_max or self.n_failed > 0
 
 
 def _describe(x: np.ndarray) -> tuple[float, float, float, float, float]:
@@ -91,6 +106,7 @@ def summarize(
     *,
     baseline: str | None = None,
     cycles: Mapping[tuple[str, str, str], Sequence[float]] | None = None,
+    failures: Sequence[dict[str, Any]] = (),
 ) -> list[GroupStats]:
     """Group statistics of one experiment's episode rows (plus oracle rows for search).
 
@@ -106,6 +122,10 @@ def summarize(
     cycles : mapping, optional
         Coordination seconds of every cycle per (planner, task, scale)
         (:func:`coordination_cycles`).
+    failures : sequence of dict
+        Episodes that raised (``experiment``, ``planner``, ``task``, ``map``, ``start``,
+        ``repeat``; :meth:`~comres.benchmark.store.ResultStore.failures`). Each key counts once
+        and not at all when it also has an episode row; the scale comes from the scenarios.
     """
     groups: dict[tuple[str, str, str, str], list[dict[str, Any]]] = defaultdict(list)
     for r in episodes:
@@ -115,6 +135,7 @@ def summarize(
         for s in scenarios
         if s.get("oracle_steps") is not None
     }
+    failed = _failed_keys(episodes, scenarios, failures)
     out = []
     for (exp, planner, task, scale), rows in groups.items():
         steps = np.array([r["steps"] for r in rows], dtype=float)
@@ -164,7 +185,19 @@ def summarize(
                     float(100.0 * (b.mean() - a.mean()) / b.mean()) if b.mean() else math.nan
                 )
                 st.p_wilcoxon, st.p_ttest = _paired(a, b)
+        st.n_failed = len(failed.get((exp, planner, task, scale), ()))
         out.append(st)
+    nan = math.nan
+    for (exp, planner, task, scale), keys in failed.items():
+        if (exp, planner, task, scale) not in groups:  # every episode of the group raised
+            out.append(GroupStats(exp, planner, task, scale, 0, nan, nan, nan, nan, nan, nan, 0))
+            out[-1].n_failed = len(keys)
+    most: dict[tuple[str, str, str], int] = defaultdict(int)
+    for st in out:
+        k = (st.experiment, st.task, st.scale)
+        most[k] = max(most[k], st.n + st.n_failed)
+    for st in out:
+        st.n_max = most[(st.experiment, st.task, st.scale)]
     # Oracle rows for search: one value per scenario.
     by_scale: dict[tuple[str, str], list[int]] = defaultdict(list)
     for s in scenarios:
@@ -190,8 +223,29 @@ def summarize(
                 1.0,
                 0,
                 oracle_ratio=1.0,
+                n_max=len(x),
             )
         )
+    return out
+
+
+def _failed_keys(
+    episodes: Sequence[dict[str, Any]],
+    scenarios: Sequence[dict[str, Any]],
+    failures: Sequence[dict[str, Any]],
+) -> dict[tuple[str, str, str, str], set[tuple[Any, ...]]]:
+    """(map, start, repeat) of the failed episodes per (experiment, planner, task, scale)."""
+    scale = {(s["experiment"], s["map"], s["start"]): s["scale"] for s in scenarios}
+    for r in episodes:
+        scale.setdefault((r["experiment"], r["map"], r["start"]), r["scale"])
+    stored = {tuple(r[k] for k in KEY_COLUMNS) for r in episodes}
+    out: dict[tuple[str, str, str, str], set[tuple[Any, ...]]] = defaultdict(set)
+    for f in failures:
+        sc = scale.get((f["experiment"], f["map"], f["start"]))
+        if sc is not None and tuple(f[k] for k in KEY_COLUMNS) not in stored:
+            out[(f["experiment"], f["planner"], f["task"], sc)].add(
+                (f["map"], f["start"], f["repeat"])
+            )
     return out
 
 

@@ -10,7 +10,17 @@ from typing import Any
 
 from comres.benchmark.report_stats import ORACLE, SCALE_ORDER, GroupStats, pool_moments
 
-__all__ = ["build_table", "detail_table", "latex_table", "markdown_table", "ordered", "write_csv"]
+__all__ = [
+    "FOOTNOTE",
+    "MARK",
+    "build_table",
+    "detail_table",
+    "footnote",
+    "latex_table",
+    "markdown_table",
+    "ordered",
+    "write_csv",
+]
 
 
 def _num(v: float, digits: int = 2) -> str:
@@ -27,13 +37,32 @@ def _ms(mean_s: float, std_s: float) -> str:
     return f"{m:.{digits}f} ± {_num(1000.0 * std_s, digits)}"
 
 
+#: Marks a cell of fewer episodes than others of its task and scale, or with failed episodes.
+MARK = "†"
+FOOTNOTE = (
+    f"{MARK} Incomplete cell: n = k of N, where N is the most episodes (stored plus failed) "
+    "of any planner at this task and scale. The statistics are over the k episodes that ran; "
+    "if the missing or failed ones are the hardest, the mean is too low."
+)
+
+
 def _fmt(st: GroupStats | None, digits: int = 2) -> str:
     if st is None:
         return "—"
-    s = f"{_num(st.mean, digits)} ± {_num(st.std, digits)}"
+    s = f"{_num(st.mean, digits)} ± {_num(st.std, digits)}" if st.n else "—"
+    notes = []
+    if st.incomplete:
+        s += MARK
+        failed = f", {st.n_failed} failed" if st.n_failed else ""
+        notes.append(f"n = {st.n} of {st.n_max}{failed}")
     if st.censored:
-        s += f" ({st.censored} cens.)"
-    return s
+        notes.append(f"{st.censored} cens.")
+    return s + (f" ({'; '.join(notes)})" if notes else "")
+
+
+def footnote(cells: Sequence[Sequence[GroupStats | None]]) -> str | None:
+    """The table's footnote (:data:`FOOTNOTE`) when a cell is incomplete, else None."""
+    return FOOTNOTE if any(c is not None and c.incomplete for row in cells for c in row) else None
 
 
 def ordered(values: Sequence[str], order: dict[str, int]) -> list[str]:
@@ -105,6 +134,7 @@ def _latex_escape(s: str) -> str:
         .replace("#", r"\#")
         .replace("±", r"$\pm$")
         .replace("—", "--")
+        .replace(MARK, r"$^\dagger$")
     )
 
 
@@ -113,15 +143,24 @@ def latex_table(
     rows: Sequence[Sequence[str]],
     cells: Sequence[Sequence[Any]],
     caption: str,
+    note: str | None = None,
 ) -> str:
-    """A LaTeX ``table`` (booktabs) of a layout table; the best mean per column in bold."""
+    """A LaTeX ``table`` (booktabs) of a layout table; the best mean per column in bold.
+
+    Incomplete cells (:attr:`GroupStats.incomplete`) are never bold; ``note`` is printed
+    under the table.
+    """
     # Bold the best (lowest) mean of each column, ignoring the oracle row.
     best: dict[int, float] = {}
     for j in range(len(header) - 1):
         vals = [
             c[j].mean
             for i, c in enumerate(cells)
-            if j < len(c) and c[j] is not None and rows[i][0] != ORACLE
+            if j < len(c)
+            and c[j] is not None
+            and rows[i][0] != ORACLE
+            and not c[j].incomplete
+            and not math.isnan(c[j].mean)
         ]
         if vals:
             best[j] = min(vals)
@@ -131,7 +170,7 @@ def latex_table(
         for j, txt in enumerate(r[1:]):
             c = cells[i][j] if j < len(cells[i]) else None
             t = _latex_escape(txt)
-            if c is not None and r[0] != ORACLE and best.get(j) == c.mean:
+            if c is not None and r[0] != ORACLE and not c.incomplete and best.get(j) == c.mean:
                 t = r"\textbf{" + t + "}"
             out.append(t)
         body.append(" & ".join(out) + r" \\")
@@ -148,6 +187,7 @@ def latex_table(
             *body,
             r"\bottomrule",
             r"\end{tabular}",
+            *([r"\par\smallskip{\footnotesize " + _latex_escape(note) + "}"] if note else []),
             r"\end{table}",
             "",
         ]
@@ -191,11 +231,11 @@ def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]
                 s.planner,
                 s.task,
                 s.scale,
-                str(s.n),
+                _n(s),
                 f"{_num(s.mean)} ± {_num(s.std)}",
                 "—" if math.isnan(s.ci_low) else f"[{s.ci_low:.1f}, {s.ci_high:.1f}]",
                 _num(s.median, 1),
-                f"{100 * s.success_rate:.0f}%",
+                "—" if math.isnan(s.success_rate) else f"{100 * s.success_rate:.0f}%",
                 str(s.censored),
                 f"{s.improvement_pct:+.1f}%" if not math.isnan(s.improvement_pct) else "—",
                 str(s.n_pairs) if s.n_pairs else "—",
@@ -206,6 +246,12 @@ def detail_table(stats: Sequence[GroupStats]) -> tuple[list[str], list[list[str]
             ]
         )
     return header, rows
+
+
+def _n(s: GroupStats) -> str:
+    if not s.incomplete:
+        return str(s.n)
+    return f"{s.n} of {s.n_max}{MARK}" + (f" ({s.n_failed} failed)" if s.n_failed else "")
 
 
 def _p(v: float) -> str:
