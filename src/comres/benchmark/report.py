@@ -5,6 +5,10 @@ Statistics per (planner, task, scale), over every stored episode:
 * **steps**: steps to success (coverage threshold reached, or target seen); a run that hit the
   horizon counts at the horizon and is reported as *censored* (so a mean with censored runs is a
   lower bound); mean ± sample std (ddof 1), 95% t confidence interval of the mean, median;
+  std and interval are undefined (NaN, printed "—") when n < 2;
+* n, the episodes still failing with an error (latest attempt per episode) and N, the most
+  episodes (stored plus failed) of any planner at the same task and scale; a cell with n < N
+  or failures is marked † with "n = k of N, j failed";
 * success rate; censored count;
 * improvement over a baseline: ``100 (mean_base - mean) / mean_base`` over the (map, start,
   repeat) triples both ran, with paired tests on those pairs (``scipy.stats.wilcoxon``,
