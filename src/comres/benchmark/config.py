@@ -319,7 +319,10 @@ class ExperimentConfig(_Strict):
         path, so an experiment folder moved (or checked out elsewhere) with its maps still
         resumes, and a map file changed in place does not.
         """
-        data = self.model_dump(mode="json")
+        from comres.reasoning.redact import redact
+
+        # credentials (a password in a base_url) do not change what was run
+        data = redact(self.model_dump(mode="json"))
         for task in data["tasks"]:
             if not task.get("prior_regions"):  # absent before the field existed: same hash
                 task.pop("prior_regions", None)

@@ -30,6 +30,7 @@ from comres.benchmark.scenarios import (
     stable_seed,
 )
 from comres.benchmark.store import ResultStore
+from comres.reasoning.redact import redact
 from comres.world.world import World
 
 if TYPE_CHECKING:
@@ -411,7 +412,7 @@ def run_experiment(
     try:
         warning = store.register_experiment(
             cfg.name,
-            cfg.model_dump(mode="json"),
+            redact(cfg.model_dump(mode="json")),
             cfg.config_hash(),
             cfg.layout,
             cfg.baseline,

@@ -12,6 +12,7 @@ from typing import Any
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
+from comres.reasoning.redact import redact
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
 from comres.world.generator import SCALE_ROBOTS, SCALES, generate_building
 from comres.world.world import World
@@ -341,8 +342,9 @@ def run(args: argparse.Namespace) -> int:
             else None,
             "preset": args.preset if args.map is None else None,
             "cell_size": args.cell_size if args.map is not None else None,
-            # what `comres run` needs to redo the episode (keys are never options)
-            "planner_options": _planner_options(args),
+            # what `comres run` needs to redo the episode (secrets taken out: keys come from
+            # the environment, and a password in a --base-url is not written down)
+            "planner_options": redact(_planner_options(args)),
             "prior": prior,
             "prior_regions": [dict(r) for r in regions],
         }

@@ -20,7 +20,7 @@ import re
 import time
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
-from urllib.parse import urlsplit, urlunsplit
+from urllib.parse import urlsplit
 
 from comres.reasoning.backend import (
     Backend,
@@ -32,6 +32,7 @@ from comres.reasoning.backend import (
     TransientBackendError,
     register_backend,
 )
+from comres.reasoning.redact import scrub, strip_userinfo
 from comres.reasoning.schema import response_format as schema_response_format
 
 __all__ = ["SERVER_PROFILES", "OpenAIBackend", "ServerProfile", "detect_server", "scrub"]
@@ -75,24 +76,6 @@ SERVER_PROFILES: dict[str, ServerProfile] = {
     "lmstudio": ServerProfile(True, True, True, "max_tokens", "json_schema; verify"),
     "generic": ServerProfile(False, False, True, "max_tokens", "unknown server; best effort"),
 }
-
-_KEY_PATTERN = re.compile(r"(sk-[A-Za-z0-9_\-*.]{4,}|Bearer\s+[A-Za-z0-9_\-*.]{8,})")
-
-
-def scrub(text: str, secret: str | None = None) -> str:
-    """``text`` with ``secret`` and anything shaped like an API key replaced by ``***``."""
-    if secret:
-        text = text.replace(secret, "***")
-        if len(secret) > 12:  # masked echoes such as "sk-ab***wxyz" keep both ends
-            text = text.replace(secret[:6], "***").replace(secret[-4:], "***")
-    return _KEY_PATTERN.sub("***", text)
-
-
-def _strip_userinfo(url: str) -> str:
-    parts = urlsplit(url)
-    if "@" not in parts.netloc:
-        return url
-    return urlunsplit(parts._replace(netloc=parts.netloc.rsplit("@", 1)[1]))
 
 
 def _is_loopback(url: str | None) -> bool:
@@ -247,7 +230,7 @@ class OpenAIBackend(Backend):
         d = super().describe()
         d.update(
             model=self.model,
-            base_url=_strip_userinfo(self.base_url) if self.base_url else None,
+            base_url=strip_userinfo(self.base_url) if self.base_url else None,
             server=self.server,
             profile=asdict(self.profile),
             response_format=self.response_format_mode,

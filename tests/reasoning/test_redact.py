@@ -1,0 +1,34 @@
+"""Secrets never reach what is written down: URL passwords, key-shaped strings, key entries."""
+
+from __future__ import annotations
+
+from comres.reasoning.redact import redact, strip_userinfo
+
+
+def test_redact_takes_out_url_passwords_keys_and_key_entries() -> None:
+    got = redact(
+        {
+            "base_url": "http://bob:PW2SECRET@127.0.0.1:18765/v1",
+            "api_key": "plain-looking-secret",
+            "api_key_env": "MY_KEY_VARIABLE",
+            "notes": ["see https://u:p4ss@h.example/a and sk-abcdefghijkl", ("ok", 3)],
+            "max_tokens": 512,
+            "empty_key": None,
+        }
+    )
+    assert got == {
+        "base_url": "http://127.0.0.1:18765/v1",
+        "api_key": "***",
+        "api_key_env": "MY_KEY_VARIABLE",  # names a variable, holds no secret
+        "notes": ["see https://h.example/a and ***", ["ok", 3]],
+        "max_tokens": 512,
+        "empty_key": None,
+    }
+    assert "PW2SECRET" not in repr(got) and "p4ss" not in repr(got)
+
+
+def test_values_without_secrets_are_unchanged() -> None:
+    value = {"view": "full", "k": [1, 2.5, None, True], "url": "http://127.0.0.1:8000/v1"}
+    assert redact(value) == value
+    assert strip_userinfo("https://host/v1") == "https://host/v1"
+    assert strip_userinfo("https://a:b@host:1/v1?q=1") == "https://host:1/v1?q=1"
