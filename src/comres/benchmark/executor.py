@@ -359,6 +359,32 @@ def resolve_planners(
     return [e for e in entries if e.registry_name in avail], [e.name for e in missing]
 
 
+def check_planner_options(cfg: ExperimentConfig, entries: Sequence[PlannerEntry]) -> None:
+    """Build every planner once per task with its options, before any episode runs.
+
+    Raises
+    ------
+    ValueError
+        Naming the planner entry and task whose options the planner refuses (an unknown
+        option, a bad view, a missing API key), so a typo is a user error and not a failure
+        of every episode. Entries with a cassette are checked when their episodes run (each
+        episode has its own cassette file).
+    """
+    from comres.planners.registry import make_planner
+
+    for entry in entries:
+        for task in cfg.tasks:
+            options = entry.options_for(task.kind)
+            if options.get("cassette"):
+                continue
+            try:
+                make_planner(entry.registry_name, **options)
+            except (TypeError, ValueError) as exc:
+                raise ValueError(
+                    f"planner {entry.name!r} ({task.kind}): bad options {redact(options)}: {exc}"
+                ) from None
+
+
 def run_experiment(
     cfg: ExperimentConfig,
     out: str | Path,
@@ -401,10 +427,11 @@ def run_experiment(
         raise ValueError(f"--workers must be >= 1, got {workers}")
     t0 = time.perf_counter()
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     entries, skipped_planners = resolve_planners(cfg, planners)
     if not entries:
         raise ValueError("no planner of the experiment is available")
+    check_planner_options(cfg, entries)
+    out.mkdir(parents=True, exist_ok=True)
     maps = load_maps(cfg)
     scenarios = build_scenarios(cfg, maps)
     db_path = out / DB_NAME
