@@ -45,3 +45,22 @@ def test_bench_with_bad_options_exits_2_and_writes_nothing(
     assert not out.exists()  # nothing registered: the corrected file runs into the same folder
     exp.write_text(yaml.safe_dump(_experiment({"view": "full"})))
     assert main(["bench", str(exp), "--out", str(out), "--no-report"]) == 0
+
+
+def test_a_relative_cassette_is_read_next_to_the_experiment_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from comres.benchmark.config import load_experiment
+
+    data = _experiment({"backend": "replay", "cassette": "rec/run.jsonl"})
+    data["planners"][0]["task_options"] = {"search": {"cassette": "other.jsonl"}}
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "opts.yaml").write_text(yaml.safe_dump(data))
+    monkeypatch.chdir(tmp_path)  # not the experiment's folder
+    a = load_experiment(tmp_path / "a" / "opts.yaml")
+    entry = a.planner_entries()[0]
+    assert entry.options_for("explore")["cassette"] == str(tmp_path / "a" / "rec" / "run.jsonl")
+    assert entry.options_for("search")["cassette"] == str(tmp_path / "a" / "other.jsonl")
+    # a moved experiment folder resumes: the cassette enters the hash by its name
+    assert load_experiment(tmp_path / "b" / "opts.yaml").config_hash() == a.config_hash()

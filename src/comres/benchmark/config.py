@@ -335,6 +335,14 @@ class ExperimentConfig(_Strict):
             if isinstance(group.get("paper_dir"), dict):
                 pd = group["paper_dir"]
                 pd["path"] = _dir_fingerprint(Path(pd["path"]))
+        for entry in data["planners"] if isinstance(data["planners"], list) else ():
+            if isinstance(entry, dict):  # a cassette by its name: a moved folder still resumes
+                for opts in [
+                    entry.get("options") or {},
+                    *(entry.get("task_options") or {}).values(),
+                ]:
+                    if isinstance(opts.get("cassette"), str):
+                        opts["cassette"] = Path(opts["cassette"]).name
         blob = json.dumps(data, sort_keys=True).encode()
         return hashlib.sha256(blob).hexdigest()[:16]
 
@@ -447,7 +455,30 @@ def _resolve_paths(cfg: ExperimentConfig, base: Path) -> ExperimentConfig:
                 except ValueError as exc:
                     raise ValueError(f"tasks.{k}.prior_regions.{j}: {exc}") from None
         tasks.append(t.model_copy(update={"prior_regions": regions}))
-    return cfg.model_copy(update={"maps": groups, "tasks": tasks})
+    planners = (
+        cfg.planners
+        if isinstance(cfg.planners, str)
+        else [_resolve_cassettes(e, base) for e in cfg.planners]
+    )
+    return cfg.model_copy(update={"maps": groups, "tasks": tasks, "planners": planners})
+
+
+def _resolve_cassettes(entry: Any, base: Path) -> Any:
+    """A planner entry whose ``cassette`` options are resolved against ``base``."""
+    if not isinstance(entry, PlannerEntry):
+        return entry
+
+    def fix(opts: dict[str, Any]) -> dict[str, Any]:
+        if isinstance(opts.get("cassette"), str):
+            return {**opts, "cassette": str(_abs(opts["cassette"], base))}
+        return opts
+
+    return entry.model_copy(
+        update={
+            "options": fix(entry.options),
+            "task_options": {k: fix(v) for k, v in entry.task_options.items()},
+        }
+    )
 
 
 def _abs(path: str, base: Path) -> Path:
