@@ -27,6 +27,7 @@ from comres.benchmark.scenarios import (
     Scenario,
     build_scenarios,
     load_maps,
+    near_target_warning,
     stable_seed,
 )
 from comres.benchmark.store import ResultStore
@@ -434,6 +435,9 @@ def run_experiment(
     out.mkdir(parents=True, exist_ok=True)
     maps = load_maps(cfg)
     scenarios = build_scenarios(cfg, maps)
+    near = near_target_warning(cfg, scenarios)
+    if near:
+        print(f"warning: {near}", file=sys.stderr)
     db_path = out / DB_NAME
     store = ResultStore(db_path)
     try:

@@ -372,6 +372,31 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
     return out
 
 
+def near_target_warning(cfg: ExperimentConfig, scenarios: Sequence[Scenario]) -> str | None:
+    """A warning when some search targets lie closer to a start than the distance rule asks
+    (the target region is that near the starts, so the rule was relaxed, or the targets are
+    the map's own) or are seen at spawn; None when every target keeps it."""
+    min_dist = cfg.scenarios.min_target_distance
+    if min_dist is None:
+        min_dist = cfg.max_sensor_range + 1
+    near = [
+        s
+        for s in scenarios
+        if s.target is not None
+        and (s.oracle_steps == 0 or min(math.dist(s.target, p) for p in s.starts) < min_dist - 1e-9)
+    ]
+    if not near:
+        return None
+    at_spawn = sum(s.oracle_steps == 0 for s in near)
+    first = near[0]
+    return (
+        f"{len(near)} of {sum(s.target is not None for s in scenarios)} search targets lie "
+        f"closer than {min_dist:g} cells to a start ({at_spawn} seen at spawn, so those searches"
+        f" end at step 0), e.g. {first.map_id} start {first.start}: target {first.target}; "
+        "the target region is that near the starts"
+    )
+
+
 def _check_starts(m: MapInstance, starts: Sequence[Position]) -> None:
     for p in starts:
         if not m.world.reachable[p]:
