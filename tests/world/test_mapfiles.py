@@ -11,6 +11,7 @@ from PIL import Image
 
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 from comres.world.mapfiles import (
+    cell_at_xy,
     cell_center_xy,
     from_occupancy_grid_data,
     load_map,
@@ -210,6 +211,7 @@ def test_resampled_world_meta_and_coordinates(tmp_path: Path) -> None:
     x, y = cell_center_xy(w, (1, 1))
     assert x == pytest.approx(-1.0 + 0.4 + 0.2)  # first free cell starts 8 px = 0.4 m in
     assert y == pytest.approx(2.0 + 4.0 - 0.4 - 0.2)
+    assert cell_at_xy(w, (x, y)) == (1, 1)
     with pytest.raises(ValueError, match="too large for the cell size"):
         load_map(yp, cell_size=0.05, max_side=50)
     with pytest.raises(ValueError, match="finer than the resolution"):
@@ -259,12 +261,51 @@ def test_houseexpo_contour_and_rooms(tmp_path: Path) -> None:
     # x = 4 m is pixel column 64 + 1 (border), coarse column 65 // 4 = 16
     col = 65 // 4 - int(w.meta["crop_offset"][1])  # type: ignore[index]
     wall = ~w.free[:, col]
-    assert wall[1:12].all()  # the folded contour (y = 0..3 m) became a wall
-    assert not wall[14:-1].any()  # the last metre is the door
+    # rows are flipped (row 0 = largest y): the door (y = 3..4 m) is at the top
+    assert wall[4:-1].all()  # the folded contour (y = 0..3 m) became a wall
+    assert not wall[1:4].any()  # the last metre is the door
     assert w.meta["dropped_free_cells"] == 0
     (tmp_path / "bad.json").write_text('{"verts": [[0, 0]]}', encoding="utf-8")
     with pytest.raises(ValueError, match="verts must hold"):
         load_map(tmp_path / "bad.json")
+
+
+def _in_l_house(x: float, y: float) -> bool:
+    """Inside the L-shaped house of the frame test: a wide part 8 x 2 m plus an arm 2 x 8 m."""
+    return (0 <= x <= 8 and 0 <= y <= 2) or (0 <= x <= 2 and 0 <= y <= 8)
+
+
+def test_houseexpo_frame_round_trip(tmp_path: Path) -> None:
+    # an L whose wide part lies at y in [0, 2] m and whose arm rises along x in [0, 2] m:
+    # asymmetric under both flips, so a mirrored frame cannot pass
+    doc = {
+        "verts": [[0, 0], [8, 0], [8, 2], [2, 2], [2, 8], [0, 8]],
+        "room_category": {"kitchen": [[2, 0, 8, 2]], "hall": [[0, 2, 2, 8]]},
+    }
+    (tmp_path / "l.json").write_text(json.dumps(doc), encoding="utf-8")
+    w = load_map(tmp_path / "l.json", cell_size=0.4)
+    h, wd = w.shape
+    # every cell maps to its centre and back
+    for r in range(h):
+        for c in range(wd):
+            assert cell_at_xy(w, cell_center_xy(w, (r, c))) == (r, c)
+    # free cells lie inside the house (their centres in HouseExpo metres); walls outside it
+    for r, c in np.argwhere(w.free):
+        assert _in_l_house(*cell_center_xy(w, (int(r), int(c))))
+    for xy in [(6.0, 1.0), (1.0, 7.0), (1.0, 1.0)]:
+        assert w.free[cell_at_xy(w, xy)], xy
+    for xy in [(6.0, 6.0), (4.0, 5.0)]:
+        assert not w.free[cell_at_xy(w, xy)], xy
+    # row 0 is the top (largest y), as for map_server images: the arm is above the wide part
+    assert cell_at_xy(w, (1.0, 7.0))[0] < cell_at_xy(w, (1.0, 1.0))[0]
+    # room boxes are in the same frame
+    boxes = {b["category"]: b["box"] for b in w.meta["room_boxes"]}  # type: ignore[union-attr]
+    for cat, xy in [("kitchen", (6.0, 1.0)), ("hall", (1.0, 6.0))]:
+        r0, c0, r1, c1 = boxes[cat]
+        r, c = cell_at_xy(w, xy)
+        assert r0 <= r < r1 and c0 <= c < c1, (cat, boxes[cat], (r, c))
+    with pytest.raises(ValueError, match="outside"):
+        cell_at_xy(w, (50.0, 1.0))
 
 
 @pytest.mark.parametrize("rel", [*REAL_MAPS, "bwi_common/real_2/2_no_furniture.pgm"])

@@ -47,6 +47,7 @@ __all__ = [
     "DEFAULT_CELL_SIZE",
     "IMAGE_SUFFIXES",
     "MapYaml",
+    "cell_at_xy",
     "cell_center_xy",
     "from_occupancy_grid_data",
     "load_houseexpo",
@@ -80,6 +81,23 @@ def cell_center_xy(world: World, cell: Position) -> tuple[float, float]:
         float(origin[0]) + (cell[1] + 0.5) * res,
         float(origin[1]) + (h - 1 - cell[0] + 0.5) * res,
     )
+
+
+def cell_at_xy(world: World, xy: tuple[float, float]) -> Position:
+    """The ``(row, col)`` of a loaded map whose cell contains map-frame ``(x, y)`` metres.
+
+    Inverse of :func:`cell_center_xy` (yaw ignored); raises ``ValueError`` outside the grid.
+    """
+    origin = world.meta.get("grid_origin")
+    if not isinstance(origin, list | tuple):
+        raise ValueError(f"world {world.name} has no map-frame origin (not loaded from a map file)")
+    h, w = world.shape
+    res = world.resolution
+    col = math.floor((xy[0] - float(origin[0])) / res)
+    row = h - 1 - math.floor((xy[1] - float(origin[1])) / res)
+    if not (0 <= row < h and 0 <= col < w):
+        raise ValueError(f"point {xy} lies outside the {h}x{w} map {world.name}")
+    return (row, col)
 
 
 # --------------------------------------------------------------------------------------------
@@ -330,9 +348,11 @@ def load_houseexpo(path: str | Path, *, pixel_size: float = 0.0625, **opts: Any)
     The contour ``verts`` (metres) is filled at ``pixel_size`` m per pixel (the official reader's
     16 px/m), its edges are drawn as walls so that folded-back contours become thin walls, the
     outside is wall, and a one-pixel wall border is added; then the mask is resampled like any
-    other map. Image x = column, y = row, no flip (as the official reader). Room boxes are kept as
-    labels in ``meta["room_boxes"]`` (cell coordinates ``[row0, col0, row1, col1]``, exclusive
-    ends, clipped to the grid).
+    other map. Image x = column; the rows are flipped so that row 0 holds the largest y, as
+    for map_server images (the official reader draws y = row, a mirror image), hence
+    :func:`cell_center_xy` gives HouseExpo metres. Room boxes are kept as labels in
+    ``meta["room_boxes"]`` (cell coordinates ``[row0, col0, row1, col1]``, exclusive ends,
+    clipped to the grid).
     """
     from skimage.draw import line, polygon
 
@@ -370,6 +390,8 @@ def load_houseexpo(path: str | Path, *, pixel_size: float = 0.0625, **opts: Any)
         lr, lc = line(y0, x0, y1, x1)
         wall[lr, lc] = True
     free &= ~wall
+    # y grows upwards: row 0 = the largest y (the map_server convention)
+    free, wall = free[::-1], wall[::-1]
     boxes: list[dict[str, Any]] = []
     rooms = doc.get("room_category", {})
     factor = cell_size / pixel_size
@@ -379,14 +401,15 @@ def load_houseexpo(path: str | Path, *, pixel_size: float = 0.0625, **opts: Any)
                 if not (isinstance(box, list | tuple) and len(box) == 4):
                     continue
                 x1, y1, x2, y2 = (float(v) for v in box)
+                # pixel edge u (from y = lo - pixel_size upwards) lies at row edge h - u
                 boxes.append(
                     {
                         "category": str(cat).lower(),
                         "box_px": [
-                            (y1 - lo[1]) / pixel_size + 1,
-                            (x1 - lo[0]) / pixel_size + 1,
-                            (y2 - lo[1]) / pixel_size + 1,
-                            (x2 - lo[0]) / pixel_size + 1,
+                            h - ((max(y1, y2) - lo[1]) / pixel_size + 1),
+                            (min(x1, x2) - lo[0]) / pixel_size + 1,
+                            h - ((min(y1, y2) - lo[1]) / pixel_size + 1),
+                            (max(x1, x2) - lo[0]) / pixel_size + 1,
                         ],
                     }
                 )
@@ -394,7 +417,7 @@ def load_houseexpo(path: str | Path, *, pixel_size: float = 0.0625, **opts: Any)
         "origin": [float(lo[0]) - pixel_size, float(lo[1]) - pixel_size, 0.0],
         "house_id": str(doc.get("id", p.stem)),
         "room_num": doc.get("room_num"),
-        "flip": "none (HouseExpo y = row)",
+        "flip": "vertical (row 0 = largest y, as map_server)",
     }
     world = _finish(free, wall, source=p, fmt="houseexpo", resolution=pixel_size, meta=meta, **opts)
     offset = cast(list[int], world.meta["crop_offset"])
