@@ -42,9 +42,9 @@ def resample_blocked(
       of the building, unscanned space).
 
     With ``close_diagonals`` every 2x2 block whose only blocked cells are one diagonal pair gets
-    one of its open cells closed (the one with more occupied pixels), so a diagonal wall stays a
-    barrier for 8-connected motion. At ``factor == 1`` the input is returned unchanged
-    (blocked = not free).
+    one of its open cells closed (the one with more occupied pixels), repeated until no such
+    block is left, so a diagonal wall stays a barrier for 8-connected motion. At
+    ``factor == 1`` the input is returned unchanged (blocked = not free).
 
     Parameters
     ----------
@@ -100,9 +100,13 @@ def resample_blocked(
 
 
 def _close_diagonal_gaps(blocked: np.ndarray, weight: np.ndarray) -> np.ndarray:
-    """Close 2x2 checkerboard gaps (see :func:`resample_blocked`); a few passes settle it."""
-    b = blocked.copy()
-    for _ in range(4):
+    """Close 2x2 checkerboard gaps (see :func:`resample_blocked`) until none is left.
+
+    A closure can create a new gap next to it, so passes repeat until a pass finds none. Every
+    pass blocks at least one open cell and never opens one, so at most ``H * W`` passes run.
+    """
+    b = np.array(blocked, dtype=bool)
+    while True:
         a, bb = b[:-1, :-1], b[:-1, 1:]
         c, d = b[1:, :-1], b[1:, 1:]
         main = a & d & ~bb & ~c  # blocked on the main diagonal, open on the anti-diagonal
