@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
-from comres.sensing.sensor import observe
+from comres.sensing.sensor import observe, ray_table
 
 
 def _seen(walls: np.ndarray, pos: tuple[int, int], heading: float, **kw: float) -> np.ndarray:
@@ -53,3 +54,10 @@ def test_border_clipping() -> None:
     walls = np.zeros((5, 5), bool)
     idx = observe(walls, (0, 0), math.pi)
     assert idx.min() >= 0 and idx.max() < 25
+
+
+def test_sensor_range_below_one_cell_is_a_clear_error() -> None:
+    with pytest.raises(ValueError, match="sensor_range must be a finite number of cells >= 1"):
+        ray_table(0.9)
+    seen = _seen(np.zeros((9, 9), bool), (4, 4), 0.0, sensor_range=1.0)
+    assert seen[4, 5]  # the cell ahead (and the guaranteed disc)

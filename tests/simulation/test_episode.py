@@ -76,11 +76,36 @@ def test_heterogeneous_team_runs() -> None:
         ({"t_h": 0}, "t_h"),
         ({"n_robots": 2, "starts": ((30, 2),)}, "disagree"),
         ({"coverage": "both"}, "coverage"),
+        ({"headings": (0.0, float("nan"))}, "start heading 1 must be a finite number"),
+        ({"headings": (float("inf"),)}, "start heading 0 must be a finite number"),
+        ({"headings": (-float("inf"), 0.0)}, "start heading 0 must be a finite number"),
+        ({"headings": ("north",)}, "start heading 0 must be a finite number"),
     ],
 )
 def test_bad_config(kwargs: dict[str, object], message: str) -> None:
     with pytest.raises(ValueError, match=message):
         EpisodeConfig(**kwargs)  # type: ignore[arg-type]
+
+
+def test_numpy_headings_are_accepted() -> None:
+    cfg = EpisodeConfig(headings=(np.float32(0.5), np.int64(1)))  # type: ignore[arg-type]
+    assert cfg.headings is not None
+
+
+@pytest.mark.parametrize("bad", [0.9, 0.5, 0.0, -1.0, float("nan"), float("inf")])
+def test_sensor_range_below_one_cell_is_rejected(bad: float) -> None:
+    # 0.9 used to pass and then crash in the sensor with "max() arg is an empty sequence"
+    with pytest.raises(ValueError, match="sensor_range must be a finite number of cells >= 1"):
+        RobotSpec(sensor_range=bad)
+
+
+def test_sensor_range_of_one_cell_runs() -> None:
+    world = generate_building("small", 0)
+    cfg = EpisodeConfig(specs=(RobotSpec(sensor_range=1.0),) * 2, max_steps=5, seed=1)
+    from comres.planners.registry import make_planner
+
+    res = run_episode(world, make_planner("greedy"), cfg)
+    assert res.steps == 5
 
 
 def test_starts_too_close_are_rejected() -> None:

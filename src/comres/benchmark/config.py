@@ -148,7 +148,7 @@ class MapGroup(_Strict):
 class TeamSpec(_Strict):
     """Robot parameters shared by the team (see :class:`comres.planners.base.RobotSpec`)."""
 
-    sensor_range: float = Field(10.0, gt=0)
+    sensor_range: float = Field(10.0, ge=1)
     fov: float = Field(math.pi / 3, gt=0, le=2 * math.pi)
     v_max: int = Field(1, ge=1)
     d_safe: float = Field(1.0, ge=0)

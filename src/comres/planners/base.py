@@ -52,7 +52,7 @@ class RobotSpec:
     Parameters
     ----------
     sensor_range : float
-        Detection range d_det in cells.
+        Detection range d_det in cells, >= 1 (a shorter range reaches no neighbour cell).
     fov : float
         Angular field of view in radians, centred on the heading.
     v_max : int
@@ -67,8 +67,10 @@ class RobotSpec:
     d_safe: float = 1.0
 
     def __post_init__(self) -> None:
-        if not (self.sensor_range > 0 and math.isfinite(self.sensor_range)):
-            raise ValueError(f"sensor_range must be a positive number, got {self.sensor_range}")
+        if not (self.sensor_range >= 1 and math.isfinite(self.sensor_range)):
+            raise ValueError(
+                f"sensor_range must be a finite number of cells >= 1, got {self.sensor_range}"
+            )
         if not (0 < self.fov <= 2 * math.pi):
             raise ValueError(f"fov must lie in (0, 2*pi] radians, got {self.fov}")
         if int(self.v_max) != self.v_max or self.v_max < 1:

@@ -47,7 +47,9 @@ class RayTable:
 
 @lru_cache(maxsize=16)
 def ray_table(sensor_range: float) -> RayTable:
-    """Rays for ``sensor_range`` (cells), cached."""
+    """Rays for ``sensor_range`` (cells, finite and >= 1), cached."""
+    if not (sensor_range >= 1 and np.isfinite(sensor_range)):
+        raise ValueError(f"sensor_range must be a finite number of cells >= 1, got {sensor_range}")
     r = int(np.floor(sensor_range))
     dr, dc = np.mgrid[-r : r + 1, -r : r + 1]
     dist = np.hypot(dr, dc)

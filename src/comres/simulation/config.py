@@ -33,7 +33,7 @@ class EpisodeConfig:
     starts : tuple of (row, col) or None
         Start cells; None clusters the team at the world's entrance.
     headings : tuple of float or None
-        Start headings (radians); None draws them from ``seed``.
+        Start headings (finite radians); None draws them from ``seed``.
     target : (row, col) or None
         Search target; None draws an observable free cell (inside a room when rooms are known).
     seed : int
@@ -81,6 +81,12 @@ class EpisodeConfig:
             raise ValueError(f"plan_latency must be 'none' or 'wall', got {self.plan_latency!r}")
         if not (self.step_seconds > 0 and math.isfinite(self.step_seconds)):
             raise ValueError(f"step_seconds must be > 0, got {self.step_seconds}")
+        if self.headings is not None:
+            for i, h in enumerate(self.headings):
+                if not _finite_number(h):
+                    raise ValueError(
+                        f"start heading {i} must be a finite number of radians, got {h!r}"
+                    )
         sizes = {
             name: len(v)
             for name, v in (
@@ -144,3 +150,11 @@ class EpisodeResult:
         d["starts"] = [list(p) for p in self.starts]
         d["target"] = list(self.target) if self.target is not None else None
         return d
+
+
+def _finite_number(v: object) -> bool:
+    """Whether ``v`` converts to a finite float (NaN, inf and non-numbers do not)."""
+    try:
+        return math.isfinite(float(v))  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return False
