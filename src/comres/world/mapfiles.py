@@ -41,7 +41,7 @@ from comres.world.map_server import (
     to_occupancy_grid_data,
 )
 from comres.world.rasterize import MAX_SIDE, resample_blocked, world_from_blocked
-from comres.world.world import World
+from comres.world.world import World, map_array_2d
 
 __all__ = [
     "DEFAULT_CELL_SIZE",
@@ -307,7 +307,7 @@ def load_npy_map(
     crop: bool = False,
     **opts: Any,
 ) -> World:
-    """Load a ``.npy`` array (0 free, anything else wall; a 3-D array uses channel 0).
+    """Load a ``.npy`` array (0 free, anything else wall; 2-D or (H, W, C), see ``map_array_2d``).
 
     Without ``resolution`` the array is taken to be at the cell size already (no resampling).
     Not cropped by default, so cell coordinates match the array's.
@@ -317,12 +317,7 @@ def load_npy_map(
         arr = np.load(p, allow_pickle=False)
     except (OSError, ValueError) as exc:
         raise ValueError(f"cannot read map array {p}: {_one_line(exc)}") from exc
-    if arr.ndim == 3:
-        arr = arr[..., 0]
-    if arr.ndim != 2 or arr.size == 0:
-        raise ValueError(f"map array {p} must be 2-D and non-empty, got shape {arr.shape}")
-    if not np.issubdtype(arr.dtype, np.number) and arr.dtype != np.bool_:
-        raise ValueError(f"map array {p} must be numeric, got dtype {arr.dtype}")
+    arr = map_array_2d(arr, f"map array {p}")
     if resolution is None:
         resolution = DEFAULT_CELL_SIZE if cell_size is None else cell_size
     if cell_size is None:

@@ -12,7 +12,7 @@ from scipy import ndimage
 
 from comres.world.cells import FREE, OCCUPIED, Position
 
-__all__ = ["GUARANTEED_RADIUS", "Room", "World"]
+__all__ = ["GUARANTEED_RADIUS", "Room", "World", "map_array_2d"]
 
 #: Radius (cells) of the always-known disc around a robot (reference ``GUARANTEED_RADIUS``).
 GUARANTEED_RADIUS = 2
@@ -35,6 +35,37 @@ class Room:
     def contains(self, pos: Position) -> bool:
         """Whether ``pos`` lies inside the room."""
         return self.row0 <= pos[0] < self.row1 and self.col0 <= pos[1] < self.col1
+
+
+def map_array_2d(arr: np.ndarray, what: str = "a map array") -> np.ndarray:
+    """Check a 0-free / nonzero-wall array and return it as 2-D.
+
+    Accepts ``(H, W)``, or ``(H, W, C)`` with ``C`` in {1, 3, 4} whose channels all agree on
+    free (0) versus wall (nonzero); channel 0 is returned. Channel-first ``(C, H, W)``
+    arrays, channels that disagree, other ranks, empty and non-numeric arrays raise
+    ``ValueError`` naming the shape (``what`` names the array in the message).
+    """
+    a = np.asarray(arr)
+    if a.dtype != np.bool_ and not np.issubdtype(a.dtype, np.number):
+        raise ValueError(f"{what} must be numeric, got dtype {a.dtype}")
+    if a.ndim == 3:
+        if a.shape[2] not in (1, 3, 4):
+            raise ValueError(
+                f"{what} of shape {a.shape} is not (H, W) or (H, W, C) with C in 1, 3, 4 "
+                "channels (channel-first arrays are not accepted)"
+            )
+        free = a == 0
+        if not (free == free[..., :1]).all():
+            raise ValueError(
+                f"{what} of shape {a.shape}: its {a.shape[2]} channels disagree on which "
+                "cells are free (0); pass a 2-D array"
+            )
+        a = a[..., 0]
+    if a.ndim != 2:
+        raise ValueError(f"{what} must be 2-D (H, W) or (H, W, C), got shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{what} is empty, got shape {a.shape}")
+    return a
 
 
 def disc_offsets(radius: float) -> np.ndarray:
@@ -86,12 +117,11 @@ class World:
 
     @classmethod
     def from_array(cls, walls: np.ndarray, **kwargs: object) -> World:
-        """Build from an array with 0 = free and anything else = wall (the reference format)."""
-        arr = np.asarray(walls)
-        if arr.ndim == 3:
-            arr = arr[..., 0]
-        if arr.ndim != 2:
-            raise ValueError(f"a map array must be 2-D, got shape {arr.shape}")
+        """Build from an array with 0 = free and anything else = wall (the reference format).
+
+        2-D, or ``(H, W, C)`` with agreeing channels (see :func:`map_array_2d`).
+        """
+        arr = map_array_2d(walls)
         gt = np.where(arr == 0, FREE, OCCUPIED).astype(np.int8)
         return cls(gt, **kwargs)  # type: ignore[arg-type]
 
@@ -104,7 +134,7 @@ class World:
         except (OSError, ValueError) as exc:
             raise ValueError(f"cannot read map array {p}: {exc}") from exc
         kwargs.setdefault("name", p.stem)
-        return cls.from_array(arr, **kwargs)
+        return cls.from_array(map_array_2d(arr, f"map array {p}"), **kwargs)
 
     @property
     def shape(self) -> tuple[int, int]:
