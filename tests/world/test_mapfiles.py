@@ -17,6 +17,7 @@ from comres.world.mapfiles import (
     load_map,
     load_map_server,
     pixels_to_occupancy,
+    read_image_grey,
     read_map_yaml,
     resample_blocked,
     save_map_server,
@@ -33,10 +34,12 @@ REAL_MAPS = [
 ]
 
 
-def _write_pair(tmp: Path, img: np.ndarray, **fields: object) -> Path:
-    mode = "LA" if img.ndim == 3 else "L"
+def _write_pair(tmp: Path, img: np.ndarray | None, **fields: object) -> Path:
+    """Write ``img`` (8-bit; None: the image exists already) and a YAML naming it."""
     name = fields.pop("image", "m.png")
-    Image.fromarray(img.astype(np.uint8), mode=mode).save(tmp / str(name))
+    if img is not None:
+        mode = "LA" if img.ndim == 3 else "L"
+        Image.fromarray(img.astype(np.uint8), mode=mode).save(tmp / str(name))
     doc = {
         "image": name,
         "resolution": 0.05,
@@ -137,6 +140,34 @@ def _missing(tmp: Path) -> Path:
     yp = tmp / "missing.yaml"
     yp.write_text("image: gone.pgm\nresolution: 0.05\n", encoding="utf-8")
     return yp
+
+
+@pytest.mark.parametrize("suffix", [".png", ".pgm", ".tif"])
+def test_sixteen_bit_depth_comes_from_the_mode_not_the_values(tmp_path: Path, suffix: str) -> None:
+    # a dark 16-bit map: every value <= 255, i.e. at most 255/65535 of white, so all walls;
+    # it used to be read as 8-bit, turning 255 into free space
+    dark = np.array([[0, 100], [205, 255]], np.uint16)
+    Image.fromarray(dark).save(tmp_path / f"dark{suffix}")
+    with Image.open(tmp_path / f"dark{suffix}") as im:
+        assert im.mode in ("I;16", "I")  # Pillow opens 16-bit PGM as I, PNG/TIFF as I;16
+    grey, alpha = read_image_grey(tmp_path / f"dark{suffix}")
+    assert alpha is None and grey.max() < 1.0
+    yp = _write_pair(tmp_path, None, image=f"dark{suffix}")
+    grid, _ = load_map_server(yp)
+    assert (grid == OCCUPIED).all()
+    # full-range 16-bit values read like their 8-bit counterparts (v * 257)
+    full = np.array([[0, 205 * 257], [254 * 257, 65535]], np.uint16)
+    Image.fromarray(full).save(tmp_path / f"full{suffix}")
+    grey, _ = read_image_grey(tmp_path / f"full{suffix}")
+    assert grey.tolist() == [[0.0, 205.0], [254.0, 255.0]]
+    grid, _ = load_map_server(_write_pair(tmp_path, None, image=f"full{suffix}"))
+    assert grid.tolist() == [[OCCUPIED, UNKNOWN], [FREE, FREE]]
+
+
+def test_float_images_are_refused(tmp_path: Path) -> None:
+    Image.fromarray(np.full((3, 3), 200.0, np.float32)).save(tmp_path / "f.tif")
+    with pytest.raises(ValueError, match="floating-point pixels"):
+        read_image_grey(tmp_path / "f.tif")
 
 
 def _touch(p: Path) -> Path:

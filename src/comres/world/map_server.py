@@ -105,7 +105,8 @@ def read_image_grey(path: str | Path) -> tuple[np.ndarray, np.ndarray | None]:
     Returns
     -------
     grey : (H, W) ndarray of float64
-        Mean of the colour channels (R, G, B, or the single grey channel), 0..255.
+        Mean of the colour channels (R, G, B, or the single grey channel), 0..255; 16-bit
+        grey images (mode ``I;16*`` or ``I``) are scaled by 255 / 65535 whatever their values.
     alpha : (H, W) ndarray of uint8 or None
         The alpha channel when the image has one.
     """
@@ -120,10 +121,22 @@ def read_image_grey(path: str | Path) -> tuple[np.ndarray, np.ndarray | None]:
         img = img.convert("RGBA" if "transparency" in img.info else "RGB")
     elif img.mode == "1":
         img = img.convert("L")
-    elif img.mode in ("I;16", "I;16B", "I;16L", "I", "F"):
+    elif img.mode.startswith("I;16") or img.mode == "I":
+        # the bit depth comes from the mode, never from the values: 16-bit images (Pillow opens
+        # 16-bit PNG/TIFF as I;16 and PGM with maxval > 255 as I, scaled to 0..65535) span
+        # 0..65535, so a dark 16-bit map stays dark
         arr16 = np.asarray(img, dtype=np.float64)
-        top = 65535.0 if arr16.max(initial=0) > 255 else 255.0
-        return arr16 * (255.0 / top), None
+        if arr16.size and (arr16.min() < 0 or arr16.max() > 65535):
+            raise ValueError(
+                f"cannot read map image {p}: mode {img.mode} pixel values outside 0..65535 "
+                "(only 8- and 16-bit grey images are supported)"
+            )
+        return arr16 * 255.0 / 65535.0, None
+    elif img.mode == "F":
+        raise ValueError(
+            f"cannot read map image {p}: floating-point pixels (mode F) have no defined grey "
+            "range; save the map as an 8- or 16-bit image"
+        )
     arr = np.asarray(img)
     if arr.ndim == 2:
         return arr.astype(np.float64), None
