@@ -105,10 +105,13 @@ class PaperDir(_Strict):
 class MapGroup(_Strict):
     """One group of maps sharing a label (a table column), a team size and a horizon.
 
-    Exactly one of ``generated``, ``files`` and ``paper_dir`` must be given.
+    Exactly one of ``generated``, ``files`` and ``paper_dir`` must be given. ``label`` names
+    the column (default: ``scale``); groups sharing a column must share team size and
+    horizon, so a team-size study on one building size gives each team its own label.
     """
 
     scale: str = Field(min_length=1, pattern=r"^[A-Za-z0-9_.+-]+$")
+    label: str | None = Field(None, min_length=1, pattern=r"^[A-Za-z0-9_.+-]+$")
     generated: GeneratedMaps | None = None
     files: list[str] | None = None
     paper_dir: PaperDir | str | None = None
@@ -139,6 +142,11 @@ class MapGroup(_Strict):
         if isinstance(self.paper_dir, str):
             return PaperDir(path=self.paper_dir)
         return self.paper_dir
+
+    @property
+    def column(self) -> str:
+        """The group's label in tables and map ids: ``label``, else ``scale``."""
+        return self.label or self.scale
 
     def n_robots(self) -> int:
         """Team size (explicit, else the paper's 2 / 4 / 6)."""
@@ -274,6 +282,16 @@ class ExperimentConfig(_Strict):
         kinds = [t.kind for t in self.tasks]
         if len(set(kinds)) != len(kinds):
             raise ValueError("each task kind may appear once per experiment")
+        seen: dict[str, tuple[int, int, int]] = {}
+        for k, g in enumerate(self.maps):
+            team = len(self.team) if isinstance(self.team, list) else g.n_robots()
+            j, n, h = seen.setdefault(g.column, (k, team, self.horizon_for(g)))
+            if (n, h) != (team, self.horizon_for(g)):
+                raise ValueError(
+                    f"maps.{j} and maps.{k} share the column {g.column!r} but not the team size "
+                    f"and horizon ({n} robots, {h} steps against {team}, {self.horizon_for(g)}):"
+                    " their episodes would be averaged together; give one a 'label'"
+                )
         return self
 
     def planner_entries(self) -> list[PlannerEntry]:
@@ -308,6 +326,8 @@ class ExperimentConfig(_Strict):
         """Step limit for a map group: its own, else the experiment's per scale, else default."""
         if group.horizon is not None:
             return group.horizon
+        if group.column in self.horizon:
+            return self.horizon[group.column]
         if group.scale in self.horizon:
             return self.horizon[group.scale]
         return DEFAULT_HORIZON.get(group.scale, 1000)
@@ -330,6 +350,8 @@ class ExperimentConfig(_Strict):
                 if isinstance(e.get("heatmap"), str):
                     e["heatmap"] = _file_fingerprint(Path(e["heatmap"]))
         for group in data["maps"]:
+            if group.get("label") is None:  # absent before the field existed: same hash
+                group.pop("label", None)
             if group.get("files"):
                 group["files"] = [_file_fingerprint(Path(f)) for f in group["files"]]
             if isinstance(group.get("paper_dir"), dict):

@@ -115,8 +115,8 @@ def _load_group(cfg: ExperimentConfig, group: MapGroup) -> list[MapInstance]:
         gen = group.generated
         return [
             MapInstance(
-                f"{group.scale}_{s}",
-                group.scale,
+                f"{group.column}_{s}",
+                group.column,
                 generate_building(group.scale, np.random.default_rng(s), preset=gen.preset),
                 n,
                 horizon,
@@ -125,7 +125,7 @@ def _load_group(cfg: ExperimentConfig, group: MapGroup) -> list[MapInstance]:
         ]
     if group.files is not None:
         return [
-            MapInstance(Path(f).stem, group.scale, _load_file(f, group.cell_size), n, horizon)
+            MapInstance(Path(f).stem, group.column, _load_file(f, group.cell_size), n, horizon)
             for f in group.files
         ]
     pd = group.paper()
@@ -190,7 +190,7 @@ def _load_paper_dir(
     for i in wanted:
         f = found[i]
         world = World.from_npy(f, name=f.stem)
-        out.append(MapInstance(f.stem, group.scale, world, n, horizon, ref_starts, ref_targets))
+        out.append(MapInstance(f.stem, group.column, world, n, horizon, ref_starts, ref_targets))
     return out
 
 
