@@ -72,12 +72,12 @@ def write_report(
         Every file written; ``out/report.md`` is the index.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    store = ResultStore.open_existing(db_or_dir)
+    store = ResultStore.open_existing(db_or_dir)  # first: a bad database leaves no folder
     written: list[Path] = []
     index = ["# comres benchmark report", ""]
     html_parts: list[tuple[str, str, list[Path]]] = []
     try:
+        out.mkdir(parents=True, exist_ok=True)
         exps = store.experiments()
         if not exps:
             raise ValueError(f"{store.path} holds no experiment")

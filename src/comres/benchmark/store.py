@@ -150,6 +150,10 @@ CREATE TABLE IF NOT EXISTS failures (
 """
 
 
+#: Tables a database must hold to be read as results (``runs`` came later and is optional).
+_REQUIRED_TABLES = frozenset({"experiments", "scenarios", "episodes", "failures"})
+
+
 def _pack(obj: Any) -> bytes:
     return zlib.compress(json.dumps(obj, separators=(",", ":")).encode(), 6)
 
@@ -210,8 +214,13 @@ class ResultStore:
         SQLite file, created with its parent folder when missing.
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, *, _read_only: bool = False) -> None:
         self.path = Path(path)
+        if _read_only:  # see open_existing: the file is never written, not even its journal
+            uri = f"{self.path.resolve().as_uri()}?mode=ro"
+            self._db = sqlite3.connect(uri, uri=True, isolation_level=None, timeout=30.0)
+            self._db.row_factory = sqlite3.Row
+            return
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(str(self.path), isolation_level=None, timeout=30.0)
         self._db.row_factory = sqlite3.Row
@@ -223,13 +232,33 @@ class ResultStore:
 
     @classmethod
     def open_existing(cls, path: str | Path) -> ResultStore:
-        """Open a database that must already exist (for reports)."""
+        """Open a results database that must already exist, read-only (for reports).
+
+        Nothing is created or converted: the schema is not touched and the journal mode is
+        the writer's (a WAL database of a running benchmark can be read).
+
+        Raises
+        ------
+        ValueError
+            When there is no such file, or it is not a results database.
+        """
         p = Path(path)
         if p.is_dir():
             p = p / "results.sqlite"
         if not p.is_file():
             raise ValueError(f"no results database at {p}")
-        return cls(p)
+        store = cls(p, _read_only=True)
+        try:
+            rows = store._db.execute("SELECT name FROM sqlite_master WHERE type='table'")
+            tables = {r[0] for r in rows}
+        except sqlite3.DatabaseError as exc:
+            store.close()
+            raise ValueError(f"{p} is not a results database ({exc})") from None
+        missing = sorted(_REQUIRED_TABLES - tables)
+        if missing:
+            store.close()
+            raise ValueError(f"{p} is not a results database (no table {', '.join(missing)})")
+        return store
 
     def close(self) -> None:
         """Close the connection."""
@@ -324,7 +353,13 @@ class ResultStore:
         return None
 
     def code_versions(self, experiment: str) -> list[str]:
-        """Distinct code versions that wrote this experiment, in first-use order."""
+        """Distinct code versions that wrote this experiment, in first-use order (none for a
+        database older than the ``runs`` table)."""
+        has_runs = self._db.execute(
+            "SELECT 1 FROM sqlite_master WHERE type='table' AND name='runs'"
+        ).fetchone()
+        if has_runs is None:
+            return []
         rows = self._db.execute(
             "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? GROUP BY code ORDER BY t",
             (experiment,),
