@@ -7,6 +7,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from comres.cli.checks import check_output_dir
+
 __all__ = ["register"]
 
 
@@ -82,6 +84,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.out is None:
         raise ValueError("--out DIR is required")
+    check_output_dir("--out", args.out)
     planners = [s.strip() for s in args.planners.split(",") if s.strip()] if args.planners else None
     summary = run_experiment(
         cfg,

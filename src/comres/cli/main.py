@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import sqlite3
 import sys
 from collections.abc import Sequence
 
 from comres import __version__
+from comres.cli.checks import one_line
 
 #: Sub-command modules; each defines ``register(subparsers)`` which adds a parser whose
 #: ``func`` default takes the parsed namespace and returns an exit code.
@@ -22,6 +24,26 @@ COMMAND_MODULES = (
 
 class CliError(Exception):
     """A user error: printed as one line, exit code 2."""
+
+
+#: Operating-system errors that bad paths on the command line cause (bad input, exit 2).
+USER_OS_ERRORS = (
+    FileExistsError,
+    FileNotFoundError,
+    IsADirectoryError,
+    NotADirectoryError,
+    PermissionError,
+)
+
+
+def _describe(exc: BaseException) -> str:
+    """One line for a user error: an OS error's reason and path(s), else its message."""
+    if isinstance(exc, OSError) and exc.strerror and exc.filename is not None:
+        paths = " -> ".join(str(f) for f in (exc.filename, exc.filename2) if f is not None)
+        return one_line(f"{exc.strerror}: {paths}")
+    if isinstance(exc, sqlite3.DatabaseError):
+        return one_line(f"database error: {exc}")
+    return one_line(exc)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -53,11 +75,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         code: int = args.func(args)
         return code
-    except (CliError, ValueError, FileNotFoundError) as exc:
-        print(f"comres {args.command}: error: {exc}", file=sys.stderr)
-        return 2
     except BrokenPipeError:  # output piped into `head` and the like
         return 0
+    except (CliError, ValueError, sqlite3.DatabaseError, *USER_OS_ERRORS) as exc:
+        print(f"comres {args.command}: error: {_describe(exc)}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"comres {args.command}: interrupted", file=sys.stderr)
         return 130

@@ -6,6 +6,8 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from comres.cli.checks import check_output_dir
+
 __all__ = ["register"]
 
 
@@ -37,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
     """Execute ``comres report``."""
     from comres.benchmark.report import write_report
 
+    check_output_dir("--out", args.out)
     files = write_report(
         args.db, args.out, baseline=args.baseline, html_page=args.html, plots=not args.no_plots
     )

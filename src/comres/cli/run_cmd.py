@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from comres.cli.checks import check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
@@ -253,6 +254,8 @@ def run(args: argparse.Namespace) -> int:
     if args.list_planners:
         print("\n".join(available_planners()))
         return 0
+    check_output_dir("--out", args.out)
+    check_output_dir("--replay", args.replay)
     world, label = load_world(args)
     names = available_planners()
     if args.planner not in names:

@@ -235,6 +235,16 @@ def _resize(a: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     return out
 
 
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    """A PyYAML error in one line: the problem and where (PyYAML's own text spans lines)."""
+    problem = getattr(exc, "problem", None)
+    mark = getattr(exc, "problem_mark", None)
+    if not problem:
+        return " ".join(str(exc).split())
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    return f"{problem}{where}"
+
+
 def load_prior_regions(path: str | Path) -> tuple[dict[str, Any], ...]:
     """Read a region file (``.json``, ``.yaml`` or ``.yml``) into ``TaskSpec.prior_regions``.
 
@@ -256,7 +266,9 @@ def load_prior_regions(path: str | Path) -> tuple[dict[str, Any], ...]:
     try:
         text = p.read_text(encoding="utf-8")
         data: Any = json.loads(text) if suffix == ".json" else yaml.safe_load(text)
-    except (UnicodeDecodeError, json.JSONDecodeError, yaml.YAMLError) as exc:
+    except yaml.YAMLError as exc:
+        raise ValueError(f"cannot parse prior region file {p}: {_yaml_problem(exc)}") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ValueError(f"cannot parse prior region file {p}: {exc}") from None
     if isinstance(data, Mapping):
         if "regions" not in data:
