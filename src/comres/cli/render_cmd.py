@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from comres.cli.checks import check_output_dir
+from comres.cli.checks import check_min, check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.perception.view import ABLATIONS, ViewSwitches
 from comres.planners.base import CoordinationInput, Plan, TaskSpec
@@ -178,6 +178,7 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.long_side < 16:
         raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
+    check_min("--robots", args.robots, 1)
     check_output_dir("--out", args.out)
     world = load_world(args.scale, args.map, args.seed, args.preset)
     task = TaskSpec(kind=args.task, prior=args.prior, prior_regions=prior_regions_from_args(args))

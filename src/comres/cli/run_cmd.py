@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from comres.cli.checks import check_output_dir
+from comres.cli.checks import check_min, check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
@@ -254,6 +254,8 @@ def run(args: argparse.Namespace) -> int:
     if args.list_planners:
         print("\n".join(available_planners()))
         return 0
+    for flag, value in (("--robots", args.robots), ("--max-steps", args.max_steps)):
+        check_min(flag, value, 1)
     check_output_dir("--out", args.out)
     check_output_dir("--replay", args.replay)
     world, label = load_world(args)
@@ -263,14 +265,16 @@ def run(args: argparse.Namespace) -> int:
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
     regions = prior_regions_from_args(args)
-    n: int = args.robots or (len(args.start) if args.start else 0)
+    n: int = args.robots if args.robots is not None else (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
         n = n or len(args.spec)
     if not n:
         default = int(world.meta.get("robots", 2))  # type: ignore[call-overload]
         n = SCALE_ROBOTS.get(label, default) if args.map is None else default
     # a map file's defaults never come from its name (a folder called "large" is no scale)
-    max_steps = args.max_steps or (DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000)
+    max_steps = args.max_steps
+    if max_steps is None:
+        max_steps = DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000
     starts = tuple(args.start) if args.start else None
     target = args.target
     if starts is None and world.entrance is None:
