@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import json
+import math
+import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from comres.cli.main import main
@@ -13,6 +16,25 @@ from comres.cli.main import main
 def _json_run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, dict]:
     code = main(["run", "--planner", "greedy", "--json", "--no-progress", *argv])
     return code, json.loads(capsys.readouterr().out)
+
+
+@pytest.fixture
+def open_map(tmp_path: Path) -> Path:
+    """A 60x60 hall (0 free / 1 wall) without an entrance."""
+    walls = np.ones((60, 60), np.uint8)
+    walls[1:59, 1:59] = 0
+    np.save(tmp_path / "hall.npy", walls)
+    return tmp_path / "hall.npy"
+
+
+@pytest.fixture
+def house(tmp_path: Path) -> Path:
+    """A generated building saved as a bare array: a map file without an entrance."""
+    from comres.world.generator import generate_building
+
+    world = generate_building("small", 0)
+    np.save(tmp_path / "house.npy", (world.ground_truth != 0).astype(np.uint8))
+    return tmp_path / "house.npy"
 
 
 @pytest.mark.parametrize(
@@ -37,3 +59,54 @@ def test_zero_is_not_the_default(
 def test_one_step_is_one_step(capsys: pytest.CaptureFixture[str]) -> None:
     code, out = _json_run(["--max-steps", "1", "--robots", "1"], capsys)
     assert (code, out["steps"], out["robots"]) == (1, 1, 1)
+
+
+def test_map_starts_keep_the_safety_distance(
+    open_map: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    for seed in range(4):
+        argv = ["--map", str(open_map), "--spec", "10,60,1,3", "--max-steps", "2"]
+        code, out = _json_run([*argv, "--seed", str(seed)], capsys)
+        assert code in (0, 1)
+        (a, b) = out["starts"]
+        assert math.dist(a, b) >= 3
+
+
+def test_map_target_is_out_of_the_teams_sensor_range(
+    open_map: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    for seed in range(5):
+        argv = ["--map", str(open_map), "--task", "search", "--spec", "25,60,1,1"]
+        code, out = _json_run([*argv, "--max-steps", "1", "--seed", str(seed)], capsys)
+        assert code in (0, 1)
+        assert min(math.dist(out["target"], s) for s in out["starts"]) >= 26
+
+
+def _rendered_positions(out: Path) -> list[list[int]]:
+    text = (out / "prompt.txt").read_text(encoding="utf-8")
+    found = re.findall(r"Robot \d+: position \((\d+), (\d+)\)", text)
+    return [[int(r), int(c)] for r, c in found]
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_render_shows_the_starts_run_uses(
+    seed: int, house: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    _, out = _json_run(["--map", str(house), "--seed", str(seed), "--max-steps", "1"], capsys)
+    view = tmp_path / "view"
+    assert main(["render", "--map", str(house), "--seed", str(seed), "--out", str(view)]) == 0
+    assert _rendered_positions(view) == out["starts"]
+
+
+def test_render_and_run_pick_the_same_search_target(house: Path) -> None:
+    from comres.cli.render_cmd import simulate_to_step
+    from comres.cli.scenario import load_map_world, starts_and_target
+    from comres.planners.base import TaskSpec
+
+    world = load_map_world(house)
+    starts, target = starts_and_target(world, 2, None, task="search", seed=4)
+    assert starts is not None and target is not None
+    sim, _ = simulate_to_step(
+        world, 0, task=TaskSpec(kind="search"), seed=4, starts=starts, target=target
+    )
+    assert (tuple(sim.starts), sim.target) == (starts, target)

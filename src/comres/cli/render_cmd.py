@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -19,8 +20,10 @@ import numpy as np
 
 from comres.cli.checks import check_min, check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
+from comres.cli.scenario import starts_and_target
 from comres.perception.view import ABLATIONS, ViewSwitches
 from comres.planners.base import CoordinationInput, Plan, TaskSpec
+from comres.world.cells import Position
 from comres.world.world import World
 
 __all__ = [
@@ -71,11 +74,12 @@ def register(sub: Any) -> None:
 
 
 def load_world(scale: str | None, map_path: Path | None, seed: int, preset: str) -> World:
-    """A generated building of ``scale`` (default small) or the world in ``map_path``."""
+    """A generated building of ``scale`` (default small) or the world in ``map_path`` (loaded
+    as ``comres run`` loads it)."""
     if map_path is not None:
-        from comres.world.mapfiles import load_map
+        from comres.cli.scenario import load_map_world
 
-        return load_map(map_path)
+        return load_map_world(map_path)
     from comres.world.generator import generate_building
 
     return generate_building(scale or "small", seed, preset=preset)
@@ -98,8 +102,13 @@ def simulate_to_step(
     n_robots: int | None = None,
     planner: str = "greedy",
     t_h: int = 50,
+    starts: Sequence[Position] | None = None,
+    target: Position | None = None,
 ) -> tuple[Any, Plan | None]:
     """Run the simulator for ``step`` steps (fewer if the task completes first).
+
+    ``starts`` and ``target`` default to the simulator's choice (see
+    :func:`comres.cli.scenario.starts_and_target` for what ``comres run`` picks).
 
     Returns
     -------
@@ -115,7 +124,15 @@ def simulate_to_step(
     if n_robots is None:
         meta_n = world.meta.get("robots") if world.meta else None
         n_robots = int(meta_n) if isinstance(meta_n, int) else None
-    cfg = EpisodeConfig(task=task, n_robots=n_robots, seed=seed, t_h=t_h, max_steps=max(step, 1))
+    cfg = EpisodeConfig(
+        task=task,
+        n_robots=n_robots,
+        seed=seed,
+        t_h=t_h,
+        max_steps=max(step, 1),
+        starts=tuple(starts) if starts is not None else None,
+        target=target,
+    )
     sim = Simulator(world, make_planner(planner), cfg)
     last = _LastPlan()
     while sim.step < step and not sim.done():
@@ -132,6 +149,8 @@ def state_at_step(
     n_robots: int | None = None,
     planner: str = "greedy",
     t_h: int = 50,
+    starts: Sequence[Position] | None = None,
+    target: Position | None = None,
 ) -> tuple[CoordinationInput, Plan | None]:
     """Run the simulator for ``step`` steps and return the planner input at that step.
 
@@ -143,7 +162,15 @@ def state_at_step(
     """
     task = task or TaskSpec()
     sim, plan = simulate_to_step(
-        world, step, task=task, seed=seed, n_robots=n_robots, planner=planner, t_h=t_h
+        world,
+        step,
+        task=task,
+        seed=seed,
+        n_robots=n_robots,
+        planner=planner,
+        t_h=t_h,
+        starts=starts,
+        target=target,
     )
     return sim.coordination_input(), plan
 
@@ -182,14 +209,19 @@ def _run(args: argparse.Namespace) -> int:
     check_output_dir("--out", args.out)
     world = load_world(args.scale, args.map, args.seed, args.preset)
     task = TaskSpec(kind=args.task, prior=args.prior, prior_regions=prior_regions_from_args(args))
+    meta_n = world.meta.get("robots", 2)
+    n = args.robots if args.robots is not None else int(meta_n)  # type: ignore[call-overload]
+    starts, target = starts_and_target(world, n, None, task=args.task, seed=args.seed)
     inp, plan = state_at_step(
         world,
         args.step,
         task=task,
         seed=args.seed,
-        n_robots=args.robots,
+        n_robots=n,
         planner=args.planner,
         t_h=args.t_h,
+        starts=starts,
+        target=target,
     )
     switches: ViewSwitches = ABLATIONS[args.view]
     weights, guidance = (None, None) if args.no_grounding else ground_prior_for_view(inp, switches)

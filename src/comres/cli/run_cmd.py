@@ -11,6 +11,7 @@ from typing import Any
 
 from comres.cli.checks import check_min, check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
+from comres.cli.scenario import load_map_world, starts_and_target
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
@@ -196,22 +197,7 @@ def _map_label(path: Path) -> str:
 def load_world(args: argparse.Namespace) -> tuple[World, str]:
     """The world named by ``--map`` or ``--scale`` and a label for it."""
     if args.map is not None:
-        if not args.map.exists():
-            raise ValueError(f"map file {args.map} does not exist")
-        if args.map.suffix.lower() == ".npy" and args.cell_size == 0.4:
-            return World.from_npy(args.map), _map_label(args.map)
-        from comres.world.mapfiles import load_map
-
-        world = load_map(args.map, cell_size=args.cell_size)
-        meta = world.meta
-        if meta.get("dropped_free_cells"):
-            print(
-                f"map {args.map.name}: {world.shape[0]}x{world.shape[1]} cells at "
-                f"{args.cell_size} m; kept the largest free region, dropped "
-                f"{meta.get('dropped_fraction', 0.0):.1%} of the free cells",
-                file=sys.stderr,
-            )
-        return world, _map_label(args.map)
+        return load_map_world(args.map, args.cell_size), _map_label(args.map)
     seed = args.seed if args.map_seed is None else args.map_seed
     return generate_building(args.scale, seed, preset=args.preset), args.scale
 
@@ -275,18 +261,18 @@ def run(args: argparse.Namespace) -> int:
     max_steps = args.max_steps
     if max_steps is None:
         max_steps = DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000
-    starts = tuple(args.start) if args.start else None
-    target = args.target
-    if starts is None and world.entrance is None:
-        from comres.world.sampling import sample_starts, sample_target
-
-        starts = tuple(sample_starts(world, n, args.seed))
-        if args.task == "search" and target is None:
-            # a loaded map has no rooms to draw from: keep the target out of the first view
-            target = sample_target(world, args.seed, starts=starts, min_start_distance=11)
     specs = None
     if args.spec:
         specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
+    starts, target = starts_and_target(
+        world,
+        n,
+        specs,
+        task=args.task,
+        seed=args.seed,
+        starts=tuple(args.start) if args.start else None,
+        target=args.target,
+    )
     config = EpisodeConfig(
         task=TaskSpec(kind=args.task, prior=prior, prior_regions=regions),
         n_robots=n,
