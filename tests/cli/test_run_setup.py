@@ -1,4 +1,4 @@
-"""``comres run`` options, starts and targets on map files, and ``comres render`` agreeing."""
+"""``comres run`` options, starts and targets on map files, render agreeing, coverage printed."""
 
 from __future__ import annotations
 
@@ -110,3 +110,17 @@ def test_render_and_run_pick_the_same_search_target(house: Path) -> None:
         world, 0, task=TaskSpec(kind="search"), seed=4, starts=starts, target=target
     )
     assert (tuple(sim.starts), sim.target) == (starts, target)
+
+
+def test_reference_coverage_prints_the_reference_metric(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    argv = ["--coverage", "reference", "--seed", "1"]
+    code, out = _json_run(argv, capsys)
+    assert code == 0 and "coverage" in out and "coverage_reference" in out
+    assert main(["run", "--planner", "greedy", "--no-progress", *argv]) == 0
+    line = capsys.readouterr().out
+    assert f"explored {out['coverage_reference']:.1%} (reference metric)" in line
+    assert main(["run", "--planner", "greedy", "--no-progress", "--seed", "1"]) == 0
+    line = capsys.readouterr().out
+    assert "explored" in line and "reference" not in line

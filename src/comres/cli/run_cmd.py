@@ -235,6 +235,13 @@ def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
         print(f"comres run: prior: {warning}", file=sys.stderr)
 
 
+def _explored(result: Any, metric: str) -> str:
+    """The summary's coverage: the metric completion was judged on, named when not the paper's."""
+    if metric == "reference":
+        return f"explored {result.coverage_reference:.1%} (reference metric)"
+    return f"explored {result.coverage:.1%}"
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the episode; exit 0 on success, 1 when the step limit was reached."""
     if args.list_planners:
@@ -376,7 +383,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({k: summary[k] for k in keys}))
     else:
         state = "done" if result.success else "NOT done (step limit)"
-        what = "found the target" if args.task == "search" else f"explored {result.coverage:.1%}"
+        what = "found the target" if args.task == "search" else _explored(result, args.coverage)
         print(
             f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
             f"{state} in {result.steps} steps, {what}; coordination "
