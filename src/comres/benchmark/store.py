@@ -150,7 +150,7 @@ CREATE TABLE IF NOT EXISTS failures (
 """
 
 
-#: Tables a database must hold to be read as results (``runs`` came later and is optional).
+#: Tables a results database holds (``runs`` came later and is optional).
 _REQUIRED_TABLES = frozenset({"experiments", "scenarios", "episodes", "failures"})
 
 
@@ -232,10 +232,8 @@ class ResultStore:
 
     @classmethod
     def open_existing(cls, path: str | Path) -> ResultStore:
-        """Open a results database that must already exist, read-only (for reports).
-
-        Nothing is created or converted: the schema is not touched and the journal mode is
-        the writer's (a WAL database of a running benchmark can be read).
+        """Open an existing results database read-only (for reports): nothing is created or
+        converted, and a WAL database that a running benchmark writes is read as it stands.
 
         Raises
         ------
@@ -249,15 +247,13 @@ class ResultStore:
             raise ValueError(f"no results database at {p}")
         store = cls(p, _read_only=True)
         try:
-            rows = store._db.execute("SELECT name FROM sqlite_master WHERE type='table'")
-            tables = {r[0] for r in rows}
+            tables = {r[0] for r in store._db.execute("SELECT name FROM sqlite_master")}
+            problem = "no table " + ", ".join(sorted(_REQUIRED_TABLES - tables))
         except sqlite3.DatabaseError as exc:
+            tables, problem = set(), str(exc)
+        if _REQUIRED_TABLES - tables:
             store.close()
-            raise ValueError(f"{p} is not a results database ({exc})") from None
-        missing = sorted(_REQUIRED_TABLES - tables)
-        if missing:
-            store.close()
-            raise ValueError(f"{p} is not a results database (no table {', '.join(missing)})")
+            raise ValueError(f"{p} is not a results database ({problem})")
         return store
 
     def close(self) -> None:
@@ -353,17 +349,15 @@ class ResultStore:
         return None
 
     def code_versions(self, experiment: str) -> list[str]:
-        """Distinct code versions that wrote this experiment, in first-use order (none for a
-        database older than the ``runs`` table)."""
-        has_runs = self._db.execute(
-            "SELECT 1 FROM sqlite_master WHERE type='table' AND name='runs'"
-        ).fetchone()
-        if has_runs is None:
+        """Distinct code versions that wrote this experiment, in first-use order."""
+        try:
+            rows = self._db.execute(
+                "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? "
+                "GROUP BY code ORDER BY t",
+                (experiment,),
+            ).fetchall()
+        except sqlite3.OperationalError:  # a database older than the runs table
             return []
-        rows = self._db.execute(
-            "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? GROUP BY code ORDER BY t",
-            (experiment,),
-        ).fetchall()
         return [r[0] for r in rows]
 
     def experiments(self) -> list[dict[str, Any]]:
