@@ -249,6 +249,9 @@ class ResultStore:
         try:
             tables = {r[0] for r in store._db.execute("SELECT name FROM sqlite_master")}
             problem = "no table " + ", ".join(sorted(_REQUIRED_TABLES - tables))
+        except sqlite3.OperationalError as exc:  # e.g. a WAL database in a read-only folder
+            store.close()
+            raise ValueError(f"cannot read {p}: {exc}") from None
         except sqlite3.DatabaseError as exc:
             tables, problem = set(), str(exc)
         if _REQUIRED_TABLES - tables:
