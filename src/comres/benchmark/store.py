@@ -150,6 +150,10 @@ CREATE TABLE IF NOT EXISTS failures (
 """
 
 
+#: Tables a results database holds (``runs`` came later and is optional).
+_REQUIRED_TABLES = frozenset({"experiments", "scenarios", "episodes", "failures"})
+
+
 def _pack(obj: Any) -> bytes:
     return zlib.compress(json.dumps(obj, separators=(",", ":")).encode(), 6)
 
@@ -210,8 +214,13 @@ class ResultStore:
         SQLite file, created with its parent folder when missing.
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, *, _read_only: bool = False) -> None:
         self.path = Path(path)
+        if _read_only:  # see open_existing: the file is never written, not even its journal
+            uri = f"{self.path.resolve().as_uri()}?mode=ro"
+            self._db = sqlite3.connect(uri, uri=True, isolation_level=None, timeout=30.0)
+            self._db.row_factory = sqlite3.Row
+            return
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(str(self.path), isolation_level=None, timeout=30.0)
         self._db.row_factory = sqlite3.Row
@@ -223,13 +232,32 @@ class ResultStore:
 
     @classmethod
     def open_existing(cls, path: str | Path) -> ResultStore:
-        """Open a database that must already exist (for reports)."""
+        """Open an existing results database read-only (for reports): nothing is created or
+        converted, and a WAL database that a running benchmark writes is read as it stands.
+
+        Raises
+        ------
+        ValueError
+            When there is no such file, or it is not a results database.
+        """
         p = Path(path)
         if p.is_dir():
             p = p / "results.sqlite"
         if not p.is_file():
             raise ValueError(f"no results database at {p}")
-        return cls(p)
+        store = cls(p, _read_only=True)
+        try:
+            tables = {r[0] for r in store._db.execute("SELECT name FROM sqlite_master")}
+            problem = "no table " + ", ".join(sorted(_REQUIRED_TABLES - tables))
+        except sqlite3.OperationalError as exc:  # e.g. a WAL database in a read-only folder
+            store.close()
+            raise ValueError(f"cannot read {p}: {exc}") from None
+        except sqlite3.DatabaseError as exc:
+            tables, problem = set(), str(exc)
+        if _REQUIRED_TABLES - tables:
+            store.close()
+            raise ValueError(f"{p} is not a results database ({problem})")
+        return store
 
     def close(self) -> None:
         """Close the connection."""
@@ -325,10 +353,14 @@ class ResultStore:
 
     def code_versions(self, experiment: str) -> list[str]:
         """Distinct code versions that wrote this experiment, in first-use order."""
-        rows = self._db.execute(
-            "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? GROUP BY code ORDER BY t",
-            (experiment,),
-        ).fetchall()
+        try:
+            rows = self._db.execute(
+                "SELECT code, MIN(started) AS t FROM runs WHERE experiment=? "
+                "GROUP BY code ORDER BY t",
+                (experiment,),
+            ).fetchall()
+        except sqlite3.OperationalError:  # a database older than the runs table
+            return []
         return [r[0] for r in rows]
 
     def experiments(self) -> list[dict[str, Any]]:

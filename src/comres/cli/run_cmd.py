@@ -9,7 +9,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from comres.cli.checks import check_min, check_output_dir
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
+from comres.cli.scenario import load_map_world, starts_and_target
 from comres.planners.base import RobotSpec, TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.reasoning.redact import redact
@@ -196,22 +198,7 @@ def _map_label(path: Path) -> str:
 def load_world(args: argparse.Namespace) -> tuple[World, str]:
     """The world named by ``--map`` or ``--scale`` and a label for it."""
     if args.map is not None:
-        if not args.map.exists():
-            raise ValueError(f"map file {args.map} does not exist")
-        if args.map.suffix.lower() == ".npy" and args.cell_size == 0.4:
-            return World.from_npy(args.map), _map_label(args.map)
-        from comres.world.mapfiles import load_map
-
-        world = load_map(args.map, cell_size=args.cell_size)
-        meta = world.meta
-        if meta.get("dropped_free_cells"):
-            print(
-                f"map {args.map.name}: {world.shape[0]}x{world.shape[1]} cells at "
-                f"{args.cell_size} m; kept the largest free region, dropped "
-                f"{meta.get('dropped_fraction', 0.0):.1%} of the free cells",
-                file=sys.stderr,
-            )
-        return world, _map_label(args.map)
+        return load_map_world(args.map, args.cell_size), _map_label(args.map)
     seed = args.seed if args.map_seed is None else args.map_seed
     return generate_building(args.scale, seed, preset=args.preset), args.scale
 
@@ -249,11 +236,22 @@ def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
         print(f"comres run: prior: {warning}", file=sys.stderr)
 
 
+def _explored(result: Any, metric: str) -> str:
+    """The summary's coverage: the metric completion was judged on, named when not the paper's."""
+    if metric == "reference":
+        return f"explored {result.coverage_reference:.1%} (reference metric)"
+    return f"explored {result.coverage:.1%}"
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the episode; exit 0 on success, 1 when the step limit was reached."""
     if args.list_planners:
         print("\n".join(available_planners()))
         return 0
+    for flag, value in (("--robots", args.robots), ("--max-steps", args.max_steps)):
+        check_min(flag, value, 1)
+    check_output_dir("--out", args.out)
+    check_output_dir("--replay", args.replay)
     world, label = load_world(args)
     names = available_planners()
     if args.planner not in names:
@@ -261,26 +259,28 @@ def run(args: argparse.Namespace) -> int:
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
     prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
     regions = prior_regions_from_args(args)
-    n: int = args.robots or (len(args.start) if args.start else 0)
+    n: int = args.robots if args.robots is not None else (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
         n = n or len(args.spec)
     if not n:
         default = int(world.meta.get("robots", 2))  # type: ignore[call-overload]
         n = SCALE_ROBOTS.get(label, default) if args.map is None else default
     # a map file's defaults never come from its name (a folder called "large" is no scale)
-    max_steps = args.max_steps or (DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000)
-    starts = tuple(args.start) if args.start else None
-    target = args.target
-    if starts is None and world.entrance is None:
-        from comres.world.sampling import sample_starts, sample_target
-
-        starts = tuple(sample_starts(world, n, args.seed))
-        if args.task == "search" and target is None:
-            # a loaded map has no rooms to draw from: keep the target out of the first view
-            target = sample_target(world, args.seed, starts=starts, min_start_distance=11)
+    max_steps = args.max_steps
+    if max_steps is None:
+        max_steps = DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000
     specs = None
     if args.spec:
         specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
+    starts, target = starts_and_target(
+        world,
+        n,
+        specs,
+        task=args.task,
+        seed=args.seed,
+        starts=tuple(args.start) if args.start else None,
+        target=args.target,
+    )
     config = EpisodeConfig(
         task=TaskSpec(kind=args.task, prior=prior, prior_regions=regions),
         n_robots=n,
@@ -385,7 +385,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({k: summary[k] for k in keys}))
     else:
         state = "done" if result.success else "NOT done (step limit)"
-        what = "found the target" if args.task == "search" else f"explored {result.coverage:.1%}"
+        what = "found the target" if args.task == "search" else _explored(result, args.coverage)
         print(
             f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
             f"{state} in {result.steps} steps, {what}; coordination "
