@@ -23,7 +23,7 @@ def test_two_team_sizes_under_one_column_are_refused() -> None:
         {"scale": "small", "generated": {"seeds": [0]}},
         {"scale": "small", "generated": {"seeds": [1]}, "robots": 4},
     ]
-    with pytest.raises(ValueError, match="maps.0 and maps.1 share the column 'small'.*label"):
+    with pytest.raises(ValueError, match=r"maps\.0 and maps\.1 share the column 'small'.*label"):
         parse_experiment(_study(groups))
     with pytest.raises(ValueError, match="horizon"):
         parse_experiment(_study([groups[0], {**groups[0], "horizon": 7}]))
