@@ -124,3 +124,40 @@ def test_reference_coverage_prints_the_reference_metric(
     assert main(["run", "--planner", "greedy", "--no-progress", "--seed", "1"]) == 0
     line = capsys.readouterr().out
     assert "explored" in line and "reference" not in line
+
+
+def test_render_takes_the_team_spec_and_cell_size_run_takes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """With a safety distance of 3 the sampled starts differ from the default team's; render
+    must draw what run runs, on a map file loaded at the same cell size."""
+    from PIL import Image
+
+    walls = np.ones((120, 120), np.uint8) * 255
+    walls[2:118, 2:118] = 0
+    png = tmp_path / "hall.png"
+    Image.fromarray(255 - walls).save(png)  # black walls, white free space
+    common = ["--map", str(png), "--cell-size", "0.2", "--spec", "10,60,1,3", "--seed", "2"]
+    _, out = _json_run([*common, "--max-steps", "1"], capsys)
+    view = tmp_path / "view"
+    assert main(["render", *common, "--out", str(view)]) == 0
+    capsys.readouterr()
+    assert _rendered_positions(view) == out["starts"]
+    assert math.dist(*out["starts"]) >= 3
+    _, default = _json_run(["--map", str(png), "--cell-size", "0.2", "--seed", "2"], capsys)
+    assert default["starts"] != out["starts"]  # the spec changed them, so the test can fail
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["run", "--map", "x.npy", "--cell-size", "0"],
+        ["run", "--step-seconds", "-1"],
+        ["render", "--cell-size", "nan"],
+    ],
+)
+def test_non_positive_sizes_are_bad_input(
+    argv: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(argv) == 2
+    assert "must be a number > 0" in capsys.readouterr().err

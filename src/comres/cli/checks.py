@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
-__all__ = ["check_min", "check_output_dir", "one_line"]
+__all__ = ["check_min", "check_output_dir", "check_positive", "one_line"]
 
 
 def one_line(text: object) -> str:
@@ -17,6 +18,12 @@ def check_min(flag: str, value: int | None, minimum: int) -> None:
     """Raise ``ValueError`` when an integer option is given and below ``minimum``."""
     if value is not None and value < minimum:
         raise ValueError(f"{flag} must be >= {minimum}, got {value}")
+
+
+def check_positive(flag: str, value: float | None) -> None:
+    """Raise ``ValueError`` when a number option is given and not a finite number > 0."""
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{flag} must be a number > 0, got {value}")
 
 
 def check_output_dir(flag: str, path: Path | None) -> None:

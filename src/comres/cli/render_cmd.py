@@ -18,11 +18,16 @@ from typing import Any
 
 import numpy as np
 
-from comres.cli.checks import check_min, check_output_dir
+from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
-from comres.cli.scenario import starts_and_target
+from comres.cli.scenario import (
+    DEFAULT_CELL_SIZE,
+    load_map_world,
+    robot_spec,
+    starts_and_target,
+)
 from comres.perception.view import ABLATIONS, ViewSwitches
-from comres.planners.base import CoordinationInput, Plan, TaskSpec
+from comres.planners.base import CoordinationInput, Plan, RobotSpec, TaskSpec
 from comres.world.cells import Position
 from comres.world.world import World
 
@@ -59,6 +64,17 @@ def register(sub: Any) -> None:
     p.add_argument("--prior", default=None, help="natural-language prior (Key Initial Information)")
     add_prior_file_arguments(p)
     p.add_argument("--robots", type=int, default=None, help="team size (default: the scale's)")
+    p.add_argument(
+        "--cell-size", type=float, default=0.4, help="metres per cell for map files (as run)"
+    )
+    p.add_argument(
+        "--spec",
+        action="append",
+        type=robot_spec,
+        default=None,
+        metavar="RANGE,FOV_DEG,VMAX,DSAFE",
+        help="robot spec, as for comres run (repeat once per robot; one applies to all)",
+    )
     p.add_argument("--planner", default="greedy", help="planner that drives the run to --step")
     p.add_argument("--t-h", type=int, default=50, help="replanning horizon")
     p.add_argument("--long-side", type=int, default=768, help="map long side in pixels")
@@ -73,16 +89,31 @@ def register(sub: Any) -> None:
     p.set_defaults(func=_run)
 
 
-def load_world(scale: str | None, map_path: Path | None, seed: int, preset: str) -> World:
+def load_world(
+    scale: str | None,
+    map_path: Path | None,
+    seed: int,
+    preset: str,
+    cell_size: float = DEFAULT_CELL_SIZE,
+) -> World:
     """A generated building of ``scale`` (default small) or the world in ``map_path`` (loaded
-    as ``comres run`` loads it)."""
+    as ``comres run`` loads it, at ``cell_size`` metres per cell)."""
     if map_path is not None:
-        from comres.cli.scenario import load_map_world
-
-        return load_map_world(map_path)
+        return load_map_world(map_path, cell_size)
     from comres.world.generator import generate_building
 
     return generate_building(scale or "small", seed, preset=preset)
+
+
+def _team_specs(specs: Sequence[RobotSpec] | None, n: int | None) -> tuple[RobotSpec, ...] | None:
+    """One spec per robot: a single spec applies to all ``n``; a list must have ``n``."""
+    if not specs:
+        return None
+    if len(specs) == 1 and n is not None:
+        return tuple(specs) * n
+    if n is not None and len(specs) != n:
+        raise ValueError(f"--spec given {len(specs)} times for a team of {n} robots")
+    return tuple(specs)
 
 
 class _LastPlan:
@@ -104,11 +135,13 @@ def simulate_to_step(
     t_h: int = 50,
     starts: Sequence[Position] | None = None,
     target: Position | None = None,
+    specs: Sequence[RobotSpec] | None = None,
 ) -> tuple[Any, Plan | None]:
     """Run the simulator for ``step`` steps (fewer if the task completes first).
 
     ``starts`` and ``target`` default to the simulator's choice (see
-    :func:`comres.cli.scenario.starts_and_target` for what ``comres run`` picks).
+    :func:`comres.cli.scenario.starts_and_target` for what ``comres run`` picks); ``specs``
+    are the robots' specs (one per robot, or one for all; default specs when None).
 
     Returns
     -------
@@ -132,6 +165,7 @@ def simulate_to_step(
         max_steps=max(step, 1),
         starts=tuple(starts) if starts is not None else None,
         target=target,
+        specs=_team_specs(specs, n_robots),
     )
     sim = Simulator(world, make_planner(planner), cfg)
     last = _LastPlan()
@@ -151,6 +185,7 @@ def state_at_step(
     t_h: int = 50,
     starts: Sequence[Position] | None = None,
     target: Position | None = None,
+    specs: Sequence[RobotSpec] | None = None,
 ) -> tuple[CoordinationInput, Plan | None]:
     """Run the simulator for ``step`` steps and return the planner input at that step.
 
@@ -171,6 +206,7 @@ def state_at_step(
         t_h=t_h,
         starts=starts,
         target=target,
+        specs=specs,
     )
     return sim.coordination_input(), plan
 
@@ -206,12 +242,16 @@ def _run(args: argparse.Namespace) -> int:
     if args.long_side < 16:
         raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
     check_min("--robots", args.robots, 1)
+    check_positive("--cell-size", args.cell_size)
     check_output_dir("--out", args.out)
-    world = load_world(args.scale, args.map, args.seed, args.preset)
+    world = load_world(args.scale, args.map, args.seed, args.preset, args.cell_size)
     task = TaskSpec(kind=args.task, prior=args.prior, prior_regions=prior_regions_from_args(args))
     meta_n = world.meta.get("robots", 2)
     n = args.robots if args.robots is not None else int(meta_n)  # type: ignore[call-overload]
-    starts, target = starts_and_target(world, n, None, task=args.task, seed=args.seed)
+    if args.spec and len(args.spec) > 1 and args.robots is None:
+        n = len(args.spec)
+    specs = _team_specs(args.spec, n)
+    starts, target = starts_and_target(world, n, specs, task=args.task, seed=args.seed)
     inp, plan = state_at_step(
         world,
         args.step,
@@ -222,6 +262,7 @@ def _run(args: argparse.Namespace) -> int:
         t_h=args.t_h,
         starts=starts,
         target=target,
+        specs=specs,
     )
     switches: ViewSwitches = ABLATIONS[args.view]
     weights, guidance = (None, None) if args.no_grounding else ground_prior_for_view(inp, switches)

@@ -4,15 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 from typing import Any
 
-from comres.cli.checks import check_min, check_output_dir
+from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
-from comres.cli.scenario import load_map_world, starts_and_target
-from comres.planners.base import RobotSpec, TaskSpec
+from comres.cli.scenario import load_map_world, robot_spec, starts_and_target
+from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.reasoning.redact import redact
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
@@ -34,17 +33,6 @@ def parse_cell(text: str) -> tuple[int, int]:
         return (int(parts[0]), int(parts[1]))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected two integers ROW,COL, got {text!r}") from None
-
-
-def _robot_spec(text: str) -> RobotSpec:
-    parts = text.replace(" ", "").split(",")
-    if len(parts) != 4:
-        raise argparse.ArgumentTypeError(f"expected RANGE,FOV_DEG,VMAX,DSAFE, got {text!r}")
-    try:
-        rng_, fov, vmax, dsafe = float(parts[0]), float(parts[1]), int(parts[2]), float(parts[3])
-        return RobotSpec(sensor_range=rng_, fov=math.radians(fov), v_max=vmax, d_safe=dsafe)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"bad robot spec {text!r}: {exc}") from None
 
 
 def _planner_option(text: str) -> tuple[str, Any]:
@@ -89,7 +77,7 @@ def register(sub: Any) -> None:
     p.add_argument("--robots", type=int, default=None, help="team size (default: 2/4/6 by scale)")
     p.add_argument(
         "--spec",
-        type=_robot_spec,
+        type=robot_spec,
         action="append",
         default=None,
         metavar="RANGE,FOV_DEG,VMAX,DSAFE",
@@ -250,6 +238,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     for flag, value in (("--robots", args.robots), ("--max-steps", args.max_steps)):
         check_min(flag, value, 1)
+    check_positive("--cell-size", args.cell_size)
+    check_positive("--step-seconds", args.step_seconds)
     check_output_dir("--out", args.out)
     check_output_dir("--replay", args.replay)
     world, label = load_world(args)

@@ -3,6 +3,8 @@ is loaded and where the team starts and the target lies, so both show the same e
 
 from __future__ import annotations
 
+import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -11,10 +13,22 @@ from comres.planners.base import RobotSpec
 from comres.world.cells import Position
 from comres.world.world import World
 
-__all__ = ["load_map_world", "starts_and_target"]
+__all__ = ["load_map_world", "robot_spec", "starts_and_target"]
 
 #: Cell size at which a ``.npy`` array is taken cell for cell.
 DEFAULT_CELL_SIZE = 0.4
+
+
+def robot_spec(text: str) -> RobotSpec:
+    """A ``RANGE,FOV_DEG,VMAX,DSAFE`` option value as a :class:`RobotSpec`."""
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 4:
+        raise argparse.ArgumentTypeError(f"expected RANGE,FOV_DEG,VMAX,DSAFE, got {text!r}")
+    try:
+        rng_, fov, vmax, dsafe = float(parts[0]), float(parts[1]), int(parts[2]), float(parts[3])
+        return RobotSpec(sensor_range=rng_, fov=math.radians(fov), v_max=vmax, d_safe=dsafe)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"bad robot spec {text!r}: {exc}") from None
 
 
 def load_map_world(path: Path, cell_size: float = DEFAULT_CELL_SIZE) -> World:
