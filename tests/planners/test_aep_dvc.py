@@ -47,26 +47,55 @@ def test_occupied_blocks_and_unknown_does_not() -> None:
     assert half < g_free < full
 
 
+def _reference_loop_gain(grid: np.ndarray, r0: int, c0: int, sensor_range: int = 10) -> int:
+    """The reference code's ``compute_aep_gain_2d``, transcribed loop for loop: Python's
+    ``round`` (half to even) of the absolute sample, a cell met twice in a row counted once."""
+    h, w = grid.shape
+    per_ray = []
+    for k in range(9):
+        th = 2 * math.pi * k / 9
+        d_row, d_col = math.sin(th), math.cos(th)
+        seen, prev = 0, None
+        for t in range(sensor_range + 1):
+            r, c = round(r0 + t * d_row), round(c0 + t * d_col)
+            if not (0 <= r < h and 0 <= c < w) or grid[r, c] == OCCUPIED:
+                break
+            if (r, c) != prev and grid[r, c] == UNKNOWN:
+                seen += 1
+            prev = (r, c)
+        per_ray.append(seen)
+    window = round(FOV / (2 * math.pi) * 9)
+    return max(sum(per_ray[(i + j) % 9] for j in range(window)) for i in range(9))
+
+
 def test_reference_gain_counts_cells_on_two_adjacent_rays() -> None:
     table = ray_table("reference", 10.0, FOV)
     assert table.window == 2
     assert table.g_max == 20.0
     grid = _unknown_with_free_centre()
-    assert gains(grid, np.array([[20, 20]]), table)[0] == 20.0
+    # at (20, 20) one ray meets a cell on two samples in a row: 19, not 20 (reference rule)
+    assert gains(grid, np.array([[20, 20]]), table)[0] == _reference_loop_gain(grid, 20, 20)
+    assert gains(grid, np.array([[20, 20]]), table)[0] == 19.0
     # Ray 0 points along +col: samples (20, 21..30). A wall at (20, 24) leaves 3 unknown cells
-    # on ray 0; its neighbours (ray 1 at 40 deg, ray 8 at -40 deg) keep 10 each.
+    # on ray 0; its neighbours (ray 1 at 40 deg, ray 8 at -40 deg) keep theirs.
     grid[20, 24] = OCCUPIED
-    assert gains(grid, np.array([[20, 20]]), table)[0] == 20.0
+    assert gains(grid, np.array([[20, 20]]), table)[0] == 19.0
     grid[:, 21:] = FREE  # now the right side is known: rays 0, 1, 8 see little
-    g = gains(grid, np.array([[20, 20]]), table)[0]
-    offsets = table.offsets
-    rr, cc = 20 + offsets[..., 0], 20 + offsets[..., 1]
-    per_ray = [
-        len({(r, c) for r, c in zip(rr[k], cc[k], strict=True) if grid[r, c] == UNKNOWN})
-        for k in range(9)
-    ]
-    best = max(per_ray[k] + per_ray[(k + 1) % 9] for k in range(9))
-    assert g == best
+    assert gains(grid, np.array([[20, 20]]), table)[0] == _reference_loop_gain(grid, 20, 20)
+
+
+def test_reference_gain_rounds_like_the_reference_code_at_every_cell() -> None:
+    """Rounding the offsets instead of the absolute samples differs at about half the columns
+    (a half rounds to even, so its side depends on the cell); found by review."""
+    rng = np.random.default_rng(0)
+    table = ray_table("reference", 10.0, FOV)
+    for _ in range(60):
+        grid = rng.choice([FREE, OCCUPIED, UNKNOWN], size=(25, 31), p=[0.4, 0.1, 0.5])
+        grid = grid.astype(np.int8)
+        cells = np.argwhere(grid == FREE)[:12]
+        got = gains(grid, cells, table)
+        want = [_reference_loop_gain(grid, int(r), int(c)) for r, c in cells]
+        np.testing.assert_array_equal(got, want)
 
 
 # ---------------------------------------------------------------- DVC

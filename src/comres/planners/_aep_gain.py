@@ -4,10 +4,11 @@ Two estimators (aep-dvc-greedy.md):
 
 ``"reference"``
     The paper authors' adaptation: 9 rays at ``2 pi k / 9``, each sampled at ``t = 0..R`` with
-    step 1 (cell = round-half-even of the sample), stopped at the map edge or the first occupied
-    cell; a ray's value is the number of unknown cells it meets (a cell met on consecutive
-    samples counts once). The gain is the best cyclic sum over ``round(fov / 2 pi * 9)`` adjacent
-    rays (2 for the 60 degree FoV).
+    step 1 (cell = round-half-even of the sample's absolute position ``row0 + t sin(theta)``,
+    ``col0 + t cos(theta)``, as the reference code rounds), stopped at the map edge or the
+    first occupied cell; a ray's value is the number of unknown cells it meets (a cell met on
+    consecutive samples counts once). The gain is the best cyclic sum over
+    ``round(fov / 2 pi * 9)`` adjacent rays (2 for the 60 degree FoV).
 ``"area"``
     AEP's cubature in 2-D: rays every 5 degrees, samples ``r_j = j * 0.5`` for ``r_j < R``, each
     weighted by the exact annular-sector area ``((r_j + dr)^2 - r_j^2) / 2 * dtheta``; the gain
@@ -47,12 +48,17 @@ class RayTable:
         Number of adjacent rays in the field of view.
     g_max : float
         Largest possible gain (all samples unknown in the best window).
+    steps : (n_rays, n_samples, 2) ndarray of float64 or None
+        ``t * (sin theta, cos theta)`` when samples are rounded at their absolute position
+        (``"reference"``: the rounding of a half then depends on the candidate's cell, and so
+        do the repeats), else None (``offsets`` and ``weights`` hold for every cell).
     """
 
     offsets: np.ndarray
     weights: np.ndarray
     window: int
     g_max: float
+    steps: np.ndarray | None = None
 
 
 @lru_cache(maxsize=32)
@@ -89,8 +95,12 @@ def ray_table(kind: GainKind, sensor_range: float, fov: float) -> RayTable:
         window = max(1, round(fov / dtheta))
     else:
         raise ValueError(f"gain must be 'reference' or 'area', got {kind!r}")
-    d_row = np.rint(np.sin(theta)[:, None] * t[None, :]).astype(np.int64)
-    d_col = np.rint(np.cos(theta)[:, None] * t[None, :]).astype(np.int64)
+    # the sines and cosines of the reference code (math, not numpy: the same last bit)
+    sin = np.array([math.sin(float(a)) for a in theta])
+    cos = np.array([math.cos(float(a)) for a in theta])
+    steps = np.stack([t[None, :] * sin[:, None], t[None, :] * cos[:, None]], axis=2)
+    d_row = np.rint(steps[..., 0]).astype(np.int64)
+    d_col = np.rint(steps[..., 1]).astype(np.int64)
     offsets = np.stack([d_row, d_col], axis=2)
     weights = weights_base
     if kind == "reference":
@@ -102,7 +112,14 @@ def ray_table(kind: GainKind, sensor_range: float, fov: float) -> RayTable:
     g_max = float(_window_max(per_ray[None, :], min(window, n_rays))[0])
     offsets.setflags(write=False)
     weights.setflags(write=False)
-    return RayTable(offsets=offsets, weights=weights, window=min(window, n_rays), g_max=g_max)
+    steps.setflags(write=False)
+    return RayTable(
+        offsets=offsets,
+        weights=weights,
+        window=min(window, n_rays),
+        g_max=g_max,
+        steps=steps if kind == "reference" else None,
+    )
 
 
 def _window_max(per_ray: np.ndarray, window: int) -> np.ndarray:
@@ -140,8 +157,16 @@ def gains(
     if cells.shape[0] == 0:
         return np.zeros(0)
     h, w = grid.shape
-    rr = cells[:, 0, None, None] + table.offsets[None, :, :, 0]
-    cc = cells[:, 1, None, None] + table.offsets[None, :, :, 1]
+    weights = table.weights[None]
+    if table.steps is None:
+        rr = cells[:, 0, None, None] + table.offsets[None, :, :, 0]
+        cc = cells[:, 1, None, None] + table.offsets[None, :, :, 1]
+    else:  # round the absolute sample, then count a cell met on consecutive samples once
+        rr = np.rint(cells[:, 0, None, None] + table.steps[None, :, :, 0]).astype(np.int64)
+        cc = np.rint(cells[:, 1, None, None] + table.steps[None, :, :, 1]).astype(np.int64)
+        repeat = np.ones(rr.shape, dtype=bool)  # t = 0 is the candidate itself
+        repeat[..., 1:] = (rr[..., 1:] == rr[..., :-1]) & (cc[..., 1:] == cc[..., :-1])
+        weights = np.where(repeat, 0.0, 1.0)
     inside = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
     rr = np.clip(rr, 0, h - 1)
     cc = np.clip(cc, 0, w - 1)
@@ -150,5 +175,5 @@ def gains(
     hit = alive & (vals == UNKNOWN)
     if count_mask is not None:
         hit &= count_mask[rr, cc]
-    per_ray = (hit * table.weights[None]).sum(axis=2)
+    per_ray = (hit * weights).sum(axis=2)
     return _window_max(per_ray, table.window)
