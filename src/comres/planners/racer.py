@@ -138,7 +138,8 @@ class RacerCoordinator(Coordinator):
     cell_size : int
         Level-1 cell side in cells (10 = sensor range; RACER's ratio is about 1.1).
     k_cells : int, optional
-        Override the preset's frontier cells (``None`` = first coarse cell).
+        Override the preset's number of frontier cells (``None`` = the preset's: 3 cells of
+        the CVRP order for ``"paper"``, the first coarse cell for ``"racer"``).
     reorder_each_cycle : bool, optional
         Override the preset's re-ordering.
     capacity_ratio : float
