@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -85,3 +86,28 @@ def test_render_shows_a_structured_prior_without_text(tmp_path: Path) -> None:
     assert "'far end of the corridor': rows 27-32, cols 50-59 (weight up to 0.50)" in text
     assert "Red-tinted cells are where the spatial guidance suggests" in text
     assert (tmp_path / "r" / "map.png").read_bytes() != (tmp_path / "none" / "map.png").read_bytes()
+
+
+def test_render_writes_the_request_the_planner_sends(tmp_path: Path) -> None:
+    """map.png and prompt.txt are the planner's own request: no plan drawn unless asked, the
+    answer limits at the end, and in search no frontier list (the planner hides it)."""
+    from comres.cli.render_cmd import state_at_step
+    from comres.planners.comres_vlm import ComresPlanner
+    from comres.world.generator import generate_building
+
+    out = tmp_path / "v"
+    assert main(["render", "--scale", "small", "--step", "50", "--out", str(out)]) == 0
+    text = (out / "prompt.txt").read_text(encoding="utf-8")
+    inp, _ = state_at_step(generate_building("small", 0), 50)
+    req = ComresPlanner(view="full").build_request(inp)
+    assert text == req.text and (out / "map.png").read_bytes() == req.image_png
+    assert "1 to 8 waypoints" in text and "Small squares joined" not in text
+    assert re.search(r"Frontier \d+: \(", text)  # explore lists the frontiers
+    drawn = tmp_path / "p"
+    assert main(["render", "--scale", "small", "--step", "50", "--plan", "--out", str(drawn)]) == 0
+    assert "Small squares joined" in (drawn / "prompt.txt").read_text(encoding="utf-8")
+    assert (drawn / "map.png").read_bytes() != req.image_png
+    search = tmp_path / "s"
+    argv = ["render", "--task", "search", "--step", "50", "--out", str(search)]
+    assert main(argv) == 0
+    assert not re.search(r"Frontier \d+: \(", (search / "prompt.txt").read_text(encoding="utf-8"))

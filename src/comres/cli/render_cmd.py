@@ -2,10 +2,11 @@
 
 The state at step N is reached by running the simulator with the ``greedy`` planner (or
 ``--planner``) for N steps from the seeded start; step 0 is the initial state after the first
-sensing. The last plan issued before step N is drawn as waypoints unless ``--no-plan``. With
-the prior switch on and a ``--prior``, the prior is grounded as the COMRES planner does it
-(:func:`comres.reasoning.prior.ground_task_prior`): the weight overlay goes into the image and
-the guidance text into the prompt (``--no-grounding`` passes the prior verbatim only).
+sensing. The image and the text are built by the COMRES planner's own request builder
+(``ComresPlanner.build_request``) with the chosen view preset, so they are what it sends: the
+frontiers hidden in search, the prior grounded (weight overlay in the image, guidance in the
+text; ``--no-grounding`` passes the prior verbatim only) and the answer limits at the end. The
+last plan is drawn only with ``--plan``, as the planner's ``draw_last_plan`` option does.
 """
 
 from __future__ import annotations
@@ -16,8 +17,6 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.cli.scenario import (
@@ -26,13 +25,12 @@ from comres.cli.scenario import (
     robot_spec,
     starts_and_target,
 )
-from comres.perception.view import ABLATIONS, ViewSwitches
+from comres.perception.view import ABLATIONS
 from comres.planners.base import CoordinationInput, Plan, RobotSpec, TaskSpec
 from comres.world.cells import Position
 from comres.world.world import World
 
 __all__ = [
-    "ground_prior_for_view",
     "load_world",
     "register",
     "simulate_to_step",
@@ -79,7 +77,15 @@ def register(sub: Any) -> None:
     p.add_argument("--t-h", type=int, default=50, help="replanning horizon")
     p.add_argument("--long-side", type=int, default=768, help="map long side in pixels")
     p.add_argument("--palette", choices=("paper", "reference"), default="paper")
-    p.add_argument("--no-plan", action="store_true", help="do not draw the last plan")
+    plan_opt = p.add_mutually_exclusive_group()
+    plan_opt.add_argument(
+        "--plan",
+        action="store_true",
+        help="draw the last plan, as the planner's draw_last_plan option does (off by default)",
+    )
+    plan_opt.add_argument(
+        "--no-plan", action="store_true", help="do not draw the last plan (the default)"
+    )
     p.add_argument(
         "--no-grounding",
         action="store_true",
@@ -211,33 +217,33 @@ def state_at_step(
     return sim.coordination_input(), plan
 
 
-def ground_prior_for_view(
-    inp: CoordinationInput, switches: ViewSwitches
-) -> tuple[np.ndarray | None, str | None]:
-    """Grounded prior weights and guidance text, as the COMRES planner builds them.
+def _model_view(
+    inp: CoordinationInput, plan: Plan | None, args: argparse.Namespace
+) -> tuple[bytes, str]:
+    """The image and text the COMRES planner would send for ``inp``, built by the planner
+    itself (view preset, frontiers hidden in search, prior grounding, answer limits)."""
+    from comres.planners.comres_vlm import ComresPlanner
 
-    ``(None, None)`` when the prior switch is off, there is no prior, the grounding module is
-    missing, or the prior is not informative (uniform weights).
-    """
-    task = inp.task
-    if not switches.prior or not ((task.prior or "").strip() or task.prior_regions):
-        return None, None
-    try:
-        from comres.reasoning.prior import ground_task_prior
-    except ImportError:
-        return None, None
-    starts = inp.start_positions or tuple(r.position for r in inp.robots)
-    g = ground_task_prior(task, inp.global_map, starts)
-    for w in g.warnings:
-        print(f"note: prior: {w}")
-    if not g.informative:
-        return None, (g.guidance_text or None)
-    return g.weights, (g.guidance_text or None)
+    class _Verbatim(ComresPlanner):
+        def _ground(self, *a: Any, **k: Any) -> tuple[None, None]:
+            return None, None
+
+    cls = _Verbatim if args.no_grounding else ComresPlanner
+    planner = cls(
+        view=args.view, long_side_px=args.long_side, palette=args.palette, draw_last_plan=args.plan
+    )
+    planner.last_plan = plan if args.plan else None
+    notes: list[str] = []
+    req = planner.build_request(inp, notes)
+    for note in notes:
+        print(f"note: {note}")
+    if req.image_png is None:  # every preset shows the image; only a render error drops it
+        raise ValueError("the map could not be rendered: " + "; ".join(notes))
+    return req.image_png, req.text
 
 
 def _run(args: argparse.Namespace) -> int:
-    from comres.perception.prompt_text import build_prompt_text
-    from comres.perception.render import compute_layout, estimate_image_tokens, render_map_png
+    from comres.perception.render import compute_layout, estimate_image_tokens
 
     if args.long_side < 16:
         raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
@@ -264,24 +270,7 @@ def _run(args: argparse.Namespace) -> int:
         target=target,
         specs=specs,
     )
-    switches: ViewSwitches = ABLATIONS[args.view]
-    weights, guidance = (None, None) if args.no_grounding else ground_prior_for_view(inp, switches)
-    drawn = None if args.no_plan else plan
-    png = render_map_png(
-        inp,
-        switches,
-        long_side_px=args.long_side,
-        plan=drawn,
-        prior_weights=weights,
-        palette=args.palette,
-    )
-    text = build_prompt_text(
-        inp,
-        switches,
-        prior_guidance=guidance,
-        prior_overlay=weights is not None,
-        plan_drawn=drawn is not None,
-    )
+    png, text = _model_view(inp, plan, args)
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     (out / "map.png").write_bytes(png)
