@@ -161,3 +161,14 @@ def test_non_positive_sizes_are_bad_input(
 ) -> None:
     assert main(argv) == 2
     assert "must be a number > 0" in capsys.readouterr().err
+
+
+def test_wall_latency_with_a_cassette_says_replays_can_differ(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    cassette = tmp_path / "c.jsonl"
+    argv = ["run", "--no-progress", "--max-steps", "2", "--cassette", str(cassette)]
+    assert main([*argv, "--plan-latency", "wall"]) == 1
+    assert "can differ from its recording" in capsys.readouterr().err
+    assert main([*argv, "--plan-latency", "none"]) == 1
+    assert "can differ" not in capsys.readouterr().err

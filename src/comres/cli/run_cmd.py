@@ -286,6 +286,13 @@ def run(args: argparse.Namespace) -> int:
     )
     if prior or regions:
         _warn_about_prior(config, world, starts)
+    if args.plan_latency == "wall" and (args.backend == "replay" or args.cassette):
+        print(
+            "note: --plan-latency wall delays each plan by the planning time measured now, not"
+            " by the recorded one, so a replayed episode can differ from its recording (and"
+            " miss the cassette); record and replay with --plan-latency none to compare",
+            file=sys.stderr,
+        )
     from comres.simulation.episode import run_episode
 
     observer = None
