@@ -149,7 +149,7 @@ def test_parse_frontier_ids():
         ("I cannot help with that.", "no JSON object"),
         ('{"assignments": {"0": [[1, 2], [3', "no valid JSON"),  # truncated
         ('{"plan": [[1, 2]]}', 'no "assignments"'),
-        ('{"assignments": 5}', "must be a list"),
+        ('{"assignments": 5}', "must be an object"),
         ('{"assignments": {"0": "north", "1": []}}', "schema violation|no readable"),
         ('{"assignments": {"0": [["a", "b"]]}}', "no readable waypoint"),
         ('{"assignments": {}}', "no readable waypoint"),
@@ -158,6 +158,39 @@ def test_parse_frontier_ids():
 def test_parse_rejects_unusable_answers(text, match):
     with pytest.raises(AnswerFormatError, match=match):
         parse_answer(text)
+
+
+def test_parse_huge_numbers_are_answer_errors_not_crashes():
+    # int() refuses > 4300 digits with a plain ValueError, which used to escape the parser
+    huge = "9" * 5000
+    with pytest.raises(AnswerFormatError, match="no valid JSON"):
+        parse_answer('{"assignments": {"0": [[' + huge + ', 25]], "1": [[15, 15]]}}')
+    p = parse_answer('{"assignments": {"robot_' + huge + '": [[1, 2]], "1": [[4, 4]]}}')
+    assert p.waypoints == {1: [(4, 4)]} and p.dropped == 1
+
+
+@pytest.mark.parametrize("bad", ['"none"', "7", "true", '{"waypoints": "north"}'])
+def test_parse_a_non_list_entry_drops_only_that_robot(bad):
+    p = parse_answer('{"assignments": {"0": [[5, 25]], "1": %s}}' % bad)
+    assert p.waypoints == {0: [(5, 25)]}
+    assert p.dropped == 1
+    assert any(n.startswith("robot 1:") and "dropped" in n for n in p.notes)
+
+
+def test_parse_the_key_wins_over_an_inner_robot_id():
+    text = '{"assignments": {"0": {"robot_id": 1, "waypoints": [[5, 25]]}, "1": [[15, 15]]}}'
+    p = parse_answer(text)
+    assert p.waypoints == {0: [(5, 25)], 1: [(15, 15)]}
+    assert any("robot_id 1" in n and "key 0" in n for n in p.notes)
+
+
+@pytest.mark.parametrize("text", ['{"plan": [[1, 2]]}', '{"assignments": 5}'])
+def test_reask_feedback_quotes_the_keyed_shape(text):
+    with pytest.raises(AnswerFormatError) as ei:
+        parse_answer(text)
+    msg = str(ei.value)
+    assert '{"assignments": {"0": [[row, col], ...], "1": [[row, col], ...]}}' in msg
+    assert "rationale" not in msg and "robot_id" not in msg  # the strict schema forbids both
 
 
 def test_extract_prefers_the_answer_object_over_nested_ones():

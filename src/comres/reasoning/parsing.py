@@ -7,13 +7,16 @@ What real models send, and what this accepts:
   not first-``{``-to-last-``}`` slicing); trailing commas (removed, counted);
 * ``assignments`` as a list of ``{"robot_id": .., "waypoints": [..]}`` (the schema's shape) or as
   an object keyed by robot (the reference's shape, ``{"0": [[r, c], ...]}``);
-* robot keys ``0``, ``"0"``, ``"robot_0"``, ``"Robot 0"``, ``"R0"`` (normalised, counted);
+* robot keys ``0``, ``"0"``, ``"robot_0"``, ``"Robot 0"``, ``"R0"`` (normalised, counted); in
+  the keyed shape the key names the robot (an inner ``robot_id`` naming another is ignored,
+  with a note);
 * a top-level ``"frontier_ids": {"0": [3], ...}`` object (the schema's frontier-id mode);
 * a waypoint as ``[r, c]``, ``{"row": r, "col": c}`` (or ``"column"``; ``x``/``y`` keys are not
   accepted, the convention is row/col only) or the string ``"(r, c)"``; numbers as ints,
   integral floats or numeric strings (coerced, counted).
 
-A malformed waypoint or robot entry is dropped and counted; only that entry is lost. The whole
+A malformed waypoint or robot entry (say ``"1": "none"``) is dropped and counted; only that
+entry is lost. The whole
 answer is rejected (:class:`AnswerFormatError`, whose message is fed back to the model on a
 re-ask) when there is no JSON object, when the object has no usable ``assignments``, or when not
 a single waypoint or frontier id could be read. Grid checks are not done here: see
@@ -86,7 +89,7 @@ def _decode_objects(text: str) -> list[dict[str, Any]]:
     while pos != -1:
         try:
             obj, end = dec.raw_decode(text, pos)
-        except json.JSONDecodeError:
+        except ValueError:  # JSONDecodeError, or int() refusing a number of > 4300 digits
             pos = text.find("{", pos + 1)
             continue
         if isinstance(obj, dict):
@@ -166,7 +169,10 @@ def _robot_id(key: Any) -> tuple[int, bool] | None:
     if isinstance(key, str):
         m = _ROBOT_KEY.match(key)
         if m:
-            return int(m.group(1)), True
+            try:
+                return int(m.group(1)), True
+            except ValueError:  # more digits than int() converts
+                return None
     return None
 
 
@@ -185,20 +191,20 @@ class _Assignment(BaseModel):
         return [] if v is None else v
 
 
-class _Answer(BaseModel):
-    model_config = ConfigDict(extra="ignore")
-
-    assignments: list[_Assignment]
-    rationale: str | None = None
-
-    @field_validator("rationale", mode="before")
-    @classmethod
-    def _rationale_text(cls, v: Any) -> Any:
-        return v if v is None or isinstance(v, str) else json.dumps(v)
+#: The answer's shape as the schema and the prompt's example give it (quoted on a re-ask).
+KEYED_SHAPE = '{"assignments": {"0": [[row, col], ...], "1": [[row, col], ...]}}'
 
 
-def _normalise_assignments(obj: dict[str, Any]) -> Any:
-    """Bring the keyed (reference) shape into the list shape."""
+def _rationale_text(v: Any) -> str | None:
+    return v if v is None or isinstance(v, str) else json.dumps(v)
+
+
+def _normalise_assignments(obj: dict[str, Any], notes: list[str]) -> Any:
+    """Bring the keyed (reference) shape into the list shape.
+
+    An entry that is an object under a robot key keeps the key as its robot id: an inner
+    ``robot_id`` that names another robot is ignored, with a note.
+    """
     a = obj.get("assignments")
     if a is None:
         # Some models drop the wrapper and key robots at the top level.
@@ -209,7 +215,13 @@ def _normalise_assignments(obj: dict[str, Any]) -> Any:
         out = []
         for k, v in a.items():
             if isinstance(v, dict):
-                out.append({"robot_id": k, **v})
+                inner = v.get("robot_id")
+                if inner is not None and _robot_id(inner) != _robot_id(k):
+                    notes.append(
+                        f"robot {str(k)[:20]}: ignored the inner robot_id {str(inner)[:20]}; "
+                        f"the key {str(k)[:20]} names the robot"
+                    )
+                out.append({**v, "robot_id": k})
             else:
                 out.append({"robot_id": k, "waypoints": v})
         return out
@@ -260,34 +272,36 @@ def parse_answer(text: str) -> ParsedAnswer:
     out = ParsedAnswer(repaired_syntax=repairs)
     if repairs:
         out.notes.append("removed trailing commas")
-    shaped = dict(obj)
-    shaped["assignments"] = _normalise_assignments(obj)
-    if shaped["assignments"] is None:
+    shaped = _normalise_assignments(obj, out.notes)
+    if shaped is None:
         raise AnswerFormatError(
-            'the JSON object has no "assignments" field; expected '
-            '{"assignments": [{"robot_id": <id>, "waypoints": [[row, col], ...]}], '
-            '"rationale": <string or null>}'
+            f'the JSON object has no "assignments" field; expected {KEYED_SHAPE}: one key per '
+            "robot id, each waypoint an integer [row, col] pair"
         )
-    if not isinstance(shaped["assignments"], list):
-        raise AnswerFormatError('"assignments" must be a list of {"robot_id", "waypoints"} objects')
-    # Entries that are not objects are dropped individually before model validation.
-    entries = []
-    for e in shaped["assignments"]:
-        if isinstance(e, dict):
-            entries.append(e)
-        else:
+    if not isinstance(shaped, list):
+        raise AnswerFormatError(
+            f'"assignments" must be an object mapping each robot id to its waypoints: {KEYED_SHAPE}'
+        )
+    # Each entry is checked on its own: a bad one loses only that robot.
+    entries: list[_Assignment] = []
+    for e in shaped:
+        if not isinstance(e, dict):
             out.dropped += 1
             out.notes.append(f"dropped an assignment that is not an object: {str(e)[:40]}")
-    shaped["assignments"] = entries
-    try:
-        ans = _Answer.model_validate(shaped)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        loc = ".".join(str(p) for p in first["loc"])
-        raise AnswerFormatError(f"schema violation at {loc}: {first['msg']}") from None
-    out.rationale = ans.rationale
+            continue
+        try:
+            entries.append(_Assignment.model_validate(e))
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            loc = ".".join(str(p) for p in first["loc"])
+            out.dropped += 1
+            out.notes.append(
+                f"robot {str(e.get('robot_id'))[:20]}: dropped the entry ({loc}: {first['msg']}; "
+                f"got {str(e.get(loc, ''))[:30]!r})"
+            )
+    out.rationale = _rationale_text(obj.get("rationale"))
     readable = 0
-    for entry in ans.assignments:
+    for entry in entries:
         rid = _robot_id(entry.robot_id)
         if rid is None:
             out.dropped += 1
