@@ -18,13 +18,19 @@ from typing import Any
 
 @dataclass
 class Reply:
-    """One scripted answer: an HTTP status with a JSON (or raw) body, optionally delayed."""
+    """One scripted answer: an HTTP status with a JSON (or raw) body, optionally delayed.
+
+    ``content_type`` overrides the header (raw bodies default to text/plain); ``trickle`` sends
+    the body one byte at a time with that many seconds between bytes.
+    """
 
     status: int = 200
     body: Any = None
     raw: bytes | None = None
     delay: float = 0.0
     headers: dict[str, str] = field(default_factory=dict)
+    content_type: str | None = None
+    trickle: float = 0.0
 
 
 def completion(
@@ -104,12 +110,18 @@ class FakeOpenAI:
                 try:
                     self.send_response(reply.status)
                     ctype = "application/json" if reply.raw is None else "text/plain"
-                    self.send_header("Content-Type", ctype)
+                    self.send_header("Content-Type", reply.content_type or ctype)
                     self.send_header("Content-Length", str(len(data)))
                     for k, v in reply.headers.items():
                         self.send_header(k, v)
                     self.end_headers()
-                    self.wfile.write(data)
+                    if not reply.trickle:
+                        self.wfile.write(data)
+                    for i in range(len(data) if reply.trickle else 0):
+                        if fake._stop.wait(reply.trickle):
+                            break
+                        self.wfile.write(data[i : i + 1])
+                        self.wfile.flush()
                 except (BrokenPipeError, ConnectionResetError):  # the client timed out
                     pass
 
