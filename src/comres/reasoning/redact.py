@@ -14,7 +14,14 @@ from urllib.parse import urlsplit, urlunsplit
 
 __all__ = ["redact", "scrub", "strip_userinfo"]
 
-_KEY_PATTERN = re.compile(r"(sk-[A-Za-z0-9_\-*.]{4,}|Bearer\s+[A-Za-z0-9_\-*.]{8,})")
+# Key-shaped strings, each starting at a word start (so "risk-aware" is prose, not a key): an
+# OpenAI-style key (sk-, 20 or more key characters), its masked echo ("sk-ab***wxyz"), and a
+# bearer token of 8 or more characters.
+_KEY_PATTERN = re.compile(
+    r"(?<![A-Za-z0-9])sk-[A-Za-z0-9_-]{20,}"
+    r"|(?<![A-Za-z0-9])sk-[A-Za-z0-9_-]*\*{3,}[A-Za-z0-9_*-]*"
+    r"|(?<![A-Za-z0-9])Bearer\s+[A-Za-z0-9_\-.~+/=*]{7,}[A-Za-z0-9_\-~+/=*]"
+)
 _URL_WITH_USERINFO = re.compile(r"[A-Za-z][A-Za-z0-9+.\-]*://[^\s/@]+@")
 _SECRET_NAMES = frozenset(
     {"api_key", "apikey", "key", "token", "access_token", "auth_token", "bearer", "secret"}
@@ -23,7 +30,11 @@ _SECRET_NAMES = frozenset(
 
 
 def scrub(text: str, secret: str | None = None) -> str:
-    """``text`` with ``secret`` and anything shaped like an API key replaced by ``***``."""
+    """``text`` with ``secret`` and anything shaped like an API key replaced by ``***``.
+
+    Idempotent (``scrub(scrub(t)) == scrub(t)``), so text scrubbed once (a recorded answer)
+    is unchanged when scrubbed again (on replay, in a log).
+    """
     if secret:
         text = text.replace(secret, "***")
         if len(secret) > 12:  # masked echoes such as "sk-ab***wxyz" keep both ends
