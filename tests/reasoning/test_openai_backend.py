@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import json
+import time
 
 import pytest
 from fake_openai import Reply, completion, error
@@ -206,3 +207,47 @@ def test_scrub_and_detect():
     assert detect_server("http://gpu:8080/v1") == "llamacpp"
     assert detect_server("http://x:1234/v1") == "lmstudio"
     assert detect_server("http://x:9999/v1") == "generic"
+
+
+def test_a_key_echoed_in_the_answer_is_scrubbed(server, inp, monkeypatch):
+    secret = "local-vllm-token-7f3a9c2e1b"  # not shaped like sk-...: only the backend knows it
+    monkeypatch.setenv("OPENAI_API_KEY", secret)
+    server.push(
+        completion(f'{{"assignments": {{"0": [[1, 2]]}}}} you sent {secret}'),
+        completion(None, refusal=f"not with key {secret}"),
+    )
+    b = backend(server)
+    assert secret not in b.complete(request(inp)).text
+    assert secret not in (b.complete(request(inp)).refusal or "")
+
+
+def test_the_timeout_is_a_deadline_per_call(server, inp, key):
+    # one byte every 0.03 s: each read is quick, the whole body takes ~9 s
+    server.push(Reply(body=completion("{}").body, trickle=0.03), completion("{}"))
+    b = backend(server, timeout=0.5)
+    t0 = time.perf_counter()
+    with pytest.raises(TransientBackendError) as ei:
+        b.complete(request(inp))
+    assert time.perf_counter() - t0 < 1.5
+    assert ei.value.kind == "timeout" and "0.5 s" in str(ei.value)
+    assert b.complete(request(inp)).text == "{}"  # a fresh connection for the next call
+
+
+@pytest.mark.parametrize(
+    "raw",
+    [b"<html><body>502 bad gateway</body></html>", b'{"id": "x", "choices": "\xff\xfe"}'],
+    ids=["html", "not-utf8"],
+)
+def test_malformed_bodies_are_transient(server, inp, key, raw):
+    server.push(Reply(raw=raw, content_type="application/json"))
+    with pytest.raises(TransientBackendError) as ei:
+        backend(server).complete(request(inp))
+    assert ei.value.kind == "malformed"
+
+
+def test_junk_usage_keeps_the_answer(server, inp, key):
+    reply = completion("{}")
+    reply.body["usage"] = {"prompt_tokens": "n/a", "completion_tokens": None}
+    server.push(reply)
+    resp = backend(server).complete(request(inp))
+    assert resp.text == "{}" and (resp.tokens_in, resp.tokens_out) == (0, 0)

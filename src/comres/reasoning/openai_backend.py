@@ -7,13 +7,15 @@ validation error follow. The SDK's own retries are off (``max_retries=0``): the 
 by failure class.
 
 The API key is read from an environment variable (``OPENAI_API_KEY`` unless ``api_key_env``
-names another), never taken as an argument, and scrubbed from every error message. A missing
-key is a ``ValueError`` saying what to set; servers on a loopback address need none.
+names another), never taken as an argument, and scrubbed from every error message and answer.
+A missing key is a ``ValueError`` saying what to set; servers on a loopback address need none.
+``timeout`` is a wall-clock deadline per call (:mod:`comres.reasoning.deadline`), not per read.
 """
 
 from __future__ import annotations
 
 import base64
+import functools
 import ipaddress
 import os
 import re
@@ -32,6 +34,7 @@ from comres.reasoning.backend import (
     TransientBackendError,
     register_backend,
 )
+from comres.reasoning.deadline import DeadlineExceeded, call_with_deadline
 from comres.reasoning.redact import scrub, strip_userinfo
 from comres.reasoning.schema import response_format as schema_response_format
 
@@ -102,6 +105,16 @@ def detect_server(base_url: str | None) -> str:
     )
 
 
+def _count(value: Any) -> int:
+    """A token count as reported, 0 when it is missing or unreadable (``"n/a"``, null)."""
+    if isinstance(value, bool):
+        return 0
+    try:
+        return max(0, int(value or 0))
+    except (TypeError, ValueError, OverflowError):
+        return 0
+
+
 def _retry_after(exc: Any) -> float | None:
     resp = getattr(exc, "response", None)
     headers = getattr(resp, "headers", None)
@@ -133,7 +146,8 @@ class OpenAIBackend(Backend):
     image_detail : {"high", "low", "auto"}
         ``detail`` of the image part (paper/reference: high).
     timeout : float
-        Seconds per HTTP request.
+        Wall-clock seconds per HTTP call (connect, send, wait and read together): a call still
+        running then is abandoned, its connection closed, and it counts as a timeout.
     server : str or None
         Row of :data:`SERVER_PROFILES`; ``None`` detects it from ``base_url``.
     response_format : {"auto", "json_schema", "json_object", "none"}
@@ -213,7 +227,9 @@ class OpenAIBackend(Backend):
                 "need none)"
             )
         self._key = key or "not-needed"
+        self._secret = key or None  # what answers are scrubbed of ("not-needed" is no secret)
         self._client = client
+        self._owns_client = client is None
         self.downgrades: list[str] = []
         self._refresh_capabilities()
 
@@ -339,7 +355,16 @@ class OpenAIBackend(Backend):
             params = self._params(messages, schema, max_tokens, temperature)
             t0 = time.perf_counter()
             try:
-                resp = client.chat.completions.create(**params)
+                resp = call_with_deadline(
+                    functools.partial(client.chat.completions.create, **params),
+                    self.timeout,
+                    on_expiry=self._drop_client,
+                )
+            except DeadlineExceeded:
+                raise TransientBackendError(
+                    f"request timed out after {self.timeout:g} s (deadline per call)",
+                    kind="timeout",
+                ) from None
             except openai.BadRequestError as exc:
                 msg = scrub(str(exc), self._key)
                 low = msg.lower()
@@ -399,15 +424,23 @@ class OpenAIBackend(Backend):
                         kind="server",
                     ) from None
                 raise FatalBackendError(f"HTTP {code}: {msg}") from None
-            except openai.APIError as exc:  # malformed body and other protocol errors
+            except (openai.APIError, ValueError) as exc:
+                # malformed body: a protocol error, HTML or non-UTF-8 bytes under a JSON type
                 raise TransientBackendError(
-                    f"unusable response: {scrub(str(exc), self._key)}", kind="malformed"
+                    f"unusable response: {type(exc).__name__}: {scrub(str(exc), self._key)}",
+                    kind="malformed",
                 ) from None
             latency = time.perf_counter() - t0
             return self._to_response(resp, latency)
 
-    @staticmethod
-    def _to_response(resp: Any, latency: float) -> ModelResponse:
+    def _drop_client(self) -> None:
+        """Close the client of a call past its deadline; the next call opens a new one."""
+        if self._owns_client:
+            client, self._client = self._client, None
+            if client is not None:
+                client.close()
+
+    def _to_response(self, resp: Any, latency: float) -> ModelResponse:
         choices = getattr(resp, "choices", None) or []
         if not isinstance(choices, list) or not choices:
             raise TransientBackendError("the server returned no choices", kind="malformed")
@@ -416,7 +449,10 @@ class OpenAIBackend(Backend):
         text = getattr(msg, "content", None) or ""
         if not isinstance(text, str):
             text = str(text)
+        text = scrub(text, self._secret)  # an answer may echo the key
         refusal = getattr(msg, "refusal", None) or None
+        if refusal:
+            refusal = scrub(str(refusal), self._secret)
         raw_finish = str(getattr(choice, "finish_reason", None) or "stop")
         if refusal:
             finish = "refusal"
@@ -428,9 +464,9 @@ class OpenAIBackend(Backend):
         return ModelResponse(
             text=text,
             finish_reason=finish,
-            tokens_in=int(getattr(usage, "prompt_tokens", 0) or 0),
-            tokens_out=int(getattr(usage, "completion_tokens", 0) or 0),
+            tokens_in=_count(getattr(usage, "prompt_tokens", 0)),
+            tokens_out=_count(getattr(usage, "completion_tokens", 0)),
             latency_seconds=latency,
-            refusal=str(refusal) if refusal else None,
-            model=str(getattr(resp, "model", "") or ""),
+            refusal=refusal or None,
+            model=scrub(str(getattr(resp, "model", "") or ""), self._secret),
         )
