@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from fake_openai import completion, error
+from fake_openai import Reply, completion, error
 
 from comres.cli.main import main
 
@@ -69,3 +69,28 @@ def test_help(capsys, flag):
     with pytest.raises(SystemExit):
         main(["check-backend", flag])
     assert "capability table" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("answer", "seen"),
+    [
+        ("The image is a solid red square.", "yes"),
+        ('{"colour": "red", "code": 7321}', "yes"),
+        ("The image is rendered as a plain square.", "unclear"),  # "red" inside "rendered"
+        ("It is not red; I cannot see an image.", "unclear"),
+        ("I don't see any image.", "unclear"),
+        ("The picture is bluish green.", "no"),
+        ("Reddish? Hard to say.", "unclear"),
+    ],
+)
+def test_images_judged_by_whole_words(server, capsys, answer, seen):
+    server.push(completion(answer))
+    code, out, _ = run(capsys, "--base-url", server.base_url, "--json")
+    assert code == 0 and json.loads(out)["images"] == seen
+
+
+def test_a_malformed_body_is_a_failed_request_exit_1(server, capsys):
+    server.push(Reply(raw=b"\xff\xfe<html>", content_type="application/json"))
+    code, out, _ = run(capsys, "--base-url", server.base_url)
+    assert code == 1
+    assert "request: FAILED" in out and "unusable response" in out

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import io
 import json
+import re
 from typing import Any
 
 __all__ = ["PROBE_CODE", "probe_backend", "register"]
@@ -98,12 +99,33 @@ def probe_backend(backend: Any, *, max_tokens: int = 64) -> dict[str, Any]:
     )
     report["schema_enforced"] = bool(enforced)
     colour = obj.get("colour") if isinstance(obj, dict) else None
-    low = text.lower()
-    if colour == "red" or (colour is None and "red" in low):
-        report["images"] = "yes"
-    elif colour in ("green", "blue") or any(c in low for c in ("green", "blue", "black", "white")):
-        report["images"] = "no"
+    report["images"] = _images_seen(colour, text)
     return report
+
+
+_OTHER_COLOURS = frozenset({"green", "blue", "black", "white", "yellow", "grey", "gray"})
+_NEGATIONS = frozenset({"no", "not", "cannot", "unable", "without", "never", "neither", "nor"})
+
+
+def _images_seen(colour: Any, text: str) -> str:
+    """Whether the answer named the probe's red: ``"yes"``, ``"no"`` or ``"unclear"``.
+
+    The schema's ``colour`` decides when present; prose is judged by whole words (``red`` in
+    "rendered" does not count), and a negation ("not red", "I can't see") makes it unclear.
+    """
+    if colour == "red":
+        return "yes"
+    if colour in ("green", "blue"):
+        return "no"
+    words = set(re.findall(r"[a-z]+(?:'[a-z]+)?", text.lower().replace("\u2019", "'")))
+    if words & _NEGATIONS or any(w.endswith("n't") for w in words):
+        return "unclear"
+    red, other = "red" in words, bool(words & _OTHER_COLOURS)
+    if red and not other:
+        return "yes"
+    if other and not red:
+        return "no"
+    return "unclear"
 
 
 def _yn(v: Any) -> str:
