@@ -382,3 +382,94 @@ def test_cli_run_stops_with_one_line_on_a_rejected_key(server, monkeypatch, caps
     assert len(err.splitlines()) == 1 and "rejected the credentials" in err
     assert KEY not in err and KEY[-8:] not in err
     assert len(server.requests) == 1  # no retry on an auth error
+
+
+def test_any_parser_exception_is_an_invalid_answer_not_a_crash(server, waits, monkeypatch):
+    import comres.planners.comres_vlm as mod
+
+    real = mod.parse_answer
+    calls = []
+
+    def flaky(text):
+        calls.append(text)
+        if len(calls) == 1:
+            raise ValueError("Exceeds the limit (4300 digits) for integer string conversion")
+        return real(text)
+
+    monkeypatch.setattr(mod, "parse_answer", flaky)
+    _, out = plan_once(server, waits, completion("first"), completion(GOOD_TEXT))
+    assert out.waypoints == expected_good()
+    assert out.diagnostics.attempts == 2
+    assert any("attempt 1: invalid" in n and "ValueError" in n for n in out.diagnostics.notes)
+    assert "could not be parsed" in server.requests[1]["messages"][-1]["content"]
+
+
+def test_a_huge_number_in_the_answer_is_reasked(server, waits):
+    huge = '{"assignments": {"0": [[' + "9" * 5000 + ', 25]], "1": [[15, 15]]}}'
+    _, out = plan_once(server, waits, completion(huge), completion(GOOD_TEXT))
+    assert out.waypoints == expected_good() and out.diagnostics.attempts == 2
+
+
+def _record_and_replay(server, waits, tmp_path, *replies, **kw):
+    cassette = tmp_path / "c.jsonl"
+    p, live = plan_once(server, waits, *replies, cassette=cassette, **kw)
+    p.close()
+    rep = ComresPlanner(backend="replay", cassette=cassette, sleep=waits.append, **kw)
+    return cassette, live, rep.plan(tiny_input()), rep
+
+
+def test_replay_reproduces_an_answer_with_key_like_words(server, waits, tmp_path):
+    # "risk-aware" used to be scrubbed to "ri***" in the cassette only, so the re-ask's key
+    # (built from the previous answer) differed on replay
+    first = completion("A risk-aware plan: robot 0 takes the task-sk-like corridor.")
+    cassette, live, again, rep = _record_and_replay(
+        server, waits, tmp_path, first, completion(GOOD_TEXT)
+    )
+    assert live.waypoints == again.waypoints == expected_good()
+    assert again.diagnostics.notes == live.diagnostics.notes
+    assert "risk-aware" in cassette.read_text() and rep.backend.remaining() == 0
+
+
+def test_replayed_notes_are_the_recorded_ones(server, waits, tmp_path, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", KEY)
+    replies = (error(500, "boom"), error(429, "slow", **{"retry-after": "2"}), completion("?"))
+    _, live, again, _ = _record_and_replay(server, waits, tmp_path, *replies, completion(GOOD_TEXT))
+    assert waits[:2] == [1.0, 2.0] and waits[2:] == []  # the replay does not wait
+    notes = live.diagnostics.notes
+    assert any("waited 1.00 s" in n for n in notes) and any("waited 2.00 s" in n for n in notes)
+    assert again.diagnostics.notes == notes
+
+
+def test_replayed_notes_of_another_backend_error(tmp_path, waits):
+    from comres.reasoning.backend import Backend, ModelResponse
+
+    class Broken(Backend):
+        name = "broken"
+
+        def __init__(self):
+            self.n = 0
+
+        def complete(self, req):
+            self.n += 1
+            if self.n == 1:
+                raise RuntimeError("socket went away")
+            return ModelResponse(GOOD_TEXT)
+
+    cassette = tmp_path / "c.jsonl"
+    live = ComresPlanner(backend=Broken(), cassette=cassette).plan(tiny_input())
+    again = ComresPlanner(backend="replay", cassette=cassette).plan(tiny_input())
+    assert any("RuntimeError: socket went away" in n for n in live.diagnostics.notes)
+    assert again.diagnostics.notes == live.diagnostics.notes
+
+
+def test_an_echoed_key_or_a_lone_surrogate_in_the_answer(server, waits, tmp_path, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", KEY)
+    text = json.dumps({"assignments": GOOD, "rationale": f"key {KEY} \udc80"}, ensure_ascii=False)
+    cassette, live, again, _ = _record_and_replay(server, waits, tmp_path, completion(text))
+    assert live.waypoints == again.waypoints == expected_good()
+    assert live.diagnostics.attempts == 1 and live.diagnostics.fallbacks == 0
+    raw = cassette.read_bytes()
+    assert KEY.encode() not in raw and b"TESTKEY" not in raw
+    assert KEY not in (live.diagnostics.answer or "")
+    assert again.diagnostics.notes == live.diagnostics.notes
+    assert again.diagnostics.answer == live.diagnostics.answer

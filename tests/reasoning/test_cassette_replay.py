@@ -13,10 +13,12 @@ from comres.perception.view import ViewSwitches
 from comres.reasoning.backend import (
     Backend,
     BackendCapabilities,
+    BackendError,
     FatalBackendError,
     ModelRequest,
     ModelResponse,
     TransientBackendError,
+    error_type,
     make_backend,
 )
 from comres.reasoning.replay import RecordingBackend, ReplayBackend, request_key
@@ -126,3 +128,50 @@ def test_bad_cassettes(tmp_path):
     p.write_text("not json\n")
     with pytest.raises(ValueError, match="line 1"):
         ReplayBackend(p)
+
+
+def test_a_lone_surrogate_is_recorded_and_replayed(tmp_path):
+    path = tmp_path / "c.jsonl"
+    ok = ModelResponse('{"assignments": {"0": [[1, 2]]}, "rationale": "\udc80"}')
+    rec = RecordingBackend(Scripted([ok]), path)
+    assert rec.complete(req()) is ok and rec.take_notes() == []
+    assert path.read_bytes().isascii()
+    assert make_backend("replay", cassette=path).complete(req()).text == ok.text
+
+
+def test_a_recording_failure_never_replaces_the_answer(tmp_path):
+    path = tmp_path / "c.jsonl"
+    ok = ModelResponse("{}")
+    rec = RecordingBackend(Scripted([ok, TransientBackendError("slow", kind="rate_limit")]), path)
+    path.unlink()
+    path.mkdir()  # every write now fails
+    assert rec.complete(req()) is ok
+    notes = rec.take_notes()  # the image and the exchange
+    assert len(notes) == 2 and all("recording to" in n and "failed" in n for n in notes)
+    assert rec.take_notes() == []
+    with pytest.raises(TransientBackendError, match=r"^slow$"):  # the backend's own error
+        rec.complete(req(attempt=2))
+
+
+def test_replayed_errors_carry_the_recorded_message_and_type(tmp_path):
+    path = tmp_path / "c.jsonl"
+    errors = [TransientBackendError("slow down", kind="rate_limit"), RuntimeError("went away")]
+    rec = RecordingBackend(Scripted(errors), path)
+    for k, exc in enumerate(errors, 1):
+        with pytest.raises(type(exc)):
+            rec.complete(req(attempt=k))
+    rep = make_backend("replay", cassette=path)
+    with pytest.raises(TransientBackendError) as t:
+        rep.complete(req(attempt=1))
+    assert str(t.value) == "slow down"
+    with pytest.raises(BackendError) as e:
+        rep.complete(req(attempt=2))
+    assert str(e.value) == "went away" and error_type(e.value) == "RuntimeError"
+
+
+def test_recorded_answers_are_returned_as_stored(tmp_path):
+    path = tmp_path / "c.jsonl"
+    answer = ModelResponse("use sk-abcdefghijklmnopqrstuvwxyz0123 for a risk-aware plan")
+    got = RecordingBackend(Scripted([answer]), path).complete(req())
+    assert got.text == "use *** for a risk-aware plan"
+    assert make_backend("replay", cassette=path).complete(req()).text == got.text

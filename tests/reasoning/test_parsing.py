@@ -171,7 +171,7 @@ def test_parse_huge_numbers_are_answer_errors_not_crashes():
 
 @pytest.mark.parametrize("bad", ['"none"', "7", "true", '{"waypoints": "north"}'])
 def test_parse_a_non_list_entry_drops_only_that_robot(bad):
-    p = parse_answer('{"assignments": {"0": [[5, 25]], "1": %s}}' % bad)
+    p = parse_answer('{"assignments": {"0": [[5, 25]], "1": ' + bad + "}}")
     assert p.waypoints == {0: [(5, 25)]}
     assert p.dropped == 1
     assert any(n.startswith("robot 1:") and "dropped" in n for n in p.notes)

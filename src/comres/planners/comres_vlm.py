@@ -47,9 +47,11 @@ from comres.reasoning.backend import (
     ModelRequest,
     ModelResponse,
     TransientBackendError,
+    error_type,
     make_backend,
 )
 from comres.reasoning.parsing import AnswerFormatError, ParsedAnswer, parse_answer
+from comres.reasoning.redact import scrub
 from comres.reasoning.replay import png_size
 from comres.reasoning.schema import DEFAULT_MAX_WAYPOINTS, answer_instruction, answer_schema
 from comres.reasoning.validate import summary, validate_plan
@@ -75,6 +77,7 @@ class AttemptRecord:
     answer: str | None = None
     waited_seconds: float = 0.0
     model: str = ""
+    backend_notes: list[str] = field(default_factory=list)
 
     def note(self) -> str:
         """One line for the plan's notes."""
@@ -382,13 +385,12 @@ class ComresPlanner(Coordinator):
 
     # -- the query loop -------------------------------------------------------------------
     def _wait(self, k: int, exc: TransientBackendError) -> float:
-        if getattr(self.backend, "name", "") == "replay":
-            return 0.0  # a recorded error: the wait already happened when it was recorded
         if exc.retry_after is not None:
             delay = min(self.backoff_cap, max(0.0, float(exc.retry_after)))
         else:
             delay = min(self.backoff_cap, self.backoff_base * 2 ** (k - 1))
-        if delay > 0:
+        # A replayed error reports the recorded wait but does not sleep: it already happened.
+        if delay > 0 and getattr(self.backend, "name", "") != "replay":
             self.sleep(delay)
         return delay
 
@@ -406,22 +408,24 @@ class ComresPlanner(Coordinator):
             try:
                 resp: ModelResponse = self.backend.complete(req)
             except TransientBackendError as exc:
-                rec.outcome, rec.detail = "transient", f"{exc.kind}: {exc}"
+                rec.outcome, rec.detail = "transient", f"{exc.kind}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 n_transient += 1
                 if not last:
                     rec.waited_seconds = self._wait(n_transient, exc)
                 continue
             except FatalBackendError as exc:
-                rec.outcome, rec.detail = "fatal", f"{exc.kind}: {exc}"
+                rec.outcome, rec.detail = "fatal", f"{exc.kind}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 if exc.stop_run and self.on_config_error == "raise":
                     raise
                 break
             except Exception as exc:  # a broken backend must not crash the episode
-                rec.outcome, rec.detail = "error", f"{type(exc).__name__}: {exc}"
+                rec.outcome, rec.detail = "error", f"{error_type(exc)}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 break
+            finally:
+                rec.backend_notes = self.backend.take_notes()
             rec.tokens_in, rec.tokens_out = int(resp.tokens_in), int(resp.tokens_out)
             rec.latency_seconds = float(resp.latency_seconds) or (time.perf_counter() - t0)
             rec.answer = resp.text
@@ -454,6 +458,11 @@ class ComresPlanner(Coordinator):
             except AnswerFormatError as exc:
                 rec.outcome, rec.detail = "invalid", str(exc)
                 req = replace(req, feedback=str(exc), previous_answer=resp.text or None)
+                continue
+            except Exception as exc:  # a parser bug must not crash the episode either
+                rec.outcome = "invalid"
+                rec.detail = f"the answer could not be parsed ({type(exc).__name__}: {exc})"[:300]
+                req = replace(req, feedback=rec.detail, previous_answer=resp.text or None)
                 continue
             rec.outcome = "ok"
             out.parsed = parsed
@@ -495,6 +504,7 @@ class ComresPlanner(Coordinator):
         diag.answer = answered[-1].answer if answered else None
         for a in outcome.attempts:
             diag.notes.append(a.note())
+            diag.notes.extend(f"attempt {a.attempt}: {n}" for n in a.backend_notes)
             if a.answer is not None and a is not answered[-1]:
                 diag.notes.append(f"attempt {a.attempt} answer: {a.answer[:_ANSWER_NOTE_CHARS]}")
         if outcome.parsed is not None:

@@ -48,6 +48,7 @@ __all__ = [
     "ModelResponse",
     "TransientBackendError",
     "available_backends",
+    "error_type",
     "make_backend",
     "register_backend",
 ]
@@ -191,7 +192,20 @@ class BackendCapabilities:
 
 
 class BackendError(Exception):
-    """A backend call failed. Messages never contain credentials."""
+    """A backend call failed. Messages never contain credentials.
+
+    Attributes
+    ----------
+    recorded_type : str or None
+        Type name of the original error when this one is replayed from a cassette.
+    """
+
+    recorded_type: str | None = None
+
+
+def error_type(exc: BaseException) -> str:
+    """Type name of ``exc`` for notes (a replayed error keeps the recorded one)."""
+    return str(getattr(exc, "recorded_type", None) or type(exc).__name__)
 
 
 class TransientBackendError(BackendError):
@@ -275,6 +289,10 @@ class Backend(ABC):
 
     def close(self) -> None:  # noqa: B027 - optional hook, default no-op
         """Release resources (files, connections). Default: nothing."""
+
+    def take_notes(self) -> list[str]:
+        """Notes about the last call for the plan's diagnostics, then cleared. Default: none."""
+        return []
 
 
 _BACKENDS: dict[str, Callable[..., Backend]] = {}

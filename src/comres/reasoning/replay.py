@@ -18,7 +18,8 @@ the PNG bytes, so a font or library change does not break replay; the PNG's own 
 beside it for audit. Backend name and model are in the header, not in the key. A key recorded
 several times is replayed in recording order. Nothing credential-like is ever written: backends
 describe themselves without keys and every message passes through
-:func:`comres.reasoning.openai_backend.scrub`.
+:func:`comres.reasoning.redact.scrub` (answers too: the planner gets the answer as stored, so a
+replay sees what the recorded run saw). Lines are written with ASCII escapes.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ import hashlib
 import json
 import struct
 from collections import defaultdict, deque
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -42,8 +44,10 @@ from comres.reasoning.backend import (
     ModelRequest,
     ModelResponse,
     TransientBackendError,
+    error_type,
     register_backend,
 )
+from comres.reasoning.redact import scrub
 
 __all__ = ["CASSETTE_VERSION", "RecordingBackend", "ReplayBackend", "png_size", "request_key"]
 
@@ -95,13 +99,12 @@ def request_key(req: ModelRequest) -> str:
 
 
 def _clean(text: str) -> str:
-    from comres.reasoning.openai_backend import scrub
-
     return scrub(text)
 
 
 def _error_record(exc: BaseException) -> dict[str, Any]:
-    rec: dict[str, Any] = {"message": _clean(f"{type(exc).__name__}: {exc}")}
+    # The message as the planner notes it (str(exc)); the type name beside it.
+    rec: dict[str, Any] = {"message": _clean(str(exc)), "type": error_type(exc)}
     if isinstance(exc, TransientBackendError):
         rec.update({"class": "transient", "kind": exc.kind, "retry_after": exc.retry_after})
     elif isinstance(exc, FatalBackendError):
@@ -123,7 +126,9 @@ def _raise_recorded(rec: dict[str, Any]) -> None:
         if rec.get("stop_run"):
             raise BackendConfigError(msg, kind=kind)
         raise FatalBackendError(msg, kind=kind)
-    raise BackendError(msg)
+    err = BackendError(msg)
+    err.recorded_type = str(rec["type"]) if rec.get("type") else None
+    raise err
 
 
 class RecordingBackend(Backend):
@@ -145,6 +150,7 @@ class RecordingBackend(Backend):
         self.path.parent.mkdir(parents=True, exist_ok=True)
         new = not self.path.exists() or self.path.stat().st_size == 0
         self._images: set[str] = set()
+        self._notes: list[str] = []
         if not new:
             for rec in _read_lines(self.path):
                 if rec.get("type") == "image":
@@ -161,8 +167,29 @@ class RecordingBackend(Backend):
 
     def _write(self, rec: dict[str, Any]) -> None:
         # Opened per record: nothing is lost if the run is killed, no handle is left open.
+        # ASCII escapes: any string (a lone surrogate too) is written and read back unchanged.
+        line = json.dumps(rec, sort_keys=True, ensure_ascii=True) + "\n"
         with self.path.open("a", encoding="utf-8") as fh:
-            fh.write(json.dumps(rec, sort_keys=True, ensure_ascii=False) + "\n")
+            fh.write(line)
+
+    def _try_write(self, rec: dict[str, Any]) -> bool:
+        """Write ``rec``; a failure becomes a note, never an exception of the call."""
+        try:
+            self._write(rec)
+        except Exception as exc:
+            self._notes.append(
+                _clean(
+                    f"recording to {self.path} failed ({type(exc).__name__}: {exc}); the "
+                    "exchange is missing from the cassette"
+                )
+            )
+            return False
+        return True
+
+    def take_notes(self) -> list[str]:
+        """Recording failures of the last call (then cleared)."""
+        notes, self._notes = self._notes, []
+        return notes
 
     def describe(self) -> dict[str, Any]:
         """The inner backend's description plus the cassette path."""
@@ -171,41 +198,46 @@ class RecordingBackend(Backend):
         return d
 
     def complete(self, req: ModelRequest) -> ModelResponse:
-        """Forward to the inner backend and record the answer or the error."""
+        """Forward to the inner backend and record the answer or the error.
+
+        The answer is returned as it is stored (scrubbed), so the live run and its replay see
+        the same text. A failure to write is a note (:meth:`take_notes`), never an error.
+        """
         key = request_key(req)
         img_hash = None
         if req.image_png is not None:
             img_hash = hashlib.sha256(req.image_png).hexdigest()
             if img_hash not in self._images:
-                self._images.add(img_hash)
-                self._write(
-                    {
-                        "type": "image",
-                        "sha256": img_hash,
-                        "png_base64": base64.b64encode(req.image_png).decode("ascii"),
-                    }
-                )
-        canon = _canonical_request(req)
+                image = {
+                    "type": "image",
+                    "sha256": img_hash,
+                    "png_base64": base64.b64encode(req.image_png).decode("ascii"),
+                }
+                if self._try_write(image):
+                    self._images.add(img_hash)
         rec: dict[str, Any] = {
             "type": "exchange",
             "key": key,
             "step": int(req.inp.step),
             "image_sha256": img_hash,
-            "request": canon,
+            "request": _scrub_strings(_canonical_request(req)),
         }
         try:
             resp = self.inner.complete(req)
         except Exception as exc:  # every failure, so a replay meets the same one
             rec["error"] = _error_record(exc)
-            self._write(rec)
+            self._try_write(rec)
             raise
         out = resp.to_dict()
         out["text"] = _clean(out["text"])
+        out["model"] = _clean(out["model"])
         if out.get("refusal"):
             out["refusal"] = _clean(str(out["refusal"]))
         rec["response"] = out
-        self._write(rec)
-        return resp
+        self._try_write(rec)
+        if out == resp.to_dict():
+            return resp
+        return replace(resp, text=out["text"], model=out["model"], refusal=out["refusal"])
 
     def close(self) -> None:
         """Close the inner backend (the cassette is closed after every record)."""
@@ -221,6 +253,17 @@ def _scrub_obj(obj: Any) -> Any:
         }
     if isinstance(obj, list | tuple):
         return [_scrub_obj(v) for v in obj]
+    return obj
+
+
+def _scrub_strings(obj: Any) -> Any:
+    """Every string of a JSON-like value scrubbed; the structure and the names kept."""
+    if isinstance(obj, str):
+        return _clean(obj)
+    if isinstance(obj, dict):
+        return {k: _scrub_strings(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_scrub_strings(v) for v in obj]
     return obj
 
 
