@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +40,7 @@ import numpy as np
 
 from comres.perception.view import ViewSwitches
 from comres.planners.base import CoordinationInput, Coordinator, Plan, PlanDiagnostics
+from comres.planners.comres_attempts import AttemptRecord, Outcome
 from comres.planners.registry import register
 from comres.reasoning.backend import (
     Backend,
@@ -50,7 +51,7 @@ from comres.reasoning.backend import (
     error_type,
     make_backend,
 )
-from comres.reasoning.parsing import AnswerFormatError, ParsedAnswer, parse_answer
+from comres.reasoning.parsing import AnswerFormatError, parse_answer
 from comres.reasoning.redact import scrub
 from comres.reasoning.replay import png_size
 from comres.reasoning.schema import DEFAULT_MAX_WAYPOINTS, answer_instruction, answer_schema
@@ -61,40 +62,6 @@ __all__ = ["AttemptRecord", "ComresPlanner"]
 #: Largest token budget the truncation rule raises to.
 MAX_TOKEN_BUDGET = 4096
 _ANSWER_NOTE_CHARS = 600
-
-
-@dataclass
-class AttemptRecord:
-    """One backend call of a coordination step (kept in :attr:`ComresPlanner.last_attempts`)."""
-
-    attempt: int
-    outcome: str  # ok | invalid | truncated | refusal | content_filter | transient | fatal | error
-    detail: str = ""
-    max_tokens: int = 0
-    tokens_in: int = 0
-    tokens_out: int = 0
-    latency_seconds: float = 0.0
-    answer: str | None = None
-    waited_seconds: float = 0.0
-    model: str = ""
-    backend_notes: list[str] = field(default_factory=list)
-
-    def note(self) -> str:
-        """One line for the plan's notes."""
-        s = f"attempt {self.attempt}: {self.outcome}"
-        if self.detail:
-            s += f" ({self.detail[:200]})"
-        if self.model:
-            s += f", model {self.model}"
-        if self.waited_seconds:
-            s += f", waited {self.waited_seconds:.2f} s"
-        return s
-
-
-@dataclass
-class _Outcome:
-    parsed: ParsedAnswer | None = None
-    attempts: list[AttemptRecord] = field(default_factory=list)
 
 
 @register("comres")
@@ -394,8 +361,8 @@ class ComresPlanner(Coordinator):
             self.sleep(delay)
         return delay
 
-    def _query(self, first: ModelRequest) -> _Outcome:
-        out = _Outcome()
+    def _query(self, first: ModelRequest) -> Outcome:
+        out = Outcome()
         req = first
         budget_raised = False
         n_transient = 0
@@ -484,7 +451,7 @@ class ComresPlanner(Coordinator):
             req = self.build_request(inp, diag.notes)
         except Exception as exc:  # never crash an episode on the view; fall back and say so
             diag.notes.append(f"building the request failed: {type(exc).__name__}: {exc}")
-            outcome = _Outcome()
+            outcome = Outcome()
         else:
             self.last_request = req
             if req.image_png is not None:
