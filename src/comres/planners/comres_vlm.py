@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +40,7 @@ import numpy as np
 
 from comres.perception.view import ViewSwitches
 from comres.planners.base import CoordinationInput, Coordinator, Plan, PlanDiagnostics
+from comres.planners.comres_attempts import AttemptRecord, Outcome
 from comres.planners.registry import register
 from comres.reasoning.backend import (
     Backend,
@@ -47,9 +48,11 @@ from comres.reasoning.backend import (
     ModelRequest,
     ModelResponse,
     TransientBackendError,
+    error_type,
     make_backend,
 )
-from comres.reasoning.parsing import AnswerFormatError, ParsedAnswer, parse_answer
+from comres.reasoning.parsing import AnswerFormatError, parse_answer
+from comres.reasoning.redact import scrub
 from comres.reasoning.replay import png_size
 from comres.reasoning.schema import DEFAULT_MAX_WAYPOINTS, answer_instruction, answer_schema
 from comres.reasoning.validate import summary, validate_plan
@@ -59,39 +62,6 @@ __all__ = ["AttemptRecord", "ComresPlanner"]
 #: Largest token budget the truncation rule raises to.
 MAX_TOKEN_BUDGET = 4096
 _ANSWER_NOTE_CHARS = 600
-
-
-@dataclass
-class AttemptRecord:
-    """One backend call of a coordination step (kept in :attr:`ComresPlanner.last_attempts`)."""
-
-    attempt: int
-    outcome: str  # ok | invalid | truncated | refusal | content_filter | transient | fatal | error
-    detail: str = ""
-    max_tokens: int = 0
-    tokens_in: int = 0
-    tokens_out: int = 0
-    latency_seconds: float = 0.0
-    answer: str | None = None
-    waited_seconds: float = 0.0
-    model: str = ""
-
-    def note(self) -> str:
-        """One line for the plan's notes."""
-        s = f"attempt {self.attempt}: {self.outcome}"
-        if self.detail:
-            s += f" ({self.detail[:200]})"
-        if self.model:
-            s += f", model {self.model}"
-        if self.waited_seconds:
-            s += f", waited {self.waited_seconds:.2f} s"
-        return s
-
-
-@dataclass
-class _Outcome:
-    parsed: ParsedAnswer | None = None
-    attempts: list[AttemptRecord] = field(default_factory=list)
 
 
 @register("comres")
@@ -382,18 +352,17 @@ class ComresPlanner(Coordinator):
 
     # -- the query loop -------------------------------------------------------------------
     def _wait(self, k: int, exc: TransientBackendError) -> float:
-        if getattr(self.backend, "name", "") == "replay":
-            return 0.0  # a recorded error: the wait already happened when it was recorded
         if exc.retry_after is not None:
             delay = min(self.backoff_cap, max(0.0, float(exc.retry_after)))
         else:
             delay = min(self.backoff_cap, self.backoff_base * 2 ** (k - 1))
-        if delay > 0:
+        # A replayed error reports the recorded wait but does not sleep: it already happened.
+        if delay > 0 and getattr(self.backend, "name", "") != "replay":
             self.sleep(delay)
         return delay
 
-    def _query(self, first: ModelRequest) -> _Outcome:
-        out = _Outcome()
+    def _query(self, first: ModelRequest) -> Outcome:
+        out = Outcome()
         req = first
         budget_raised = False
         n_transient = 0
@@ -406,22 +375,24 @@ class ComresPlanner(Coordinator):
             try:
                 resp: ModelResponse = self.backend.complete(req)
             except TransientBackendError as exc:
-                rec.outcome, rec.detail = "transient", f"{exc.kind}: {exc}"
+                rec.outcome, rec.detail = "transient", f"{exc.kind}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 n_transient += 1
                 if not last:
                     rec.waited_seconds = self._wait(n_transient, exc)
                 continue
             except FatalBackendError as exc:
-                rec.outcome, rec.detail = "fatal", f"{exc.kind}: {exc}"
+                rec.outcome, rec.detail = "fatal", f"{exc.kind}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 if exc.stop_run and self.on_config_error == "raise":
                     raise
                 break
             except Exception as exc:  # a broken backend must not crash the episode
-                rec.outcome, rec.detail = "error", f"{type(exc).__name__}: {exc}"
+                rec.outcome, rec.detail = "error", f"{error_type(exc)}: {scrub(str(exc))}"
                 rec.latency_seconds = time.perf_counter() - t0
                 break
+            finally:
+                rec.backend_notes = self.backend.take_notes()
             rec.tokens_in, rec.tokens_out = int(resp.tokens_in), int(resp.tokens_out)
             rec.latency_seconds = float(resp.latency_seconds) or (time.perf_counter() - t0)
             rec.answer = resp.text
@@ -455,6 +426,11 @@ class ComresPlanner(Coordinator):
                 rec.outcome, rec.detail = "invalid", str(exc)
                 req = replace(req, feedback=str(exc), previous_answer=resp.text or None)
                 continue
+            except Exception as exc:  # a parser bug must not crash the episode either
+                rec.outcome = "invalid"
+                rec.detail = f"the answer could not be parsed ({type(exc).__name__}: {exc})"[:300]
+                req = replace(req, feedback=rec.detail, previous_answer=resp.text or None)
+                continue
             rec.outcome = "ok"
             out.parsed = parsed
             break
@@ -475,7 +451,7 @@ class ComresPlanner(Coordinator):
             req = self.build_request(inp, diag.notes)
         except Exception as exc:  # never crash an episode on the view; fall back and say so
             diag.notes.append(f"building the request failed: {type(exc).__name__}: {exc}")
-            outcome = _Outcome()
+            outcome = Outcome()
         else:
             self.last_request = req
             if req.image_png is not None:
@@ -495,6 +471,7 @@ class ComresPlanner(Coordinator):
         diag.answer = answered[-1].answer if answered else None
         for a in outcome.attempts:
             diag.notes.append(a.note())
+            diag.notes.extend(f"attempt {a.attempt}: {n}" for n in a.backend_notes)
             if a.answer is not None and a is not answered[-1]:
                 diag.notes.append(f"attempt {a.attempt} answer: {a.answer[:_ANSWER_NOTE_CHARS]}")
         if outcome.parsed is not None:
