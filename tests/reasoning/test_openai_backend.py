@@ -251,3 +251,14 @@ def test_junk_usage_keeps_the_answer(server, inp, key):
     server.push(reply)
     resp = backend(server).complete(request(inp))
     assert resp.text == "{}" and (resp.tokens_in, resp.tokens_out) == (0, 0)
+
+
+def test_content_as_a_list_of_parts_is_joined(server, inp, key):
+    """Some OpenAI-compatible servers send the message content as typed parts."""
+    reply = completion("{}")
+    reply.body["choices"][0]["message"]["content"] = [
+        {"type": "text", "text": '{"assignments": '},
+        {"type": "text", "text": '{"0": [[5, 5]]}}'},
+    ]
+    server.push(reply)
+    assert backend(server).complete(request(inp)).text == '{"assignments": {"0": [[5, 5]]}}'

@@ -81,6 +81,23 @@ SERVER_PROFILES: dict[str, ServerProfile] = {
 }
 
 
+def _content_text(content: Any) -> str:
+    """A message's text: a string as it is, a list of content parts (as some servers send)
+    joined from their ``text`` fields, anything else by ``str``."""
+    if content is None:
+        return ""
+    if isinstance(content, str):
+        return content
+    if isinstance(content, list):
+        parts = []
+        for part in content:
+            text = part.get("text") if isinstance(part, dict) else getattr(part, "text", None)
+            if isinstance(text, str):
+                parts.append(text)
+        return "".join(parts)
+    return str(content)
+
+
 def _is_loopback(url: str | None) -> bool:
     if not url:
         return False
@@ -446,9 +463,7 @@ class OpenAIBackend(Backend):
             raise TransientBackendError("the server returned no choices", kind="malformed")
         choice = choices[0]
         msg = getattr(choice, "message", None)
-        text = getattr(msg, "content", None) or ""
-        if not isinstance(text, str):
-            text = str(text)
+        text = _content_text(getattr(msg, "content", None))
         text = scrub(text, self._secret)  # an answer may echo the key
         refusal = getattr(msg, "refusal", None) or None
         if refusal:
