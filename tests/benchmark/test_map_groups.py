@@ -57,3 +57,17 @@ def test_groups_that_agree_may_share_a_column() -> None:
         )
     )
     assert [m.scale for m in load_maps(cfg)] == ["small", "small"]
+
+
+def test_a_labelled_file_group_has_its_own_map_ids(tmp_path) -> None:
+    import numpy as np
+
+    walls = np.ones((20, 20), np.uint8)
+    walls[1:19, 1:19] = 0
+    np.save(tmp_path / "office.npy", walls)
+    office = {"scale": "office", "files": [str(tmp_path / "office.npy")], "robots": 2}
+    cfg = parse_experiment(_study([office, {**office, "robots": 4, "label": "office-4"}]))
+    assert [(m.map_id, m.scale, m.n_robots) for m in load_maps(cfg)] == [
+        ("office", "office", 2),
+        ("office-4_office", "office-4", 4),
+    ]

@@ -95,3 +95,19 @@ def test_a_database_being_written_is_read_with_its_wal(
         writer.add_episode({**row, "repeat": 2})  # the writer is not blocked by the reader
     finally:
         writer.close()
+
+
+def test_a_copied_database_is_reported_without_side_files(
+    bench_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A database no benchmark is writing (no -wal file) is read as immutable: no -wal or -shm
+    file appears beside it."""
+    folder = tmp_path / "copy"
+    folder.mkdir()
+    src = sqlite3.connect(bench_dir / "results.sqlite")
+    dst = sqlite3.connect(folder / "results.sqlite")
+    src.backup(dst)
+    src.close()
+    dst.close()
+    assert main(["report", str(folder), "--out", str(tmp_path / "r"), "--no-plots"]) == 0
+    assert sorted(p.name for p in folder.iterdir()) == ["results.sqlite"]

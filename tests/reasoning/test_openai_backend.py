@@ -262,3 +262,22 @@ def test_content_as_a_list_of_parts_is_joined(server, inp, key):
     ]
     server.push(reply)
     assert backend(server).complete(request(inp)).text == '{"assignments": {"0": [[5, 5]]}}'
+
+
+def test_a_local_error_is_not_retried_as_a_bad_response(server, inp, monkeypatch):
+    """A key httpx cannot put in a header fails before anything is sent: no server is at
+    fault, so it is not a transient 'malformed' response that a retry could mend."""
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-tëst-0123456789abcdef")
+    server.push(completion("{}"))
+    with pytest.raises(UnicodeEncodeError):
+        backend(server).complete(request(inp))
+
+
+def test_answers_lose_only_a_whole_long_key(server, inp, monkeypatch):
+    """Fragments of a short local key must not cut words out of a valid answer."""
+    monkeypatch.setenv("OPENAI_API_KEY", "my-local-server-ents")
+    answer = '{"assignments": {"0": [[1, 2]]}}'
+    server.push(completion(answer), completion(f"{answer} my-local-server-ents"))
+    b = backend(server)
+    assert b.complete(request(inp)).text == answer
+    assert b.complete(request(inp)).text == f"{answer} ***"

@@ -47,3 +47,12 @@ def test_scrub_takes_keys_and_leaves_prose() -> None:
     for text in (prose, f"a {key} b sk-ab***cd*** Bearer  {key}", "sk-sk-ab***c"):
         once = scrub(text, key)
         assert scrub(once) == once and scrub(once, key) == once
+
+
+def test_a_password_holding_an_at_sign_is_taken_out_whole() -> None:
+    assert redact({"base_url": "http://bob:p@ssw0rd@gpu:8000/v1"}) == {
+        "base_url": "http://gpu:8000/v1"
+    }
+    assert (
+        redact("mail bob@example.org, see http://a:b@h/x") == "mail bob@example.org, see http://h/x"
+    )

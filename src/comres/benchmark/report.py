@@ -111,7 +111,7 @@ def write_report(
             header, rows, cells = build_table(stats, layout, order)
             caption = {
                 "table1": "Average completion time (timesteps), mean ± std",
-                "table2": "Fixed scenario: steps and coordination seconds per cycle",
+                "table2": "Fixed scenario: steps and coordination milliseconds per cycle",
                 "table3": "Ablation of the planner's view: steps, mean ± std",
             }[layout]
             note = footnote(cells)

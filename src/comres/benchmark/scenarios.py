@@ -125,12 +125,24 @@ def _load_group(cfg: ExperimentConfig, group: MapGroup) -> list[MapInstance]:
         ]
     if group.files is not None:
         return [
-            MapInstance(Path(f).stem, group.column, _load_file(f, group.cell_size), n, horizon)
+            MapInstance(
+                _map_id(group, Path(f).stem),
+                group.column,
+                _load_file(f, group.cell_size),
+                n,
+                horizon,
+            )
             for f in group.files
         ]
     pd = group.paper()
     assert pd is not None  # guaranteed by MapGroup validation
     return _load_paper_dir(group, pd.path, pd.indices, pd.starts, pd.targets, n, horizon)
+
+
+def _map_id(group: MapGroup, stem: str) -> str:
+    """A map file's id: its stem, prefixed by the group's label when it has one (so the same
+    file can serve two labelled groups, e.g. two team sizes)."""
+    return f"{group.label}_{stem}" if group.label else stem
 
 
 def _load_file(path: str, cell_size: float | None) -> World:
@@ -190,7 +202,11 @@ def _load_paper_dir(
     for i in wanted:
         f = found[i]
         world = World.from_npy(f, name=f.stem)
-        out.append(MapInstance(f.stem, group.column, world, n, horizon, ref_starts, ref_targets))
+        out.append(
+            MapInstance(
+                _map_id(group, f.stem), group.column, world, n, horizon, ref_starts, ref_targets
+            )
+        )
     return out
 
 

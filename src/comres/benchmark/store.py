@@ -217,7 +217,11 @@ class ResultStore:
     def __init__(self, path: str | Path, *, _read_only: bool = False) -> None:
         self.path = Path(path)
         if _read_only:  # see open_existing: the file is never written, not even its journal
-            uri = f"{self.path.resolve().as_uri()}?mode=ro"
+            # without a -wal file no benchmark is writing it: immutable leaves no -wal/-shm
+            # files behind (mode=ro alone creates them) and reads in a read-only folder too
+            wal = self.path.with_name(self.path.name + "-wal")
+            mode = "mode=ro" if wal.exists() else "mode=ro&immutable=1"
+            uri = f"{self.path.resolve().as_uri()}?{mode}"
             self._db = sqlite3.connect(uri, uri=True, isolation_level=None, timeout=30.0)
             self._db.row_factory = sqlite3.Row
             return
@@ -359,8 +363,10 @@ class ResultStore:
                 "GROUP BY code ORDER BY t",
                 (experiment,),
             ).fetchall()
-        except sqlite3.OperationalError:  # a database older than the runs table
-            return []
+        except sqlite3.OperationalError as exc:
+            if "no such table" in str(exc):  # a database older than the runs table
+                return []
+            raise
         return [r[0] for r in rows]
 
     def experiments(self) -> list[dict[str, Any]]:

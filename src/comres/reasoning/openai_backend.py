@@ -17,6 +17,7 @@ from __future__ import annotations
 import base64
 import functools
 import ipaddress
+import json
 import os
 import re
 import time
@@ -441,8 +442,10 @@ class OpenAIBackend(Backend):
                         kind="server",
                     ) from None
                 raise FatalBackendError(f"HTTP {code}: {msg}") from None
-            except (openai.APIError, ValueError) as exc:
+            except (openai.APIError, json.JSONDecodeError, UnicodeDecodeError) as exc:
                 # malformed body: a protocol error, HTML or non-UTF-8 bytes under a JSON type
+                # (not any ValueError: a local one, such as a key httpx cannot encode, would
+                # fail the same way on every retry)
                 raise TransientBackendError(
                     f"unusable response: {type(exc).__name__}: {scrub(str(exc), self._key)}",
                     kind="malformed",
@@ -464,10 +467,10 @@ class OpenAIBackend(Backend):
         choice = choices[0]
         msg = getattr(choice, "message", None)
         text = _content_text(getattr(msg, "content", None))
-        text = scrub(text, self._secret)  # an answer may echo the key
+        text = scrub(text, self._secret, fragments=False)  # an answer may echo the key
         refusal = getattr(msg, "refusal", None) or None
         if refusal:
-            refusal = scrub(str(refusal), self._secret)
+            refusal = scrub(str(refusal), self._secret, fragments=False)
         raw_finish = str(getattr(choice, "finish_reason", None) or "stop")
         if refusal:
             finish = "refusal"
@@ -483,5 +486,5 @@ class OpenAIBackend(Backend):
             tokens_out=_count(getattr(usage, "completion_tokens", 0)),
             latency_seconds=latency,
             refusal=refusal or None,
-            model=scrub(str(getattr(resp, "model", "") or ""), self._secret),
+            model=scrub(str(getattr(resp, "model", "") or ""), self._secret, fragments=False),
         )

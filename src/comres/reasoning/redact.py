@@ -22,22 +22,27 @@ _KEY_PATTERN = re.compile(
     r"|(?<![A-Za-z0-9])sk-[A-Za-z0-9_-]*\*{3,}[A-Za-z0-9_*-]*"
     r"|(?<![A-Za-z0-9])Bearer\s+[A-Za-z0-9_\-.~+/=*]{7,}[A-Za-z0-9_\-~+/=*]"
 )
-_URL_WITH_USERINFO = re.compile(r"[A-Za-z][A-Za-z0-9+.\-]*://[^\s/@]+@")
+# userinfo runs to the last "@" before the path, as urlsplit reads it ("bob:p@ss@host")
+_URL_WITH_USERINFO = re.compile(r"[A-Za-z][A-Za-z0-9+.\-]*://[^\s/]*@")
 _SECRET_NAMES = frozenset(
     {"api_key", "apikey", "key", "token", "access_token", "auth_token", "bearer", "secret"}
     | {"client_secret", "password", "passwd", "authorization", "openai_api_key"}
 )
 
 
-def scrub(text: str, secret: str | None = None) -> str:
+def scrub(text: str, secret: str | None = None, *, fragments: bool = True) -> str:
     """``text`` with ``secret`` and anything shaped like an API key replaced by ``***``.
 
-    Idempotent (``scrub(scrub(t)) == scrub(t)``), so text scrubbed once (a recorded answer)
-    is unchanged when scrubbed again (on replay, in a log).
+    With ``fragments`` (error messages) the secret's first 6 and last 4 characters go too, as
+    servers echo keys masked ("sk-ab***wxyz"). Without (a model's answer, which must stay
+    parseable) only the whole secret goes, and only when it is 12 characters or longer, so a
+    short local key such as "ents" cannot cut words out of an answer. Idempotent
+    (``scrub(scrub(t)) == scrub(t)``), so text scrubbed once (a recorded answer) is unchanged
+    when scrubbed again (on replay, in a log).
     """
-    if secret:
+    if secret and (fragments or len(secret) >= 12):
         text = text.replace(secret, "***")
-        if len(secret) > 12:  # masked echoes such as "sk-ab***wxyz" keep both ends
+        if fragments and len(secret) > 12:
             text = text.replace(secret[:6], "***").replace(secret[-4:], "***")
     return _KEY_PATTERN.sub("***", text)
 
