@@ -30,6 +30,14 @@ def test_channel_last_arrays_whose_channels_agree(tmp_path: Path, channels: int)
     assert np.array_equal(World.from_npy(tmp_path / "a.npy").free, a == 0)
 
 
+def test_rgba_arrays_are_read_from_their_colour_not_their_alpha() -> None:
+    """An image loaded as RGBA (opaque alpha 255 everywhere, black = free) is a map."""
+    a = _plan()
+    rgba = np.repeat((a * 255)[..., None], 4, axis=2).astype(np.uint8)
+    rgba[..., 3] = 255
+    assert np.array_equal(World.from_array(rgba).free, a == 0)
+
+
 def test_channel_first_arrays_are_rejected(tmp_path: Path) -> None:
     stack = np.repeat(_plan()[None], 3, axis=0)  # (3, 6, 7): channel 0 used to be a 6 x 3 map
     with pytest.raises(ValueError, match=r"shape \(3, 6, 7\) is not \(H, W\) or \(H, W, C\)"):

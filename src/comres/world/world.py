@@ -40,8 +40,9 @@ class Room:
 def map_array_2d(arr: np.ndarray, what: str = "a map array") -> np.ndarray:
     """Check a 0-free / nonzero-wall array and return it as 2-D.
 
-    Accepts ``(H, W)``, or ``(H, W, C)`` with ``C`` in {1, 3, 4} whose channels all agree on
-    free (0) versus wall (nonzero); channel 0 is returned. Channel-first ``(C, H, W)``
+    Accepts ``(H, W)``, or ``(H, W, C)`` with ``C`` in {1, 3, 4} whose colour channels all
+    agree on free (0) versus wall (nonzero; the 4th channel of RGBA is alpha and not read);
+    channel 0 is returned. Channel-first ``(C, H, W)``
     arrays, channels that disagree, other ranks, empty and non-numeric arrays raise
     ``ValueError`` naming the shape (``what`` names the array in the message).
     """
@@ -54,7 +55,7 @@ def map_array_2d(arr: np.ndarray, what: str = "a map array") -> np.ndarray:
                 f"{what} of shape {a.shape} is not (H, W) or (H, W, C) with C in 1, 3, 4 "
                 "channels (channel-first arrays are not accepted)"
             )
-        free = a == 0
+        free = a[..., :3] == 0  # RGBA: the alpha channel says nothing about walls
         if not (free == free[..., :1]).all():
             raise ValueError(
                 f"{what} of shape {a.shape}: its {a.shape[2]} channels disagree on which "
