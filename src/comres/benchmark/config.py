@@ -418,21 +418,13 @@ def load_experiment(path: str | Path) -> ExperimentConfig:
         else:
             raise ValueError(f"experiment file {p} must end in .yaml, .yml or .toml")
     except yaml.YAMLError as exc:
-        raise ValueError(f"cannot parse {p}: {_yaml_problem(exc)}") from None
+        from comres.reasoning.prior_files import yaml_problem
+
+        raise ValueError(f"cannot parse {p}: {yaml_problem(exc)}") from None
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"cannot parse {p}: {exc}") from None
     cfg = parse_experiment(data, source=str(p))
     return _resolve_paths(cfg, p.parent)
-
-
-def _yaml_problem(exc: yaml.YAMLError) -> str:
-    """A PyYAML error in one line: the problem and where (PyYAML's own text spans lines)."""
-    problem = getattr(exc, "problem", None)
-    mark = getattr(exc, "problem_mark", None)
-    if not problem:
-        return " ".join(str(exc).split())
-    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-    return f"{problem}{where}"
 
 
 def _sha256(path: Path) -> str:

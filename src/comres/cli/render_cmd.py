@@ -24,6 +24,7 @@ from comres.cli.scenario import (
     load_map_world,
     robot_spec,
     starts_and_target,
+    team_specs,
 )
 from comres.perception.view import ABLATIONS
 from comres.planners.base import CoordinationInput, Plan, RobotSpec, TaskSpec
@@ -111,17 +112,6 @@ def load_world(
     return generate_building(scale or "small", seed, preset=preset)
 
 
-def _team_specs(specs: Sequence[RobotSpec] | None, n: int | None) -> tuple[RobotSpec, ...] | None:
-    """One spec per robot: a single spec applies to all ``n``; a list must have ``n``."""
-    if not specs:
-        return None
-    if len(specs) == 1 and n is not None:
-        return tuple(specs) * n
-    if n is not None and len(specs) != n:
-        raise ValueError(f"--spec given {len(specs)} times for a team of {n} robots")
-    return tuple(specs)
-
-
 class _LastPlan:
     def __init__(self) -> None:
         self.plan: Plan | None = None
@@ -171,7 +161,7 @@ def simulate_to_step(
         max_steps=max(step, 1),
         starts=tuple(starts) if starts is not None else None,
         target=target,
-        specs=_team_specs(specs, n_robots),
+        specs=team_specs(specs, n_robots),
     )
     sim = Simulator(world, make_planner(planner), cfg)
     last = _LastPlan()
@@ -256,7 +246,7 @@ def _run(args: argparse.Namespace) -> int:
     n = args.robots if args.robots is not None else int(meta_n)  # type: ignore[call-overload]
     if args.spec and len(args.spec) > 1 and args.robots is None:
         n = len(args.spec)
-    specs = _team_specs(args.spec, n)
+    specs = args.spec  # one for all or one per robot: simulate_to_step lays them out
     starts, target = starts_and_target(world, n, specs, task=args.task, seed=args.seed)
     inp, plan = state_at_step(
         world,

@@ -10,7 +10,7 @@ from typing import Any
 
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
-from comres.cli.scenario import load_map_world, robot_spec, starts_and_target
+from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, team_specs
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.reasoning.redact import redact
@@ -259,9 +259,7 @@ def run(args: argparse.Namespace) -> int:
     max_steps = args.max_steps
     if max_steps is None:
         max_steps = DEFAULT_MAX_STEPS.get(label, 2000) if args.map is None else 2000
-    specs = None
-    if args.spec:
-        specs = tuple(args.spec) if len(args.spec) > 1 else tuple(args.spec * n)
+    specs = team_specs(args.spec, n)
     starts, target = starts_and_target(
         world,
         n,

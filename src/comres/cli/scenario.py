@@ -13,7 +13,7 @@ from comres.planners.base import RobotSpec
 from comres.world.cells import Position
 from comres.world.world import World
 
-__all__ = ["load_map_world", "robot_spec", "starts_and_target"]
+__all__ = ["load_map_world", "robot_spec", "starts_and_target", "team_specs"]
 
 #: Cell size at which a ``.npy`` array is taken cell for cell.
 DEFAULT_CELL_SIZE = 0.4
@@ -29,6 +29,16 @@ def robot_spec(text: str) -> RobotSpec:
         return RobotSpec(sensor_range=rng_, fov=math.radians(fov), v_max=vmax, d_safe=dsafe)
     except ValueError as exc:
         raise argparse.ArgumentTypeError(f"bad robot spec {text!r}: {exc}") from None
+
+
+def team_specs(specs: Sequence[RobotSpec] | None, n: int | None) -> tuple[RobotSpec, ...] | None:
+    """One spec per robot: a single ``--spec`` applies to all ``n`` robots; several are kept
+    as given (the episode config checks that their count is the team size)."""
+    if not specs:
+        return None
+    if len(specs) == 1 and n is not None:
+        return tuple(specs) * n
+    return tuple(specs)
 
 
 def load_map_world(path: Path, cell_size: float = DEFAULT_CELL_SIZE) -> World:

@@ -44,6 +44,7 @@ __all__ = [
     "heatmap_weights",
     "load_prior_regions",
     "read_heatmap",
+    "yaml_problem",
 ]
 
 #: The keys that say what a structured prior entry is; each entry has exactly one.
@@ -235,7 +236,7 @@ def _resize(a: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     return out
 
 
-def _yaml_problem(exc: yaml.YAMLError) -> str:
+def yaml_problem(exc: yaml.YAMLError) -> str:
     """A PyYAML error in one line: the problem and where (PyYAML's own text spans lines)."""
     problem = getattr(exc, "problem", None)
     mark = getattr(exc, "problem_mark", None)
@@ -267,7 +268,7 @@ def load_prior_regions(path: str | Path) -> tuple[dict[str, Any], ...]:
         text = p.read_text(encoding="utf-8")
         data: Any = json.loads(text) if suffix == ".json" else yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise ValueError(f"cannot parse prior region file {p}: {_yaml_problem(exc)}") from None
+        raise ValueError(f"cannot parse prior region file {p}: {yaml_problem(exc)}") from None
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ValueError(f"cannot parse prior region file {p}: {exc}") from None
     if isinstance(data, Mapping):
