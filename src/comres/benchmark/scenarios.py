@@ -354,9 +354,7 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
     _check_prior_regions(cfg, maps)
     search = next((t for t in cfg.tasks if t.kind == "search"), None)
     st = cfg.scenarios
-    min_dist = st.min_target_distance
-    if min_dist is None:
-        min_dist = cfg.max_sensor_range + 1
+    min_dist = _min_target_distance(cfg)
     out = []
     for m in maps:
         for k in range(st.starts_per_map):
@@ -388,13 +386,17 @@ def build_scenarios(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> list[
     return out
 
 
+def _min_target_distance(cfg: ExperimentConfig) -> float:
+    """Cells a sampled target keeps from every start: the setting, else sensor range + 1."""
+    d = cfg.scenarios.min_target_distance
+    return cfg.max_sensor_range + 1 if d is None else d
+
+
 def near_target_warning(cfg: ExperimentConfig, scenarios: Sequence[Scenario]) -> str | None:
     """A warning when some search targets lie closer to a start than the distance rule asks
     (the target region is that near the starts, so the rule was relaxed, or the targets are
     the map's own) or are seen at spawn; None when every target keeps it."""
-    min_dist = cfg.scenarios.min_target_distance
-    if min_dist is None:
-        min_dist = cfg.max_sensor_range + 1
+    min_dist = _min_target_distance(cfg)
     near = [
         s
         for s in scenarios
