@@ -47,7 +47,7 @@ from comres.reasoning.backend import (
     error_type,
     register_backend,
 )
-from comres.reasoning.redact import scrub
+from comres.reasoning.redact import redact, scrub
 
 __all__ = ["CASSETTE_VERSION", "RecordingBackend", "ReplayBackend", "png_size", "request_key"]
 
@@ -220,7 +220,7 @@ class RecordingBackend(Backend):
             "key": key,
             "step": int(req.inp.step),
             "image_sha256": img_hash,
-            "request": _scrub_strings(_canonical_request(req)),
+            "request": redact(_canonical_request(req)),
         }
         try:
             resp = self.inner.complete(req)
@@ -253,17 +253,6 @@ def _scrub_obj(obj: Any) -> Any:
         }
     if isinstance(obj, list | tuple):
         return [_scrub_obj(v) for v in obj]
-    return obj
-
-
-def _scrub_strings(obj: Any) -> Any:
-    """Every string of a JSON-like value scrubbed; the structure and the names kept."""
-    if isinstance(obj, str):
-        return _clean(obj)
-    if isinstance(obj, dict):
-        return {k: _scrub_strings(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_scrub_strings(v) for v in obj]
     return obj
 
 
