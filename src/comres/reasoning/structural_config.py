@@ -151,11 +151,15 @@ def known_crop(grid: np.ndarray, points: np.ndarray) -> tuple[int, int, int, int
     keeps each step a unit or diagonal move, or no move) gives a path through cells of the
     same cost that is no longer.
     """
-    known = np.argwhere(grid != UNKNOWN)
-    every = np.vstack([known, points]) if known.size else points
+    known = grid != UNKNOWN
+    rows, cols = np.flatnonzero(known.any(axis=1)), np.flatnonzero(known.any(axis=0))
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    if rows.size:  # the known cells' extent, without listing every known cell
+        lo = np.minimum(lo, (rows[0], cols[0]))
+        hi = np.maximum(hi, (rows[-1], cols[-1]))
     h, w = grid.shape
-    r0, c0 = np.maximum(every.min(axis=0) - 1, 0)
-    r1, c1 = np.minimum(every.max(axis=0) + 2, (h, w))
+    r0, c0 = np.maximum(lo - 1, 0)
+    r1, c1 = np.minimum(hi + 2, (h, w))
     return int(r0), int(c0), int(r1), int(c1)
 
 
