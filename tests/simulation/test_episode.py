@@ -200,3 +200,42 @@ def test_fast_robots_do_not_pass_through_each_other_within_a_step() -> None:
     assert [rid for rid, _ in moves] == [0, 1, 0, 1]  # first moves of both, then second moves
     assert moves[0] == (0, (4, 4)) and moves[1][1] != (4, 4)
     assert all(p != (4, 4) for rid, p in moves if rid == 1)
+
+
+class _ThenLocal(Coordinator):
+    """One waypoint from the plan, then one from the local controller."""
+
+    name = "then-local"
+
+    def __init__(self, planned: tuple[int, int], local: tuple[int, int]) -> None:
+        super().__init__()
+        self.planned, self.local = planned, local
+        self.local_calls = 0
+
+    def plan(self, inp: object) -> Plan:
+        return Plan({0: [self.planned]})
+
+    def local_plan(self, inp: object) -> list:
+        self.local_calls += 1
+        return [self.local]
+
+
+@pytest.mark.parametrize("v_max", [1, 2])
+def test_a_robot_that_reaches_its_last_waypoint_moves_on_in_the_same_step(v_max: int) -> None:
+    """Reaching the last waypoint hands the robot to the local controller before its next
+    move, as in the reference; it used to find its queue empty only inside the move and stand
+    still (turning in place) for one step at every arrival."""
+    arr = np.ones((5, 30), int)
+    arr[1:4, 1:29] = 0
+    planner = _ThenLocal(planned=(2, 5), local=(2, 20))
+    cfg = EpisodeConfig(
+        specs=(RobotSpec(v_max=v_max),), starts=((2, 1),), headings=(0.0,), max_steps=50
+    )
+    sim = Simulator(World.from_array(arr), planner, cfg)
+    cols = [sim.robots[0].position[1]]
+    while sim.robots[0].position[1] < 19:
+        sim.advance()
+        cols.append(sim.robots[0].position[1])
+    steps = np.diff(cols)
+    assert planner.local_calls == 1
+    assert (steps == v_max).all(), f"columns per step {cols}"

@@ -261,6 +261,10 @@ class Simulator:
 
     # -- stepping -------------------------------------------------------------------------
     def _ensure_queue(self, robot: Robot) -> None:
+        # a waypoint reached by the last move is dropped first, so that a robot that has just
+        # reached its last one asks for the next now and moves in this step (as the reference
+        # does), instead of finding its queue empty only inside the move and losing the step
+        self.mover.pop_reached(robot)
         # an idle robot asks again only once its map has changed (it looks around meanwhile)
         if robot.waypoints or robot.idle_at_version == robot.map_version:
             return
@@ -315,8 +319,7 @@ class Simulator:
             self.mover.begin_step()
             still = []
             for robot in moving:
-                if k == 0:
-                    self._ensure_queue(robot)
+                self._ensure_queue(robot)
                 others = [o for o in self.robots if o is not robot]
                 if self.mover.advance(robot, others) and k + 1 < robot.spec.v_max:
                     still.append(robot)

@@ -45,7 +45,8 @@ class Mover:
         """Forget the moves of the previous lockstep move."""
         self._moves.clear()
 
-    def _pop_reached(self, robot: Robot) -> None:
+    def pop_reached(self, robot: Robot) -> None:
+        """Drop the waypoints at the front of the queue that the robot has reached."""
         r, c = robot.position
         while robot.waypoints:
             gr, gc = robot.waypoints[0]
@@ -121,7 +122,7 @@ class Mover:
             path, or blocked).
         """
         while True:
-            self._pop_reached(robot)
+            self.pop_reached(robot)
             if not robot.waypoints:
                 return False
             goal = robot.waypoints[0]
