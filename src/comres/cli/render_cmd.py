@@ -47,7 +47,7 @@ def register(sub: Any) -> None:
         description=(
             "Write exactly what the model sees (map.png, prompt.txt, view.json) for a map, seed, "
             "step and view preset. The state at step N comes from running the simulator with "
-            "--planner (default greedy) for N steps; the last plan is drawn unless --no-plan; "
+            "--planner (default greedy) for N steps; the last plan is drawn only with --plan; "
             "with a prior and a prior-enabled view the prior is grounded as the COMRES planner "
             "does it (overlay + guidance) unless --no-grounding."
         ),
