@@ -239,3 +239,23 @@ def test_a_robot_that_reaches_its_last_waypoint_moves_on_in_the_same_step(v_max:
     steps = np.diff(cols)
     assert planner.local_calls == 1
     assert (steps == v_max).all(), f"columns per step {cols}"
+
+
+def test_a_robot_that_reaches_a_goal_still_beside_unknown_turns_to_look_at_it() -> None:
+    """Reaching its last waypoint while an unknown cell still borders it, the robot spends the
+    step facing that cell and sensing (D13), instead of moving on; without it a robot could be
+    sent back and forth between two frontiers it never sees (observed on bwi real_2)."""
+    arr = np.ones((9, 9), int)
+    arr[1:8, 1:8] = 0
+    planner = _ThenLocal(planned=(4, 5), local=(4, 1))
+    cfg = EpisodeConfig(starts=((4, 4),), headings=(0.0,), max_steps=10)
+    sim = Simulator(World.from_array(arr), planner, cfg)
+    robot = sim.robots[0]
+    robot.local_map[4, 6] = -1  # pretend the cell beyond the goal is still unknown
+    robot.local_map[1:8, 4] = 0
+    sim.advance()  # the plan's waypoint (4, 5) is one cell away: reached at once
+    assert robot.position == (4, 4) and planner.local_calls == 0
+    assert robot.heading == pytest.approx(0.0)  # facing (4, 6)
+    assert robot.local_map[4, 6] == 0
+    sim.advance()  # nothing unknown left beside the goal: the local controller, and a move
+    assert planner.local_calls == 1 and robot.position[1] == 3

@@ -32,7 +32,7 @@ from comres.simulation.config import EpisodeConfig, EpisodeResult
 from comres.simulation.motion import Mover
 from comres.simulation.robot import Robot
 from comres.simulation.starts import default_starts, default_target
-from comres.world.cells import OCCUPIED, Position
+from comres.world.cells import OCCUPIED, UNKNOWN, Position
 from comres.world.world import World
 
 __all__ = ["EpisodeConfig", "EpisodeResult", "Simulator", "run_episode"]
@@ -260,14 +260,19 @@ class Simulator:
                 self.robots[rid].set_waypoints(list(wps))
 
     # -- stepping -------------------------------------------------------------------------
-    def _ensure_queue(self, robot: Robot) -> None:
+    def _ensure_queue(self, robot: Robot) -> bool:
+        """Give a robot with an empty queue its next waypoints; True if it spent the step
+        looking at the goal it has just reached instead (it does not move then)."""
         # a waypoint reached by the last move is dropped first, so that a robot that has just
         # reached its last one asks for the next now and moves in this step (as the reference
         # does), instead of finding its queue empty only inside the move and losing the step
+        last = robot.waypoints[-1] if robot.waypoints else None
         self.mover.pop_reached(robot)
+        if last is not None and not robot.waypoints and self._look_at(robot, last):
+            return True
         # an idle robot asks again only once its map has changed (it looks around meanwhile)
         if robot.waypoints or robot.idle_at_version == robot.map_version:
-            return
+            return False
         others = tuple(o.position for o in self.robots if o is not robot)
         own = robot.local_map.view()
         own.setflags(write=False)
@@ -298,6 +303,30 @@ class Simulator:
             self.fallbacks += 1
         else:
             robot.idle_at_version = robot.map_version
+        return False
+
+    def _look_at(self, robot: Robot, goal: Position) -> bool:
+        """Turn to face the unknown 4-neighbours of a goal just reached, if it still has any,
+        and sense (deviation D13). Without it a robot can reach a frontier from a cell whose
+        field of view misses the unknown cell beside it, and the nearest-frontier rule then
+        sends it back and forth between two such frontiers forever."""
+        grid = robot.local_map
+        h, w = grid.shape
+        r, c = goal
+        unknown = [
+            (r + dr, c + dc)
+            for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1))
+            if 0 <= r + dr < h and 0 <= c + dc < w and grid[r + dr, c + dc] == UNKNOWN
+        ]
+        if not unknown:
+            return False
+        tr = sum(p[0] for p in unknown) / len(unknown) - robot.position[0]
+        tc = sum(p[1] for p in unknown) / len(unknown) - robot.position[1]
+        if tr == 0 and tc == 0:
+            return False
+        robot.heading = math.atan2(tr, tc)
+        self._sense(robot)
+        return True
 
     def _look_around(self, robot: Robot) -> None:
         """An idle robot turns in place by one field of view and senses (deviation D4)."""
@@ -319,7 +348,8 @@ class Simulator:
             self.mover.begin_step()
             still = []
             for robot in moving:
-                self._ensure_queue(robot)
+                if self._ensure_queue(robot):
+                    continue
                 others = [o for o in self.robots if o is not robot]
                 if self.mover.advance(robot, others) and k + 1 < robot.spec.v_max:
                     still.append(robot)
