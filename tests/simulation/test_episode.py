@@ -243,7 +243,7 @@ def test_a_robot_that_reaches_its_last_waypoint_moves_on_in_the_same_step(v_max:
 
 def test_a_robot_that_reaches_a_goal_still_beside_unknown_turns_to_look_at_it() -> None:
     """Reaching its last waypoint while an unknown cell still borders it, the robot spends the
-    step facing that cell and sensing (D13), instead of moving on; without it a robot could be
+    step facing that cell and sensing (D14), instead of moving on; without it a robot could be
     sent back and forth between two frontiers it never sees (observed on bwi real_2)."""
     arr = np.ones((9, 9), int)
     arr[1:8, 1:8] = 0

@@ -307,7 +307,7 @@ class Simulator:
 
     def _look_at(self, robot: Robot, goal: Position) -> bool:
         """Turn to face the unknown 4-neighbours of a goal just reached, if it still has any,
-        and sense (deviation D13). Without it a robot can reach a frontier from a cell whose
+        and sense (deviation D14). Without it a robot can reach a frontier from a cell whose
         field of view misses the unknown cell beside it, and the nearest-frontier rule then
         sends it back and forth between two such frontiers forever."""
         grid = robot.local_map
