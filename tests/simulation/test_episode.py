@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -242,20 +244,36 @@ def test_a_robot_that_reaches_its_last_waypoint_moves_on_in_the_same_step(v_max:
 
 
 def test_a_robot_that_reaches_a_goal_still_beside_unknown_turns_to_look_at_it() -> None:
-    """Reaching its last waypoint while an unknown cell still borders it, the robot spends the
-    step facing that cell and sensing (D14), instead of moving on; without it a robot could be
-    sent back and forth between two frontiers it never sees (observed on bwi real_2)."""
-    arr = np.ones((9, 9), int)
-    arr[1:8, 1:8] = 0
-    planner = _ThenLocal(planned=(4, 5), local=(4, 1))
-    cfg = EpisodeConfig(starts=((4, 4),), headings=(0.0,), max_steps=10)
+    """Reaching its last waypoint diagonally while cells beside it are still unknown (out of
+    the radius-2 disc and of the view), the robot spends the step facing them and sensing
+    (D14), instead of moving on; without it a robot could be sent back and forth between two
+    frontiers it never sees (observed on bwi real_2)."""
+    arr = np.ones((11, 11), int)
+    arr[1:10, 1:10] = 0
+    planner = _ThenLocal(planned=(5, 5), local=(2, 2))
+    cfg = EpisodeConfig(starts=((4, 4),), headings=(math.pi,), max_steps=10)
     sim = Simulator(World.from_array(arr), planner, cfg)
     robot = sim.robots[0]
-    robot.local_map[4, 6] = -1  # pretend the cell beyond the goal is still unknown
-    robot.local_map[1:8, 4] = 0
-    sim.advance()  # the plan's waypoint (4, 5) is one cell away: reached at once
+    assert robot.local_map[6, 5] == -1 and robot.local_map[5, 6] == -1  # sqrt(5) away, behind
+    sim.advance()  # the plan's waypoint (5, 5) is a diagonal neighbour: reached at once
     assert robot.position == (4, 4) and planner.local_calls == 0
-    assert robot.heading == pytest.approx(0.0)  # facing (4, 6)
-    assert robot.local_map[4, 6] == 0
+    assert robot.heading == pytest.approx(math.pi / 4)  # facing (5.5, 5.5), their mean
+    assert robot.local_map[6, 5] == 0 and robot.local_map[5, 6] == 0
     sim.advance()  # nothing unknown left beside the goal: the local controller, and a move
-    assert planner.local_calls == 1 and robot.position[1] == 3
+    assert planner.local_calls == 1 and robot.position == (3, 3)
+
+
+def test_a_look_that_reveals_nothing_costs_no_step() -> None:
+    """With a sensor too short to reach the unknown cell beside the goal, the robot does not
+    stand still for a look that shows nothing: it asks the local controller and moves."""
+    arr = np.ones((11, 11), int)
+    arr[1:10, 1:10] = 0
+    planner = _ThenLocal(planned=(5, 5), local=(2, 2))
+    cfg = EpisodeConfig(
+        specs=(RobotSpec(sensor_range=1.0),), starts=((4, 4),), headings=(math.pi,), max_steps=5
+    )
+    sim = Simulator(World.from_array(arr), planner, cfg)
+    robot = sim.robots[0]
+    assert robot.local_map[6, 5] == -1
+    sim.advance()
+    assert planner.local_calls == 1 and robot.position == (3, 3)

@@ -6,10 +6,12 @@ Order of one step ``t``:
    ``t_h``): fuse the local maps (element-wise max: occupied > free > unknown), share the fused
    map with every robot, build a :class:`CoordinationInput`, call the planner (timed with
    ``perf_counter``), validate the plan and hand each robot its queue.
-2. Each robot, in an order rotating with ``t``: if its queue is empty it asks the planner's
-   local rule on its own map (the backup controller); then it moves (see
-   :mod:`comres.simulation.motion`) and senses after every move. A robot left with nothing
-   to do turns in place by one field of view and senses.
+2. Each robot, in an order rotating with ``t``: waypoints it has reached leave its queue; if
+   the last one still borders an unknown cell, the robot spends the step facing it and
+   sensing (D14); if its queue is empty it asks the planner's local rule on its own map (the
+   backup controller); then it moves (see :mod:`comres.simulation.motion`) and senses after
+   every move. A robot left with nothing to do turns in place by one field of view and
+   senses.
 3. ``t += 1``; coverage is recorded; the task is checked on the union of all robots' knowledge.
 """
 
@@ -307,9 +309,10 @@ class Simulator:
 
     def _look_at(self, robot: Robot, goal: Position) -> bool:
         """Turn to face the unknown 4-neighbours of a goal just reached, if it still has any,
-        and sense (deviation D14). Without it a robot can reach a frontier from a cell whose
-        field of view misses the unknown cell beside it, and the nearest-frontier rule then
-        sends it back and forth between two such frontiers forever."""
+        and sense (deviation D14); a look that reveals nothing costs no step. Without it a
+        robot can reach a frontier from a cell whose field of view misses the unknown cell
+        beside it, and the nearest-frontier rule then sends it back and forth between two
+        such frontiers forever."""
         grid = robot.local_map
         h, w = grid.shape
         r, c = goal
@@ -324,8 +327,12 @@ class Simulator:
         tc = sum(p[1] for p in unknown) / len(unknown) - robot.position[1]
         if tr == 0 and tc == 0:
             return False
+        heading, version = robot.heading, robot.map_version
         robot.heading = math.atan2(tr, tc)
         self._sense(robot)
+        if robot.map_version == version:  # nothing new in view (a short or narrow sensor)
+            robot.heading = heading
+            return False
         return True
 
     def _look_around(self, robot: Robot) -> None:

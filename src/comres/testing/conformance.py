@@ -223,7 +223,9 @@ def _trajectories(
     from comres.simulation.episode import EpisodeConfig, run_episode
     from comres.world.world import World
 
-    world = World(gt, name="conformance")
+    # the entrance pins the reachable region to the starts' one: flipped far walls can form a
+    # larger free region, which the world would otherwise take as its reachable space
+    world = World(gt, name="conformance", entrance=(14, 2))
     traj: list[list[Position]] = []
 
     visited = np.zeros(gt.shape, dtype=bool)
@@ -321,16 +323,8 @@ def check_planner(
     hidden = ~near
     if not hidden.any():
         return
-    # Free cells become walls, and walls become free only as isolated cells (every second
-    # row and column, all 8 neighbours hidden): a connected free region out there could be
-    # larger than the starts' one, and the world would then refuse the starts as outside its
-    # reachable free space.
     poisoned = wide.copy()
-    poisoned[hidden & (wide == FREE)] = OCCUPIED
-    sparse = np.zeros(wide.shape, bool)
-    sparse[::2, ::2] = True
-    inner = ndimage.binary_erosion(hidden, structure=np.ones((3, 3), bool), border_value=1)
-    poisoned[inner & sparse & (wide == OCCUPIED)] = FREE
+    poisoned[hidden] = np.where(wide[hidden] == FREE, OCCUPIED, FREE)
     traj_b, _ = _trajectories(who, make, poisoned, rng, episode_steps)
     n = min(len(traj_a), len(traj_b))
     if traj_a[:n] != traj_b[:n]:
