@@ -1,6 +1,7 @@
 """Every registered planner finishes exploring the smallest real building map at 0.4 m.
 
-The larger maps are covered by ``benchmarks/bench_real_maps.py`` (too slow for the test suite).
+The larger maps are covered by ``benchmarks/bench_real_maps.py`` (too slow for the test suite),
+except one episode each of greedy and hungarian on bwi real_2 (the D14 livelock, about 1 s each).
 """
 
 from __future__ import annotations
@@ -35,3 +36,24 @@ def test_planner_explores_the_small_house(house: World, planner: str) -> None:
     assert res.success, f"{planner} stopped at coverage {res.coverage:.3f} after {res.steps} steps"
     assert res.coverage >= 0.95
     assert res.steps < 1500
+
+
+REAL_2 = Path("/work/shared/maps/bwi_common/real_2/2.yaml")
+
+
+@pytest.mark.parametrize("planner", ["greedy", "hungarian"])
+def test_nearest_frontier_planners_finish_bwi_real_2(planner: str) -> None:
+    """The livelock that D14 mends: on this map, seed 0, a robot of each went back and forth
+    between two frontiers whose unknown neighbours it never saw (4000 steps at 69% and 93%)."""
+    if not REAL_2.is_file():
+        pytest.skip(f"{REAL_2} is not present")
+    world = load_map(REAL_2)
+    cfg = EpisodeConfig(
+        task=TaskSpec("explore"),
+        n_robots=2,
+        starts=sample_starts(world, 2, 0),
+        seed=0,
+        max_steps=4000,
+    )
+    res = run_episode(world, make_planner(planner), cfg)
+    assert res.success, f"{planner} stopped at coverage {res.coverage:.3f} after {res.steps} steps"
