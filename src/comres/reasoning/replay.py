@@ -98,13 +98,9 @@ def request_key(req: ModelRequest) -> str:
     return hashlib.sha256(canon.encode("utf-8")).hexdigest()
 
 
-def _clean(text: str) -> str:
-    return scrub(text)
-
-
 def _error_record(exc: BaseException) -> dict[str, Any]:
     # The message as the planner notes it (str(exc)); the type name beside it.
-    rec: dict[str, Any] = {"message": _clean(str(exc)), "type": error_type(exc)}
+    rec: dict[str, Any] = {"message": scrub(str(exc)), "type": error_type(exc)}
     if isinstance(exc, TransientBackendError):
         rec.update({"class": "transient", "kind": exc.kind, "retry_after": exc.retry_after})
     elif isinstance(exc, FatalBackendError):
@@ -161,7 +157,7 @@ class RecordingBackend(Backend):
                     "type": "header",
                     "format": _FORMAT,
                     "version": CASSETTE_VERSION,
-                    "backend": _scrub_obj(inner.describe()),
+                    "backend": redact(inner.describe()),
                 }
             )
 
@@ -178,7 +174,7 @@ class RecordingBackend(Backend):
             self._write(rec)
         except Exception as exc:
             self._notes.append(
-                _clean(
+                scrub(
                     f"recording to {self.path} failed ({type(exc).__name__}: {exc}); the "
                     "exchange is missing from the cassette"
                 )
@@ -229,10 +225,10 @@ class RecordingBackend(Backend):
             self._try_write(rec)
             raise
         out = resp.to_dict()
-        out["text"] = _clean(out["text"])
-        out["model"] = _clean(out["model"])
+        out["text"] = scrub(out["text"])
+        out["model"] = scrub(out["model"])
         if out.get("refusal"):
-            out["refusal"] = _clean(str(out["refusal"]))
+            out["refusal"] = scrub(str(out["refusal"]))
         rec["response"] = out
         self._try_write(rec)
         if out == resp.to_dict():
@@ -242,18 +238,6 @@ class RecordingBackend(Backend):
     def close(self) -> None:
         """Close the inner backend (the cassette is closed after every record)."""
         self.inner.close()
-
-
-def _scrub_obj(obj: Any) -> Any:
-    if isinstance(obj, str):
-        return _clean(obj)
-    if isinstance(obj, dict):
-        return {
-            k: _scrub_obj(v) for k, v in obj.items() if "key" not in str(k).lower() or k == "key"
-        }
-    if isinstance(obj, list | tuple):
-        return [_scrub_obj(v) for v in obj]
-    return obj
 
 
 def _read_lines(path: Path) -> list[dict[str, Any]]:
