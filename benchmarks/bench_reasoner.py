@@ -12,12 +12,12 @@ teams than the paper (up to 10 robots) on finer cells than the default.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import time
 from pathlib import Path
 from typing import Any
+
+from _machine import machine_line  # benchmarks/ is on sys.path when run as a script
 
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
@@ -70,10 +70,7 @@ def main() -> None:
     ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
     ap.add_argument("--max-steps", type=int, default=3000)
     args = ap.parse_args()
-    print(
-        f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
-        f", load average {os.getloadavg()[0]:.2f}"
-    )
+    print(machine_line())
     for case in args.cases:
         inputs, what = _episode_inputs(case, args.max_steps)
         medians = []

@@ -9,10 +9,10 @@ simulator on the same building and seed), the episode length, and robot-steps pe
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import time
+
+from _machine import machine_line  # benchmarks/ is on sys.path when run as a script
 
 from comres.planners.registry import make_planner
 from comres.simulation.episode import EpisodeConfig, run_episode
@@ -25,10 +25,7 @@ def main() -> None:
     ap.add_argument("--scales", nargs="+", default=["small", "medium", "large"])
     ap.add_argument("--map-seed", type=int, default=0)
     args = ap.parse_args()
-    print(
-        f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}"
-        f", load average {os.getloadavg()[0]:.2f}"
-    )
+    print(machine_line())
     for scale in args.scales:
         world = generate_building(scale, args.map_seed)
         n = SCALE_ROBOTS[scale]
