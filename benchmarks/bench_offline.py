@@ -62,7 +62,7 @@ def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tup
 def _run(job: dict[str, Any]) -> dict[str, Any]:
     from comres.benchmark.known_map import KnownMapPlanner
     from comres.benchmark.known_target import KnownTargetPlanner
-    from comres.benchmark.oracle import oracle_search_steps
+    from comres.benchmark.oracle import oracle_search_steps, target_visibility_mask
     from comres.perception.view import ViewSwitches
     from comres.planners.base import RobotSpec, TaskSpec
     from comres.planners.registry import make_planner
@@ -106,16 +106,34 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     )
     if job["fov"] is not None:  # the --fov diagnostic: the same team, another field of view
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
+    watch = None
+    if target is not None:
+        watch = _InView(target_visibility_mask(world, target, RobotSpec().sensor_range))
     t0 = time.perf_counter()
-    res = run_episode(world, planner, cfg)
+    res = run_episode(world, planner, cfg, observer=watch)
     return {
         **job,
         "oracle": None if target is None else oracle_search_steps(world, starts, target),
+        "in_view": None if watch is None else watch.first,
         "steps": int(res.steps),
         "success": bool(res.success),
         "coord_s": [float(x) for x in res.coordination_seconds],
         "wall_s": time.perf_counter() - t0,
     }
+
+
+class _InView:
+    """Records the first step at which a robot stands where its sensor could see the target
+    with the best heading (range and line of sight only): the rest of a search is the narrow
+    field of view's share."""
+
+    def __init__(self, mask: np.ndarray) -> None:
+        self.mask = mask
+        self.first: int | None = None
+
+    def on_step(self, sim: Any) -> None:
+        if self.first is None and any(self.mask[r.position] for r in sim.robots):
+            self.first = int(sim.step)
 
 
 def _summary(rows: list[dict[str, Any]]) -> tuple[float, float, int, float]:
@@ -227,6 +245,20 @@ def main(argv: list[str] | None = None) -> int:
                     KNOWN_MAP: "  (reference: knows the map and the region, not the target)",
                 }.get(p, "")
                 print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}{note}")
+            for p in ("comres+prior", "comres-noprior"):
+                sel = [
+                    r
+                    for r in rows
+                    if r["scale"] == scale and r["task"] == "search" and r["planner"] == p
+                ]
+                seen = np.array([r["steps"] for r in sel if r["in_view"] is not None], float)
+                first = np.array([r["in_view"] for r in sel if r["in_view"] is not None], float)
+                if len(first):
+                    print(
+                        f"  {p}: a robot first stands where it could see the target (any "
+                        f"heading) at {first.mean():.1f}; the field of view costs "
+                        f"{(seen - first).mean():.1f} more on average"
+                    )
             sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
             orc = np.array([r["oracle"] for r in sel], float)
             k, km = st[KNOWN][0], st[KNOWN_MAP][0]

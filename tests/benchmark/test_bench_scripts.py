@@ -39,6 +39,13 @@ def test_bench_offline_runs_and_reports_the_references(
     for ref in ("known-map", "known-target"):
         assert search[ref]["success"]
         assert search[ref]["steps"] >= search[ref]["oracle"]
+    assert "the field of view costs" in text
+    for p in ("comres+prior", "comres-noprior"):
+        row = search[p]
+        # nobody can stand where the target is visible before the shortest path gets there
+        assert row["oracle"] <= row["in_view"] <= row["steps"]
+        if extra:  # an all-round sensor sees the target the moment it could
+            assert row["in_view"] == row["steps"]
 
 
 def test_bench_offline_rejects_bad_backend_options() -> None:
