@@ -200,3 +200,49 @@ def test_point_distances_and_reach_equal_the_full_fields(seed, wall_share):
     want = np.array([[full[i][q] for q in pts] for i in range(len(srcs))], np.float64)
     np.testing.assert_array_equal(point_distances(g, srcs, pts, unknown_cost=1.5), want)
     np.testing.assert_array_equal(reachable_from(g, srcs), np.isfinite(full).any(axis=0))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(0, 2**32 - 1),
+    st.floats(0.0, 0.6),
+    st.sampled_from([1.0, 1.5, 2.0]),
+    st.floats(0.5, 25.0),
+)
+def test_distances_under_a_limit_are_the_full_ones_capped(seed, wall_share, unknown_cost, limit):
+    """With a limit every distance up to it is exact and every longer one is inf, though
+    each field is computed on a window around its source only."""
+    rng = np.random.default_rng(seed)
+    g = np.full((30, 36), UNKNOWN, np.int8)
+    r0, c0 = rng.integers(0, 16), rng.integers(0, 20)
+    patch = rng.choice([FREE, OCCUPIED], size=(14, 16), p=[1 - wall_share, wall_share])
+    g[r0 : r0 + 14, c0 : c0 + 16] = patch
+    pts = [tuple(int(v) for v in rng.integers(0, (30, 36))) for _ in range(7)]
+    pts = [p for p in pts if g[p] != OCCUPIED] or [(0, 0)]
+    full = geodesic_fields(g, pts, unknown_cost=unknown_cost)
+    want = np.array([[full[i][q] for q in pts] for i in range(len(pts))], np.float64)
+    want[want > limit] = np.inf
+    got = pairwise_geodesic(g, pts, unknown_cost=unknown_cost, limit=limit)
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(
+        point_distances(g, pts[:2], pts, unknown_cost=unknown_cost, limit=limit), want[:2]
+    )
+
+
+def test_a_distance_limit_needs_moves_that_cost_at_least_one():
+    g = np.full((5, 5), FREE, np.int8)
+    with pytest.raises(ValueError, match="unknown_cost >= 1"):
+        point_distances(g, [(0, 0)], [(4, 4)], unknown_cost=0.5, limit=3)
+
+
+def test_a_robot_beyond_the_horizon_of_every_stop_is_still_sent_to_one():
+    """The routing sees legs up to the horizon only; a robot it leaves idle is placed with
+    its full path costs, so a far frontier still gets it."""
+    g = np.full((9, 150), OCCUPIED, np.int8)
+    g[2:7, 1:120] = FREE  # a known corridor with its open end at col 119 ...
+    g[2:7, 120:149] = UNKNOWN  # ... running on into unknown space
+    plan = plan_structural(
+        g, [(0, (4, 3))], config=StructuralConfig(joint="tours", corridor_spacing=0)
+    )
+    far = plan.waypoints[0][-1]
+    assert far[1] >= 100, plan.waypoints

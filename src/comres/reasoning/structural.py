@@ -129,21 +129,21 @@ def plan_structural(
     out: dict[int, list[Position]] = {i: [p] for i, p in zip(ids, pos, strict=True)}
     if not cands:
         return StructuralPlan(out, [], {}, "nothing left to explore")
-    # path costs are needed at the candidates only: measured on the known part of the map
-    d_rc = point_distances(grid, pos, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
     joint = cfg.joint
     if joint == "auto":
         joint = "assignment" if weights is not None else "tours"
     if joint == "tours":
         from comres.reasoning.tours import plan_tours
 
-        cands, routes, note = plan_tours(cands, d_rc, grid, cfg)
+        cands, routes, note = plan_tours(cands, pos, grid, cfg)
         region_of: dict[int, int] = {}
         for k, r in enumerate(routes):
             if r:
                 out[ids[k]] = [cands[j].cell for j in r[: cfg.max_waypoints]]
                 region_of[ids[k]] = k
     else:
+        # path costs are needed at the candidates only: measured on the known part of the map
+        d_rc = point_distances(grid, pos, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
         region_of, note = _assign_regions(out, ids, d_rc, cands, grid, cfg)
     if cfg.via_spacing > 0 and layout is not None:
         _add_via_points(out, pos, ids, grid, layout, cfg)

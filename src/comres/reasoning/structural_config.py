@@ -169,29 +169,61 @@ def point_distances(
     points: Sequence[Position] | np.ndarray,
     *,
     unknown_cost: float = 1.5,
+    limit: float | None = None,
 ) -> np.ndarray:
     """Geodesic moves from every source to every point, ``(S, N)`` float64 (``inf``:
     unreachable), exactly as :func:`geodesic_fields` on the whole grid gives them, computed
     on :func:`known_crop` of the sources and points (a fraction of the grid while most of it
-    is unknown)."""
+    is unknown).
+
+    With ``limit`` (moves), distances above it are ``inf`` and the others exact: every move
+    costs at least 1 (``unknown_cost >= 1``), so a path of at most ``limit`` moves stays
+    within Chebyshev distance ``limit`` of its source, and each source's field is computed on
+    that window of the crop only (a team routing with a route-length horizon needs no
+    longer leg).
+    """
     src = np.asarray(sources, dtype=np.int64).reshape(-1, 2)
     pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
     if src.shape[0] == 0 or pts.shape[0] == 0:
         return np.zeros((src.shape[0], pts.shape[0]))
     r0, c0, r1, c1 = known_crop(grid, np.vstack([src, pts]))
-    fields = geodesic_fields(
-        grid[r0:r1, c0:c1], [(int(r) - r0, int(c) - c0) for r, c in src], unknown_cost=unknown_cost
-    )
-    out: np.ndarray = fields[:, pts[:, 0] - r0, pts[:, 1] - c0].astype(np.float64)
+    if limit is None:
+        fields = geodesic_fields(
+            grid[r0:r1, c0:c1],
+            [(int(r) - r0, int(c) - c0) for r, c in src],
+            unknown_cost=unknown_cost,
+        )
+        out: np.ndarray = fields[:, pts[:, 0] - r0, pts[:, 1] - c0].astype(np.float64)
+        return out
+    if unknown_cost < 1.0:
+        raise ValueError(f"a distance limit needs unknown_cost >= 1, got {unknown_cost}")
+    reach = int(np.floor(limit))
+    out = np.full((len(src), len(pts)), np.inf)
+    for i, (r, c) in enumerate(src):
+        wr0, wc0 = max(r0, r - reach), max(c0, c - reach)
+        wr1, wc1 = min(r1, r + reach + 1), min(c1, c + reach + 1)
+        inside = np.flatnonzero(
+            (pts[:, 0] >= wr0) & (pts[:, 0] < wr1) & (pts[:, 1] >= wc0) & (pts[:, 1] < wc1)
+        )
+        f = geodesic_fields(
+            grid[wr0:wr1, wc0:wc1], [(int(r) - wr0, int(c) - wc0)], unknown_cost=unknown_cost
+        )[0]
+        d = f[pts[inside, 0] - wr0, pts[inside, 1] - wc0].astype(np.float64)
+        d[d > limit] = np.inf
+        out[i, inside] = d
     return out
 
 
 def pairwise_geodesic(
-    grid: np.ndarray, points: Sequence[Position], *, unknown_cost: float = 1.5
+    grid: np.ndarray,
+    points: Sequence[Position] | np.ndarray,
+    *,
+    unknown_cost: float = 1.5,
+    limit: float | None = None,
 ) -> np.ndarray:
     """Geodesic moves between every pair of ``points``, ``(N, N)`` float64 (``inf``:
-    unreachable), as :func:`geodesic_fields` would give them (see :func:`point_distances`)."""
+    unreachable or, with ``limit``, farther than it), as :func:`point_distances` gives them."""
     pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
     if pts.shape[0] == 0:
         return np.zeros((0, 0))
-    return point_distances(grid, pts, pts, unknown_cost=unknown_cost)
+    return point_distances(grid, pts, pts, unknown_cost=unknown_cost, limit=limit)

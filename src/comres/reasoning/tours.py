@@ -15,15 +15,17 @@ Deterministic: the search stops on a solution count, never on a clock (as RACER'
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
 from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-from comres.reasoning.structural_config import pairwise_geodesic
+from comres.reasoning.structural_config import pairwise_geodesic, point_distances
 
 if TYPE_CHECKING:
     from comres.reasoning.structural_config import Candidate, StructuralConfig
+    from comres.world.cells import Position
 
 __all__ = ["plan_tours", "solve_team_routes"]
 
@@ -111,15 +113,18 @@ def solve_team_routes(
 
 
 def plan_tours(
-    cands: list[Candidate], d_rc: np.ndarray, grid: np.ndarray, cfg: StructuralConfig
+    cands: list[Candidate],
+    robots: Sequence[Position],
+    grid: np.ndarray,
+    cfg: StructuralConfig,
 ) -> tuple[list[Candidate], list[list[int]], str]:
     """The ``"tours"`` joint decision over the ``tour_candidates`` most valuable candidates.
 
     Parameters
     ----------
     cands : list of Candidate
-    d_rc : (M, N) ndarray of float
-        Moves from every robot to every candidate.
+    robots : sequence of (row, col)
+        Where the robots stand, in route order.
     grid : (H, W) ndarray of int8
     cfg : StructuralConfig
 
@@ -135,21 +140,26 @@ def plan_tours(
     keep = order[: cfg.tour_candidates]
     cands = [cands[j] for j in keep]
     cells = np.array([c.cell for c in cands])
-    d_rc = d_rc[:, keep]
-    cc = pairwise_geodesic(grid, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
+    # no route is longer than the horizon, so neither is any leg of it
+    limit = cfg.tour_horizon or None
+    d_rc = point_distances(grid, robots, cells, unknown_cost=cfg.unknown_cost, limit=limit)
+    cc = pairwise_geodesic(grid, cells, unknown_cost=cfg.unknown_cost, limit=limit)
     values = np.array([c.value for c in cands], np.float64)
     routes = solve_team_routes(
         d_rc,
         cc,
         cfg.tour_prize * values,
         span_weight=cfg.tour_span,
-        horizon=cfg.tour_horizon or None,
+        horizon=limit,
         solution_limit=cfg.tour_solutions,
     )
     used = {j for r in routes for j in r}
-    for k, r in enumerate(routes):
-        if r:
-            continue
+    idle = [k for k, r in enumerate(routes) if not r]
+    if idle:  # an idle robot may be sent beyond the horizon: its costs without the limit
+        d_rc[idle] = point_distances(
+            grid, [robots[k] for k in idle], cells, unknown_cost=cfg.unknown_cost
+        )
+    for k in idle:
         util = values / (d_rc[k] + cfg.cost_offset)
         util[~np.isfinite(util)] = -1.0
         if used:
