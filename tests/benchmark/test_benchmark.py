@@ -261,6 +261,57 @@ def test_interrupted_then_resumed_matches(serial_run: Path, tmp_path: Path) -> N
         run_experiment(changed, tmp_path, workers=1, progress=False, resume=True)
 
 
+def test_editing_only_the_presentation_keeps_resume(tmp_path: Path) -> None:
+    """Description, layout, baseline and planner order do not change what was run: the
+    hash stays, --resume continues, and the report follows the edit."""
+    cfg = parse_experiment(tiny())
+    run_experiment(cfg, tmp_path, workers=1, progress=False, max_episodes=3)
+    edited = parse_experiment(
+        {
+            **tiny(planners=["aep-dvc", "greedy"]),
+            "description": "now with words",
+            "layout": "table2",
+            "baseline": "aep-dvc",
+        }
+    )
+    assert edited.config_hash() == cfg.config_hash()
+    assert edited.legacy_config_hash() != cfg.legacy_config_hash()
+    s = run_experiment(edited, tmp_path, workers=1, progress=False, resume=True)
+    assert (s.skipped, s.done) == (3, 5)
+    with ResultStore.open_existing(tmp_path) as st:
+        (exp,) = st.experiments()
+    assert (exp["layout"], exp["baseline"]) == ("table2", "aep-dvc")
+    assert exp["config"]["description"] == "now with words"
+
+
+def test_a_database_hashed_the_older_way_still_resumes(tmp_path: Path) -> None:
+    cfg = parse_experiment(tiny())
+    with ResultStore(tmp_path / "results.sqlite") as st:
+        st.register_experiment(
+            cfg.name, {}, cfg.legacy_config_hash(), cfg.layout, cfg.baseline, resume=False
+        )
+    s = run_experiment(cfg, tmp_path, workers=1, progress=False, resume=True)
+    assert s.done == 8
+    with ResultStore.open_existing(tmp_path) as st:
+        (exp,) = st.experiments()
+    assert exp["config_hash"] == cfg.config_hash()  # migrated to the present hash
+    other = parse_experiment({**tiny(), "seed": 5})
+    with ResultStore(tmp_path / "x.sqlite") as st:
+        st.register_experiment(
+            cfg.name, {}, cfg.legacy_config_hash(), cfg.layout, cfg.baseline, resume=False
+        )
+        with pytest.raises(ValueError, match="another configuration"):
+            st.register_experiment(
+                other.name,
+                {},
+                other.config_hash(),
+                other.layout,
+                other.baseline,
+                resume=True,
+                legacy_hash=other.legacy_config_hash(),
+            )
+
+
 def test_killed_process_resumes_without_duplicates(serial_run: Path, tmp_path: Path) -> None:
     exp = tmp_path / "tiny.json"
     exp.write_text(json.dumps(tiny()))

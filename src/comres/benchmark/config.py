@@ -35,7 +35,6 @@ Every validation error names the offending field (pydantic's location path).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import tomllib
@@ -47,6 +46,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 __all__ = [
     "DEFAULT_HORIZON",
+    "PRESENTATION_FIELDS",
     "ExperimentConfig",
     "GeneratedMaps",
     "MapGroup",
@@ -61,6 +61,9 @@ __all__ = [
 
 #: Default step limit per scale (the paper's earlier LLM-MCoX version: 1000 / 1500 / 2000).
 DEFAULT_HORIZON: dict[str, int] = {"small": 1000, "medium": 1500, "large": 2000}
+#: Experiment fields that change how results are shown, not what is run: they do not enter
+#: :meth:`ExperimentConfig.config_hash` (nor does the order of the planners).
+PRESENTATION_FIELDS = ("description", "layout", "baseline")
 #: Team size per scale, as in the paper (mirrors ``comres.world.generator.SCALE_ROBOTS``).
 DEFAULT_ROBOTS: dict[str, int] = {"small": 2, "medium": 4, "large": 6}
 
@@ -337,36 +340,25 @@ class ExperimentConfig(_Strict):
 
         Map files, paper directories and heat-map files enter by name and content, not by
         path, so an experiment folder moved (or checked out elsewhere) with its maps still
-        resumes, and a map file changed in place does not.
+        resumes, and a map file changed in place does not. What only changes how the results
+        are shown (:data:`PRESENTATION_FIELDS` and the order of the planners) does not enter:
+        editing it keeps ``--resume`` working.
         """
-        from comres.reasoning.redact import redact
+        from comres.benchmark.identity import canonical_config, digest
 
-        # credentials (a password in a base_url) do not change what was run
-        data = redact(self.model_dump(mode="json"))
-        for task in data["tasks"]:
-            if not task.get("prior_regions"):  # absent before the field existed: same hash
-                task.pop("prior_regions", None)
-            for e in task.get("prior_regions") or ():
-                if isinstance(e.get("heatmap"), str):
-                    e["heatmap"] = _file_fingerprint(Path(e["heatmap"]))
-        for group in data["maps"]:
-            if group.get("label") is None:  # absent before the field existed: same hash
-                group.pop("label", None)
-            if group.get("files"):
-                group["files"] = [_file_fingerprint(Path(f)) for f in group["files"]]
-            if isinstance(group.get("paper_dir"), dict):
-                pd = group["paper_dir"]
-                pd["path"] = _dir_fingerprint(Path(pd["path"]))
-        for entry in data["planners"] if isinstance(data["planners"], list) else ():
-            if isinstance(entry, dict):  # a cassette by its name: a moved folder still resumes
-                for opts in [
-                    entry.get("options") or {},
-                    *(entry.get("task_options") or {}).values(),
-                ]:
-                    if isinstance(opts.get("cassette"), str):
-                        opts["cassette"] = Path(opts["cassette"]).name
-        blob = json.dumps(data, sort_keys=True).encode()
-        return hashlib.sha256(blob).hexdigest()[:16]
+        data = canonical_config(self.model_dump(mode="json"))
+        for key in PRESENTATION_FIELDS:
+            data.pop(key, None)
+        if isinstance(data["planners"], list):
+            data["planners"] = sorted(data["planners"], key=lambda e: json.dumps(e))
+        return digest(data)
+
+    def legacy_config_hash(self) -> str:
+        """The hash as written before 2026-12-16, presentation fields and planner order
+        included: a database registered with it still resumes."""
+        from comres.benchmark.identity import canonical_config, digest
+
+        return digest(canonical_config(self.model_dump(mode="json")))
 
     def with_planners(self, names: list[str]) -> ExperimentConfig:
         """A copy keeping only the planner labels in ``names`` (in the experiment's order)."""
@@ -425,35 +417,6 @@ def load_experiment(path: str | Path) -> ExperimentConfig:
         raise ValueError(f"cannot parse {p}: {exc}") from None
     cfg = parse_experiment(data, source=str(p))
     return _resolve_paths(cfg, p.parent)
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def _file_fingerprint(path: Path) -> Any:
-    """Name and content hash of a map file; a map_server YAML also brings its image's hash.
-    A file that cannot be read enters by its path (loading it will fail with a clear error)."""
-    try:
-        out: dict[str, Any] = {"name": path.name, "sha256": _sha256(path)}
-        if path.suffix.lower() in (".yaml", ".yml"):
-            meta = yaml.safe_load(path.read_text(encoding="utf-8"))
-            image = meta.get("image") if isinstance(meta, dict) else None
-            if isinstance(image, str) and (path.parent / image).is_file():
-                out["image_sha256"] = _sha256(path.parent / image)
-    except (OSError, UnicodeDecodeError, yaml.YAMLError):
-        return str(path)
-    return out
-
-
-def _dir_fingerprint(path: Path) -> Any:
-    """Names and content hashes of the files directly in a paper directory (or its path when
-    it cannot be listed)."""
-    try:
-        files = sorted(p for p in path.iterdir() if p.is_file())
-        return [[p.name, _sha256(p)] for p in files]
-    except OSError:
-        return str(path)
 
 
 def _resolve_paths(cfg: ExperimentConfig, base: Path) -> ExperimentConfig:

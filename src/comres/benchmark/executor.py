@@ -448,6 +448,7 @@ def run_experiment(
             cfg.layout,
             cfg.baseline,
             resume=resume,
+            legacy_hash=cfg.legacy_config_hash(),
         )
         if warning:
             print(f"warning: {warning}", file=sys.stderr)

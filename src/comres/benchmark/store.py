@@ -30,6 +30,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from comres.benchmark.identity import code_version
+
 __all__ = [
     "EPISODE_COLUMNS",
     "KEY_COLUMNS",
@@ -162,35 +164,6 @@ def _unpack(blob: bytes | None) -> Any:
     return None if blob is None else json.loads(zlib.decompress(blob))
 
 
-def code_version() -> str:
-    """``comres <version>`` plus the git commit (``+dirty`` with local changes) when the
-    package runs from a git checkout."""
-    import subprocess
-
-    import comres
-
-    version = f"comres {comres.__version__}"
-    root = Path(comres.__file__).resolve().parent
-    try:
-        head = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
-            capture_output=True,
-            text=True,
-            timeout=5,
-            check=True,
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no", "."],
-            capture_output=True,
-            text=True,
-            timeout=5,
-            check=True,
-        ).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return version
-    return f"{version} git {head}{'+dirty' if dirty else ''}" if head else version
-
-
 def deterministic_view(row: dict[str, Any]) -> dict[str, Any]:
     """A row without wall-time fields (columns and inside the result), for identity checks."""
     out = {k: v for k, v in row.items() if k not in TIMING_COLUMNS and k != "result"}
@@ -293,11 +266,16 @@ class ResultStore:
         baseline: str | None,
         *,
         resume: bool,
+        legacy_hash: str | None = None,
     ) -> str | None:
         """Record an experiment, refusing to mix configurations in one database.
 
         Every call is logged in the ``runs`` table with the code version
-        (:func:`code_version`).
+        (:func:`code_version`). An experiment registered with ``legacy_hash`` (the same
+        configuration hashed the older way) is the same experiment. On a match the stored
+        configuration, hash, layout and baseline become the given ones, so that an edit of
+        what only presents the results (the description, the layout, the baseline, the order
+        of the planners) reaches the report.
 
         Returns
         -------
@@ -316,7 +294,7 @@ class ResultStore:
         ).fetchone()
         warning = None
         if cur is not None:
-            if cur["config_hash"] != config_hash:
+            if cur["config_hash"] not in (config_hash, legacy_hash):
                 raise ValueError(
                     f"{self.path} already holds experiment {name!r} run with another "
                     f"configuration (hash {cur['config_hash']} vs {config_hash}); "
@@ -337,6 +315,11 @@ class ResultStore:
                     f"continues with {code}: rows may not be comparable"
                 )
             with self._tx() as db:
+                db.execute(
+                    "UPDATE experiments SET config = ?, config_hash = ?, layout = ?, "
+                    "baseline = ? WHERE name = ?",
+                    (json.dumps(config, sort_keys=True), config_hash, layout, baseline, name),
+                )
                 db.execute("INSERT INTO runs VALUES (?, ?, ?)", (name, code, time.time()))
             return warning
         with self._tx() as db:
