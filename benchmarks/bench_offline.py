@@ -108,13 +108,18 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
     watch = None
     if target is not None:
-        watch = _InView(target_visibility_mask(world, target, RobotSpec().sensor_range))
+        watch = _SearchWatch(
+            target_visibility_mask(world, target, RobotSpec().sensor_range), region
+        )
     t0 = time.perf_counter()
     res = run_episode(world, planner, cfg, observer=watch)
     return {
         **job,
         "oracle": None if target is None else oracle_search_steps(world, starts, target),
         "in_view": None if watch is None else watch.first,
+        "robot_steps": None if watch is None else watch.robot_steps,
+        "on_backup": None if watch is None else watch.on_backup,
+        "in_region": None if watch is None else watch.in_region,
         "steps": int(res.steps),
         "success": bool(res.success),
         "coord_s": [float(x) for x in res.coordination_seconds],
@@ -122,17 +127,24 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-class _InView:
-    """Records the first step at which a robot stands where its sensor could see the target
-    with the best heading (range and line of sight only): the rest of a search is the narrow
-    field of view's share."""
+class _SearchWatch:
+    """Where a search's steps go: the first step at which a robot stands where its sensor
+    could see the target with the best heading (range and line of sight only; the rest of
+    the search is the narrow field of view's share), and the robot-steps spent on the backup
+    controller (no waypoint left) and inside the likely region."""
 
-    def __init__(self, mask: np.ndarray) -> None:
-        self.mask = mask
+    def __init__(self, could_see: np.ndarray, region: np.ndarray) -> None:
+        self.could_see = could_see
+        self.region = region
         self.first: int | None = None
+        self.robot_steps = self.on_backup = self.in_region = 0
 
     def on_step(self, sim: Any) -> None:
-        if self.first is None and any(self.mask[r.position] for r in sim.robots):
+        for r in sim.robots:
+            self.robot_steps += 1
+            self.on_backup += bool(r.on_fallback or not r.waypoints)
+            self.in_region += bool(self.region[r.position])
+        if self.first is None and any(self.could_see[r.position] for r in sim.robots):
             self.first = int(sim.step)
 
 
@@ -258,6 +270,14 @@ def main(argv: list[str] | None = None) -> int:
                         f"  {p}: a robot first stands where it could see the target (any "
                         f"heading) at {first.mean():.1f}; the field of view costs "
                         f"{(seen - first).mean():.1f} more on average"
+                    )
+                n = sum(r["robot_steps"] for r in sel)
+                if n:
+                    backup = sum(r["on_backup"] for r in sel) / n
+                    inside = sum(r["in_region"] for r in sel) / n
+                    print(
+                        f"  {p}: robot-steps on the backup controller {backup:.1%}, inside "
+                        f"the likely region {inside:.1%}"
                     )
             sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
             orc = np.array([r["oracle"] for r in sel], float)

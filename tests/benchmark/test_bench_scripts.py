@@ -39,11 +39,13 @@ def test_bench_offline_runs_and_reports_the_references(
     for ref in ("known-map", "known-target"):
         assert search[ref]["success"]
         assert search[ref]["steps"] >= search[ref]["oracle"]
-    assert "the field of view costs" in text
+    assert "the field of view costs" in text and "on the backup controller" in text
     for p in ("comres+prior", "comres-noprior"):
         row = search[p]
         # nobody can stand where the target is visible before the shortest path gets there
         assert row["oracle"] <= row["in_view"] <= row["steps"]
+        assert 0 <= row["in_region"] <= row["robot_steps"] == 2 * row["steps"]  # two robots
+        assert 0 <= row["on_backup"] <= row["robot_steps"]
         if extra:  # an all-round sensor sees the target the moment it could
             assert row["in_view"] == row["steps"]
 
