@@ -263,6 +263,38 @@ def test_a_robot_that_reaches_a_goal_still_beside_unknown_turns_to_look_at_it() 
     assert planner.local_calls == 1 and robot.position == (3, 3)
 
 
+class _TwoWaypoints(Coordinator):
+    """One plan of two waypoints; the local controller is never wanted."""
+
+    name = "two-waypoints"
+
+    def __init__(self, first: tuple[int, int], second: tuple[int, int]) -> None:
+        super().__init__()
+        self.first, self.second = first, second
+
+    def plan(self, inp: object) -> Plan:
+        return Plan({0: [self.first, self.second]})
+
+
+def test_a_robot_looks_at_an_earlier_waypoint_of_its_queue_too() -> None:
+    """The look of D14 is taken at every reached waypoint, not only the last: a planner that
+    queues a frontier before others (hungarian's ordered lists) otherwise re-sends a robot to
+    it at every coordination step, forever (4 of 10 seeds on bwi real_2 at 2 robots)."""
+    arr = np.ones((11, 11), int)
+    arr[1:10, 1:10] = 0
+    planner = _TwoWaypoints(first=(5, 5), second=(2, 2))
+    cfg = EpisodeConfig(starts=((4, 4),), headings=(math.pi,), max_steps=10)
+    sim = Simulator(World.from_array(arr), planner, cfg)
+    robot = sim.robots[0]
+    assert robot.local_map[6, 5] == -1 and robot.local_map[5, 6] == -1
+    sim.advance()  # (5, 5) reached at once, diagonally, with unknown cells beside it
+    assert robot.position == (4, 4) and robot.heading == pytest.approx(math.pi / 4)
+    assert robot.local_map[6, 5] == 0 and robot.local_map[5, 6] == 0
+    assert robot.waypoints == [(2, 2)]
+    sim.advance()  # then on to the second waypoint
+    assert robot.position == (3, 3)
+
+
 def test_a_look_that_reveals_nothing_costs_no_step() -> None:
     """With a sensor too short to reach the unknown cell beside the goal, the robot does not
     stand still for a look that shows nothing: it asks the local controller and moves."""

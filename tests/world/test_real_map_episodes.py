@@ -41,18 +41,23 @@ def test_planner_explores_the_small_house(house: World, planner: str) -> None:
 REAL_2 = Path("/work/shared/maps/bwi_common/real_2/2.yaml")
 
 
-@pytest.mark.parametrize("planner", ["greedy", "hungarian"])
-def test_nearest_frontier_planners_finish_bwi_real_2(planner: str) -> None:
+@pytest.mark.parametrize(
+    ("planner", "seed"), [("greedy", 0), ("hungarian", 0), ("hungarian", 1), ("hungarian", 5)]
+)
+def test_nearest_frontier_planners_finish_bwi_real_2(planner: str, seed: int) -> None:
     """The livelock that D14 mends: on this map, seed 0, a robot of each went back and forth
-    between two frontiers whose unknown neighbours it never saw (4000 steps at 69% and 93%)."""
+    between two frontiers whose unknown neighbours it never saw (4000 steps at 69% and 93%);
+    with seeds 1 and 5 hungarian kept re-sending a robot to such a frontier at the head of
+    its ordered list (4000 steps at 86% and 84%) until the look was taken at every reached
+    waypoint, not only the last."""
     if not REAL_2.is_file():
         pytest.skip(f"{REAL_2} is not present")
     world = load_map(REAL_2)
     cfg = EpisodeConfig(
         task=TaskSpec("explore"),
         n_robots=2,
-        starts=sample_starts(world, 2, 0),
-        seed=0,
+        starts=sample_starts(world, 2, seed),
+        seed=seed,
         max_steps=4000,
     )
     res = run_episode(world, make_planner(planner), cfg)

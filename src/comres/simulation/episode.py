@@ -264,14 +264,16 @@ class Simulator:
     # -- stepping -------------------------------------------------------------------------
     def _ensure_queue(self, robot: Robot) -> bool:
         """Give a robot with an empty queue its next waypoints; True if it spent the step
-        looking at the goal it has just reached instead (it does not move then)."""
+        looking at a waypoint it has just reached instead (it does not move then)."""
         # a waypoint reached by the last move is dropped first, so that a robot that has just
         # reached its last one asks for the next now and moves in this step (as the reference
         # does), instead of finding its queue empty only inside the move and losing the step
-        last = robot.waypoints[-1] if robot.waypoints else None
+        queued = len(robot.waypoints)
+        reached = list(robot.waypoints)
         self.mover.pop_reached(robot)
-        if last is not None and not robot.waypoints and self._look_at(robot, last):
-            return True
+        for goal in reached[: queued - len(robot.waypoints)]:
+            if self._look_at(robot, goal):
+                return True
         # an idle robot asks again only once its map has changed (it looks around meanwhile)
         if robot.waypoints or robot.idle_at_version == robot.map_version:
             return False
@@ -308,11 +310,12 @@ class Simulator:
         return False
 
     def _look_at(self, robot: Robot, goal: Position) -> bool:
-        """Turn to face the unknown 4-neighbours of a goal just reached, if it still has any,
-        and sense (deviation D14); a look that reveals nothing costs no step. Without it a
-        robot can reach a frontier from a cell whose field of view misses the unknown cell
-        beside it, and the nearest-frontier rule then sends it back and forth between two
-        such frontiers forever."""
+        """Turn to face the unknown 4-neighbours of a waypoint just reached (any in the
+        queue), if it still has any, and sense (deviation D14); a look that reveals nothing
+        costs no step. Without it a robot can reach a frontier from a cell whose field of
+        view misses the unknown cell beside it, and the nearest-frontier rule then sends it
+        back and forth between two such frontiers forever (or a planner's ordered list puts
+        that frontier first again at every coordination step)."""
         grid = robot.local_map
         h, w = grid.shape
         r, c = goal
