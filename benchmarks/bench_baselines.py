@@ -42,11 +42,18 @@ PAPER_AEP = {  # Table I, AEP+DVC row: mean ± std steps
 
 
 def _options(raw: list[str]) -> dict[str, dict[str, object]]:
+    """``planner:key=value`` items; a value that is no Python literal is a plain string."""
     out: dict[str, dict[str, object]] = {}
     for item in raw:
-        name, kv = item.split(":", 1)
-        k, v = kv.split("=", 1)
-        out.setdefault(name, {})[k] = ast.literal_eval(v)
+        name, sep, kv = item.partition(":")
+        k, eq, v = kv.partition("=")
+        if not (sep and eq and name and k):
+            raise SystemExit(f"--option {item!r}: expected planner:key=value")
+        try:
+            value: object = ast.literal_eval(v)
+        except (ValueError, SyntaxError):
+            value = v
+        out.setdefault(name, {})[k] = value
     return out
 
 

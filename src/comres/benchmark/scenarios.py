@@ -4,12 +4,13 @@ A *scenario* is one start configuration on one map: the robots' start cells and 
 for search, the target cell. Scenarios are drawn once per (map, start index) from a seed that
 depends only on the experiment seed, the map id and the start index, never on the planner, so
 every planner runs on identical inputs. Targets lie on reachable free cells (hence observable,
-never inside walls) at least ``min_target_distance`` geodesic steps from every start (default:
-the sensor range, so no target is seen at spawn), and inside the prior's region when the task
-says ``target_region: prior``.
+never inside walls) at a Euclidean distance of at least ``min_target_distance`` cells from every
+start (default: the sensor range + 1, so no target is seen at spawn), and inside the prior's
+region when the task says ``target_region: prior``.
 
-Sampling uses :mod:`comres.world.sampling`; prior regions use
-:func:`comres.reasoning.prior.ground_prior` when installed, else a documented local rule.
+Sampling uses :mod:`comres.world.sampling`. A text prior's region is the benchmark's own rule
+(:func:`prior_region_mask`), kept apart from the planner's grounding; structured
+``prior_regions`` go through :func:`comres.reasoning.prior.ground_prior`.
 """
 
 from __future__ import annotations
