@@ -148,3 +148,21 @@ def test_a_map_is_named_by_its_folder_when_its_file_name_says_nothing(
     assert main(["run", "--planner", "greedy", "--map", str(tmp_path / "large" / "map.npy")]) == 0
     # the folder names the map, but "large" is no scale: not 6 robots, not its step limit
     assert "greedy on large with 2 robots" in capsys.readouterr().out
+
+
+def test_the_summary_line_gives_the_median_coordination_time_and_the_call_count(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import re
+    import statistics
+
+    assert main(["run", "--planner", "greedy", "--no-progress", "--out", str(tmp_path)]) == 0
+    line = capsys.readouterr().out
+    seconds = json.loads((tmp_path / "result.json").read_text())["coordination_seconds"]
+    found = re.search(
+        r"coordination ([\d.]+) ms median over (\d+) calls \(slowest ([\d.]+) ms\)", line
+    )
+    assert found is not None, line
+    assert int(found[2]) == len(seconds) > 1
+    assert float(found[1]) == pytest.approx(statistics.median(seconds) * 1000, abs=0.051)
+    assert float(found[3]) == pytest.approx(max(seconds) * 1000, abs=0.051)

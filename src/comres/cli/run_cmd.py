@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import sys
 from pathlib import Path
 from typing import Any
@@ -14,7 +15,7 @@ from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, t
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.reasoning.redact import redact
-from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig
+from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig, EpisodeResult
 from comres.world.generator import SCALE_ROBOTS, SCALES, generate_building
 from comres.world.world import World
 
@@ -383,8 +384,18 @@ def run(args: argparse.Namespace) -> int:
         what = "found the target" if args.task == "search" else _explored(result, args.coverage)
         print(
             f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
-            f"{state} in {result.steps} steps, {what}; coordination "
-            f"{result.coordination_seconds_mean * 1000:.1f} ms/call, "
+            f"{state} in {result.steps} steps, {what}; {_coordination_text(result)}, "
             f"{result.fallbacks} backup-controller waypoints"
         )
     return 0 if result.success else 1
+
+
+def _coordination_text(result: EpisodeResult) -> str:
+    """The coordination calls' wall time: median and the slowest (the first call also pays
+    one-time imports and caches, so a mean of a short episode's few calls says little)."""
+    cs = result.coordination_seconds
+    if not cs:
+        return "no coordination call"
+    med, slowest = statistics.median(cs) * 1000, max(cs) * 1000
+    calls = "call" if len(cs) == 1 else "calls"
+    return f"coordination {med:.1f} ms median over {len(cs)} {calls} (slowest {slowest:.1f} ms)"
