@@ -109,7 +109,9 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     watch = None
     if target is not None:
         watch = _SearchWatch(
-            target_visibility_mask(world, target, RobotSpec().sensor_range), region
+            target_visibility_mask(world, target, RobotSpec().sensor_range),
+            region,
+            [tuple(map(int, p)) for p in starts],
         )
     t0 = time.perf_counter()
     res = run_episode(world, planner, cfg, observer=watch)
@@ -120,6 +122,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         "robot_steps": None if watch is None else watch.robot_steps,
         "on_backup": None if watch is None else watch.on_backup,
         "in_region": None if watch is None else watch.in_region,
+        "detours": None if watch is None else watch.detours(world, cfg.t_h),
         "steps": int(res.steps),
         "success": bool(res.success),
         "coord_s": [float(x) for x in res.coordination_seconds],
@@ -130,22 +133,63 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
 class _SearchWatch:
     """Where a search's steps go: the first step at which a robot stands where its sensor
     could see the target with the best heading (range and line of sight only; the rest of
-    the search is the narrow field of view's share), and the robot-steps spent on the backup
-    controller (no waypoint left) and inside the likely region."""
+    the search is the narrow field of view's share), the robot-steps spent on the backup
+    controller (no waypoint left) and inside the likely region, and the path of the robot
+    that got there first (for :meth:`detours`)."""
 
-    def __init__(self, could_see: np.ndarray, region: np.ndarray) -> None:
+    def __init__(
+        self, could_see: np.ndarray, region: np.ndarray, starts: list[tuple[int, int]]
+    ) -> None:
         self.could_see = could_see
         self.region = region
         self.first: int | None = None
+        self.finder: int | None = None
         self.robot_steps = self.on_backup = self.in_region = 0
+        self.paths: list[list[tuple[int, int]]] = [[p] for p in starts]
 
     def on_step(self, sim: Any) -> None:
         for r in sim.robots:
             self.robot_steps += 1
             self.on_backup += bool(r.on_fallback or not r.waypoints)
             self.in_region += bool(self.region[r.position])
-        if self.first is None and any(self.could_see[r.position] for r in sim.robots):
-            self.first = int(sim.step)
+        if self.first is not None:
+            return
+        for r, path in zip(sim.robots, self.paths, strict=True):
+            path.append(r.position)
+        hit = [i for i, r in enumerate(sim.robots) if self.could_see[r.position]]
+        if hit:
+            self.first, self.finder = int(sim.step), hit[0]
+
+    def detours(self, world: Any, t_h: int) -> dict[str, int] | None:
+        """Steps between the oracle bound and :attr:`first`, by cause: ``head_start`` (the
+        first robot there started that much farther from a cell that sees the target than the
+        nearest robot did), then its moves that did not bring it one step closer (a move away
+        costs two), by where it was: during the first coordination period (``first_plan``), in
+        the corridor, inside the likely region, elsewhere. Distances are geodesic on the
+        ground truth (8-connected, one top-speed-1 move each). None if no robot got there."""
+        from comres.benchmark.oracle import geodesic_steps
+
+        if self.finder is None:
+            return None
+        free = world.ground_truth == 0
+        dist = geodesic_steps(
+            free, [tuple(map(int, p)) for p in np.argwhere(self.could_see & free)]
+        )
+        path = self.paths[self.finder]
+        out = {"head_start": int(dist[path[0]]) - min(int(dist[p[0]]) for p in self.paths)}
+        out.update(first_plan=0, corridor=0, region=0, elsewhere=0)
+        lo, hi = world.corridor_rows or (0, 0)
+        for k in range(1, len(path)):
+            lost = 1 + int(dist[path[k]]) - int(dist[path[k - 1]])
+            here = path[k - 1]
+            if k <= t_h:
+                where = "first_plan"
+            elif lo <= here[0] < hi:
+                where = "corridor"
+            else:
+                where = "region" if self.region[here] else "elsewhere"
+            out[where] += lost
+        return out
 
 
 def _summary(rows: list[dict[str, Any]]) -> tuple[float, float, int, float]:
@@ -278,6 +322,21 @@ def main(argv: list[str] | None = None) -> int:
                     print(
                         f"  {p}: robot-steps on the backup controller {backup:.1%}, inside "
                         f"the likely region {inside:.1%}"
+                    )
+            for p in SEARCH_ROWS:
+                det = [
+                    r["detours"]
+                    for r in rows
+                    if r["scale"] == scale and r["planner"] == p and r["detours"] is not None
+                ]
+                if det:
+                    avg = {k: float(np.mean([d[k] for d in det])) for k in det[0]}
+                    print(
+                        f"  {p}: to the first view, steps over the oracle bound: "
+                        f"{avg['head_start']:.1f} by who got there (a farther start), "
+                        f"detours {avg['first_plan']:.1f} in the first plan, "
+                        f"{avg['corridor']:.1f} in the corridor, {avg['region']:.1f} in the "
+                        f"likely region, {avg['elsewhere']:.1f} elsewhere"
                     )
             sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
             orc = np.array([r["oracle"] for r in sel], float)

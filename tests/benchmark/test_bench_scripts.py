@@ -48,6 +48,13 @@ def test_bench_offline_runs_and_reports_the_references(
         assert 0 <= row["on_backup"] <= row["robot_steps"]
         if extra:  # an all-round sensor sees the target the moment it could
             assert row["in_view"] == row["steps"]
+    assert "detours" in text and "in the corridor" in text
+    for row in search.values():
+        # the decomposition is exact: every step to the first view over the oracle bound
+        # is a farther start or a move that did not bring the robot one step closer
+        parts = row["detours"]
+        assert all(v >= 0 for v in parts.values()), parts
+        assert row["oracle"] + sum(parts.values()) == row["in_view"], (row["planner"], parts)
 
 
 def test_bench_offline_rejects_bad_backend_options() -> None:
