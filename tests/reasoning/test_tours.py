@@ -161,6 +161,25 @@ def test_starts_straddling_a_doorway_still_find_the_corridor():
     assert lay.axis == "horizontal" and lay.band == (17, 23) and lay.source == "map"
 
 
+def _patch_in_unknown(
+    rng: np.random.Generator, shape: tuple[int, int], patch: tuple[int, int], wall_share: float
+) -> np.ndarray:
+    """An unknown grid of ``shape`` with one random free/wall patch of ``patch`` cells."""
+    g = np.full(shape, UNKNOWN, np.int8)
+    r0 = rng.integers(0, shape[0] - patch[0] + 1)
+    c0 = rng.integers(0, shape[1] - patch[1] + 1)
+    g[r0 : r0 + patch[0], c0 : c0 + patch[1]] = rng.choice(
+        [FREE, OCCUPIED], size=patch, p=[1 - wall_share, wall_share]
+    )
+    return g
+
+
+def _open_points(rng: np.random.Generator, g: np.ndarray, n: int) -> list[tuple[int, int]]:
+    """Up to ``n`` random cells of ``g`` that are not walls (``(0, 0)`` if none are)."""
+    pts = [tuple(int(v) for v in rng.integers(0, g.shape)) for _ in range(n)]
+    return [p for p in pts if g[p] != OCCUPIED] or [(0, 0)]
+
+
 @settings(max_examples=60, deadline=None)
 @given(
     st.integers(0, 2**32 - 1),
@@ -169,12 +188,8 @@ def test_starts_straddling_a_doorway_still_find_the_corridor():
 )
 def test_cropped_pairwise_distances_equal_the_full_fields(seed, wall_share, unknown_cost):
     rng = np.random.default_rng(seed)
-    g = np.full((24, 30), UNKNOWN, np.int8)
-    r0, c0 = rng.integers(0, 12), rng.integers(0, 15)
-    patch = rng.choice([FREE, OCCUPIED], size=(10, 12), p=[1 - wall_share, wall_share])
-    g[r0 : r0 + 10, c0 : c0 + 12] = patch
-    pts = [tuple(int(v) for v in rng.integers(0, (24, 30))) for _ in range(5)]
-    pts = [p for p in pts if g[p] != OCCUPIED] or [(0, 0)]
+    g = _patch_in_unknown(rng, (24, 30), (10, 12), wall_share)
+    pts = _open_points(rng, g, 5)
     full = geodesic_fields(g, pts, unknown_cost=unknown_cost)
     want = np.array([[full[i][q] for q in pts] for i in range(len(pts))], np.float64)
     got = pairwise_geodesic(g, pts, unknown_cost=unknown_cost)
@@ -187,10 +202,7 @@ def test_point_distances_and_reach_equal_the_full_fields(seed, wall_share):
     """The reasoner's robot-to-candidate costs (on the known crop) and its reachable mask
     (from components) are what the full-grid fields give, points in the unknown included."""
     rng = np.random.default_rng(seed)
-    g = np.full((26, 32), UNKNOWN, np.int8)
-    r0, c0 = rng.integers(0, 14), rng.integers(0, 18)
-    patch = rng.choice([FREE, OCCUPIED], size=(10, 12), p=[1 - wall_share, wall_share])
-    g[r0 : r0 + 10, c0 : c0 + 12] = patch
+    g = _patch_in_unknown(rng, (26, 32), (10, 12), wall_share)
     free = np.argwhere(g == FREE)
     if len(free) == 0:
         return
@@ -213,12 +225,8 @@ def test_distances_under_a_limit_are_the_full_ones_capped(seed, wall_share, unkn
     """With a limit every distance up to it is exact and every longer one is inf, though
     each field is computed on a window around its source only."""
     rng = np.random.default_rng(seed)
-    g = np.full((30, 36), UNKNOWN, np.int8)
-    r0, c0 = rng.integers(0, 16), rng.integers(0, 20)
-    patch = rng.choice([FREE, OCCUPIED], size=(14, 16), p=[1 - wall_share, wall_share])
-    g[r0 : r0 + 14, c0 : c0 + 16] = patch
-    pts = [tuple(int(v) for v in rng.integers(0, (30, 36))) for _ in range(7)]
-    pts = [p for p in pts if g[p] != OCCUPIED] or [(0, 0)]
+    g = _patch_in_unknown(rng, (30, 36), (14, 16), wall_share)
+    pts = _open_points(rng, g, 7)
     full = geodesic_fields(g, pts, unknown_cost=unknown_cost)
     want = np.array([[full[i][q] for q in pts] for i in range(len(pts))], np.float64)
     want[want > limit] = np.inf

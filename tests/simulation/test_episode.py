@@ -9,6 +9,7 @@ import pytest
 
 from comres.planners.base import CoordinationInput, Coordinator, Plan, RobotSpec, TaskSpec
 from comres.simulation.episode import EpisodeConfig, Simulator, run_episode
+from comres.simulation.robot import Robot
 from comres.world.generator import generate_building
 from comres.world.world import World
 
@@ -128,7 +129,6 @@ def test_diagonals_never_cross_in_either_order() -> None:
     import numpy as np
 
     from comres.simulation.motion import Mover
-    from comres.simulation.robot import Robot
 
     walls = np.zeros((4, 4), bool)
     # (start, next cell, far goal) for the robot that moves first and for the other one
@@ -243,17 +243,22 @@ def test_a_robot_that_reaches_its_last_waypoint_moves_on_in_the_same_step(v_max:
     assert (steps == v_max).all(), f"columns per step {cols}"
 
 
+def _one_robot_facing_west_in_a_room(planner: Coordinator) -> tuple[Simulator, Robot]:
+    """A 9 x 9 room walled in, one robot at (4, 4) facing west (pi)."""
+    arr = np.ones((11, 11), int)
+    arr[1:10, 1:10] = 0
+    cfg = EpisodeConfig(starts=((4, 4),), headings=(math.pi,), max_steps=10)
+    sim = Simulator(World.from_array(arr), planner, cfg)
+    return sim, sim.robots[0]
+
+
 def test_a_robot_that_reaches_a_goal_still_beside_unknown_turns_to_look_at_it() -> None:
     """Reaching its last waypoint diagonally while cells beside it are still unknown (out of
     the radius-2 disc and of the view), the robot spends the step facing them and sensing
     (D14), instead of moving on; without it a robot could be sent back and forth between two
     frontiers it never sees (observed on bwi real_2)."""
-    arr = np.ones((11, 11), int)
-    arr[1:10, 1:10] = 0
     planner = _ThenLocal(planned=(5, 5), local=(2, 2))
-    cfg = EpisodeConfig(starts=((4, 4),), headings=(math.pi,), max_steps=10)
-    sim = Simulator(World.from_array(arr), planner, cfg)
-    robot = sim.robots[0]
+    sim, robot = _one_robot_facing_west_in_a_room(planner)
     assert robot.local_map[6, 5] == -1 and robot.local_map[5, 6] == -1  # sqrt(5) away, behind
     sim.advance()  # the plan's waypoint (5, 5) is a diagonal neighbour: reached at once
     assert robot.position == (4, 4) and planner.local_calls == 0
@@ -280,12 +285,8 @@ def test_a_robot_looks_at_an_earlier_waypoint_of_its_queue_too() -> None:
     """The look of D14 is taken at every reached waypoint, not only the last: a planner that
     queues a frontier before others (hungarian's ordered lists) otherwise re-sends a robot to
     it at every coordination step, forever (4 of 10 seeds on bwi real_2 at 2 robots)."""
-    arr = np.ones((11, 11), int)
-    arr[1:10, 1:10] = 0
     planner = _TwoWaypoints(first=(5, 5), second=(2, 2))
-    cfg = EpisodeConfig(starts=((4, 4),), headings=(math.pi,), max_steps=10)
-    sim = Simulator(World.from_array(arr), planner, cfg)
-    robot = sim.robots[0]
+    sim, robot = _one_robot_facing_west_in_a_room(planner)
     assert robot.local_map[6, 5] == -1 and robot.local_map[5, 6] == -1
     sim.advance()  # (5, 5) reached at once, diagonally, with unknown cells beside it
     assert robot.position == (4, 4) and robot.heading == pytest.approx(math.pi / 4)
