@@ -19,11 +19,11 @@ from __future__ import annotations
 
 import argparse
 import ast
-import platform
 import statistics
 import time
 
 import numpy as np
+from _machine import machine_line  # benchmarks/ is on sys.path when run as a script
 
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
@@ -105,9 +105,7 @@ def main() -> None:
     ap.add_argument("--option", action="append", default=[], help="planner:key=value")
     args = ap.parse_args()
     options = _options(args.option)
-    print(
-        f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}"
-    )
+    print(machine_line())
     print(
         f"{args.maps} maps x {args.starts} starts per scale, coverage={args.coverage}, "
         f"search targets={args.targets}"

@@ -12,12 +12,11 @@ Usage: python benchmarks/bench_racer.py [--episodes 3] [--scale large]
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 
 import numpy as np
 import ortools
+from _machine import machine_line  # benchmarks/ is on sys.path when run as a script
 
 from comres.planners.base import TaskSpec
 from comres.planners.racer import RacerCoordinator
@@ -31,10 +30,7 @@ def main() -> None:
     ap.add_argument("--scale", default="large", choices=sorted(SCALE_ROBOTS))
     ap.add_argument("--max-steps", type=int, default=1500)
     args = ap.parse_args()
-    print(
-        f"machine: {platform.machine()}, {os.cpu_count()} cores, "
-        f"python {platform.python_version()}, ortools {ortools.__version__}"
-    )
+    print(f"{machine_line()}, ortools {ortools.__version__}")
     all_calls: list[float] = []
     first_steps = None
     for seed in range(args.episodes):

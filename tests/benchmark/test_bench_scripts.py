@@ -98,3 +98,16 @@ def test_the_region_row_gives_the_reasoner_the_region_and_no_text() -> None:
     weights = ground_task_prior(task, np.full((20, 30), -1, np.int8), [(5, 2)]).weights
     assert weights[13, 22] == 1.0 and weights[11, 22] == weights[13, 19] == 1.0  # walls too
     assert weights[10, 22] == weights[5, 5] == weights[17, 27] == 0.0
+
+
+def test_bench_baselines_options_take_literals_and_bare_strings() -> None:
+    sys.path.insert(0, str(BENCH))  # the scripts import the shared _machine helper
+    try:
+        mod = _load("bench_baselines")
+    finally:
+        sys.path.remove(str(BENCH))
+    got = mod._options(["aep-dvc:gain=area", "hungarian:costs='geodesic'", "aep-dvc:k=3"])
+    assert got == {"aep-dvc": {"gain": "area", "k": 3}, "hungarian": {"costs": "geodesic"}}
+    for bad in ("aep-dvc", "aep-dvc:gain", ":gain=area", "aep-dvc:=area"):
+        with pytest.raises(SystemExit, match="planner:key=value"):
+            mod._options([bad])
