@@ -22,7 +22,7 @@ from comres.reasoning.structural_config import (
     point_distances,
     reachable_from,
 )
-from comres.reasoning.tours import solve_team_routes
+from comres.reasoning.tours import plan_tours, solve_team_routes
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
 
@@ -254,3 +254,29 @@ def test_a_robot_beyond_the_horizon_of_every_stop_is_still_sent_to_one():
     )
     far = plan.waypoints[0][-1]
     assert far[1] >= 100, plan.waypoints
+
+
+@pytest.mark.parametrize("horizon", [60.0, 60.44, 60.47, 60.5])
+def test_the_capped_legs_give_the_routes_of_the_full_costs(horizon: float) -> None:
+    """The routing's legs are cut at the capacity its solver enforces on costs in tenths, not
+    at the horizon itself: a leg of 60.5 moves fits a horizon of 60.47 (605 tenths either
+    way) and must not be cut off as longer (found in review)."""
+    g = np.full((3, 100), FREE, np.int8)
+    g[:, 80:] = UNKNOWN  # the far stop is the first unknown cell: 59 moves + 1.5
+    robot = (1, 20)
+    cands = [Candidate((1, 80), 1000.0, "frontier", 1), Candidate((1, 10), 500.0, "frontier", 1)]
+    cfg = StructuralConfig(tour_horizon=horizon, unknown_cost=1.5, tour_span=0.0)
+    _, routes, _ = plan_tours(cands, [robot], g, cfg)
+    cells = [c.cell for c in cands]
+    d_rc = point_distances(g, [robot], cells, unknown_cost=1.5)
+    assert d_rc[0, 0] == 60.5
+    full = solve_team_routes(
+        d_rc,
+        pairwise_geodesic(g, cells, unknown_cost=1.5),
+        cfg.tour_prize * np.array([c.value for c in cands]),
+        span_weight=cfg.tour_span,
+        horizon=horizon,
+        solution_limit=cfg.tour_solutions,
+    )
+    assert routes == full
+    assert routes == ([[0]] if round(horizon * 10) >= 605 else [[1]])

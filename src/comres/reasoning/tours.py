@@ -140,8 +140,11 @@ def plan_tours(
     keep = order[: cfg.tour_candidates]
     cands = [cands[j] for j in keep]
     cells = np.array([c.cell for c in cands])
-    # no route is longer than the horizon, so neither is any leg of it
-    limit = cfg.tour_horizon or None
+    # no route is longer than the horizon, so neither is any leg of it; the limit is the
+    # capacity the solver enforces on its integer costs (a leg it would round down to the
+    # horizon must stay finite)
+    horizon = cfg.tour_horizon or None
+    limit = None if horizon is None else (round(horizon * _SCALE) + 0.5) / _SCALE
     d_rc = point_distances(grid, robots, cells, unknown_cost=cfg.unknown_cost, limit=limit)
     cc = pairwise_geodesic(grid, cells, unknown_cost=cfg.unknown_cost, limit=limit)
     values = np.array([c.value for c in cands], np.float64)
@@ -150,7 +153,7 @@ def plan_tours(
         cc,
         cfg.tour_prize * values,
         span_weight=cfg.tour_span,
-        horizon=limit,
+        horizon=horizon,
         solution_limit=cfg.tour_solutions,
     )
     used = {j for r in routes for j in r}
