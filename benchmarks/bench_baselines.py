@@ -51,7 +51,7 @@ def _options(raw: list[str]) -> dict[str, dict[str, object]]:
             raise SystemExit(f"--option {item!r}: expected planner:key=value")
         try:
             value: object = ast.literal_eval(v)
-        except (ValueError, SyntaxError):
+        except (ValueError, SyntaxError, TypeError):  # TypeError: e.g. {[1]: 2}
             value = v
         out.setdefault(name, {})[k] = value
     return out
@@ -102,7 +102,12 @@ def main() -> None:
     )
     ap.add_argument("--skip-steps", action="store_true", help="only the timing figure")
     ap.add_argument("--skip-timing", action="store_true", help="only the step figures")
-    ap.add_argument("--option", action="append", default=[], help="planner:key=value")
+    ap.add_argument(
+        "--option",
+        action="append",
+        default=[],
+        help="planner:key=value (a Python literal, else the text as a string)",
+    )
     args = ap.parse_args()
     options = _options(args.option)
     print(machine_line())

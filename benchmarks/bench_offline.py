@@ -107,9 +107,10 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     if job["fov"] is not None:  # the --fov diagnostic: the same team, another field of view
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
     watch = None
+    sensor_range = RobotSpec().sensor_range  # the oracle and the watch see as the robots do
     if target is not None:
         watch = _SearchWatch(
-            target_visibility_mask(world, target, RobotSpec().sensor_range),
+            target_visibility_mask(world, target, sensor_range),
             region,
             [tuple(map(int, p)) for p in starts],
         )
@@ -117,7 +118,9 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     res = run_episode(world, planner, cfg, observer=watch)
     return {
         **job,
-        "oracle": None if target is None else oracle_search_steps(world, starts, target),
+        "oracle": None
+        if target is None
+        else oracle_search_steps(world, starts, target, sensor_range=sensor_range),
         "in_view": None if watch is None else watch.first,
         "robot_steps": None if watch is None else watch.robot_steps,
         "on_backup": None if watch is None else watch.on_backup,

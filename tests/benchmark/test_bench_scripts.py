@@ -108,6 +108,68 @@ def test_bench_baselines_options_take_literals_and_bare_strings() -> None:
         sys.path.remove(str(BENCH))
     got = mod._options(["aep-dvc:gain=area", "hungarian:costs='geodesic'", "aep-dvc:k=3"])
     assert got == {"aep-dvc": {"gain": "area", "k": 3}, "hungarian": {"costs": "geodesic"}}
+    assert mod._options(["x:y={[1]: 2}"]) == {"x": {"y": "{[1]: 2}"}}  # no literal: a string
     for bad in ("aep-dvc", "aep-dvc:gain", ":gain=area", "aep-dvc:=area"):
         with pytest.raises(SystemExit, match="planner:key=value"):
             mod._options([bad])
+
+
+def test_the_detours_are_split_by_where_the_first_robot_there_lost_them() -> None:
+    """A hand-made walk: one step away and one back in the first plan, a pause in the
+    corridor, a pause in the likely region, otherwise straight to the cell that sees the
+    target; the other robot started two steps nearer and never moves."""
+    from dataclasses import dataclass, field, replace
+
+    import numpy as np
+
+    from comres.benchmark.oracle import geodesic_steps
+    from comres.world.world import World
+
+    mod = _load("bench_offline")
+    arr = np.ones((8, 20), int)
+    arr[1:7, 1:19] = 0
+    world = replace(World.from_array(arr), corridor_rows=(1, 4))
+    could_see = np.zeros(arr.shape, bool)
+    could_see[6, 18] = True
+    region = np.zeros(arr.shape, bool)
+    region[4:7, 10:19] = True
+    starts = [(2, 2), (2, 4)]
+    dist = geodesic_steps(arr == 0, [(6, 18)])
+
+    walk = [(2, 1), (2, 2), (2, 2)]  # away and back (first plan), then a pause (corridor)
+    paused_in_region = False
+    while walk[-1] != (6, 18):
+        r, c = walk[-1]
+        if region[r, c] and not paused_in_region:
+            walk.append((r, c))
+            paused_in_region = True
+            continue
+        steps = [(r + dr, c + dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc]
+        walk.append(min((p for p in steps if arr[p] == 0), key=lambda p: dist[p]))
+
+    @dataclass
+    class _Robot:
+        position: tuple[int, int]
+        on_fallback: bool = False
+        waypoints: list[int] = field(default_factory=lambda: [1])
+
+    @dataclass
+    class _Sim:
+        robots: list[_Robot]
+        step: int = 0
+
+    watch = mod._SearchWatch(could_see, region, starts)
+    sim = _Sim([_Robot(starts[0]), _Robot(starts[1])])
+    for k, cell in enumerate(walk, start=1):
+        sim.robots[0].position, sim.step = cell, k
+        watch.on_step(sim)
+    assert watch.first == len(walk) and watch.finder == 0
+    parts = watch.detours(world, 2)
+    assert parts == {
+        "head_start": 2,
+        "first_plan": 2,
+        "corridor": 1,
+        "region": 1,
+        "elsewhere": 0,
+    }
+    assert int(dist[starts[1]]) + sum(parts.values()) == watch.first

@@ -298,7 +298,9 @@ class ResultStore:
                 raise ValueError(
                     f"{self.path} already holds experiment {name!r} run with another "
                     f"configuration (hash {cur['config_hash']} vs {config_hash}); "
-                    "use a new --out folder"
+                    "use a new --out folder (a database written before descriptions, layout, "
+                    "baseline and planner order left the hash takes edits of those only "
+                    "after one --resume with them unchanged)"
                 )
             n = self.count_episodes(name)
             if n and not resume:
