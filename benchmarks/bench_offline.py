@@ -22,7 +22,7 @@ Usage::
 
     python benchmarks/bench_offline.py [--scales small,medium,large] [--maps 10] [--starts 3]
         [--jobs 2] [--no-search] [--no-explore] [--planners greedy,hungarian,...] [--out f.json]
-        [--backend-options JSON] [--fov RADIANS]
+        [--backend-options JSON] [--fov RADIANS] [--no-soft-penalties]
 """
 
 from __future__ import annotations
@@ -106,6 +106,8 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     )
     if job["fov"] is not None:  # the --fov diagnostic: the same team, another field of view
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
+    if job.get("hard_only"):  # --no-soft-penalties: other robots are hard obstacles only
+        cfg = replace(cfg, soft_penalties=False)
     watch = None
     sensor_range = RobotSpec().sensor_range  # the oracle and the watch see as the robots do
     if target is not None:
@@ -224,6 +226,11 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="field of view of every robot in radians (a diagnostic; default the spec's pi/3)",
     )
+    ap.add_argument(
+        "--no-soft-penalties",
+        action="store_true",
+        help="every episode without the reference's extra A* costs near other robots",
+    )
     args = ap.parse_args(argv)
 
     from comres.planners.registry import available_planners
@@ -244,7 +251,14 @@ def main(argv: list[str] | None = None) -> int:
     for scale in scales:
         for m in range(args.maps):
             for s in range(args.starts):
-                base = {"scale": scale, "map": m, "start": s, "bopts": bopts, "fov": args.fov}
+                base = {
+                    "scale": scale,
+                    "map": m,
+                    "start": s,
+                    "bopts": bopts,
+                    "fov": args.fov,
+                    "hard_only": args.no_soft_penalties,
+                }
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]
                 if not args.no_search:

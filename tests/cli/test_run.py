@@ -166,3 +166,12 @@ def test_the_summary_line_gives_the_median_coordination_time_and_the_call_count(
     assert int(found[2]) == len(seconds) > 1
     assert float(found[1]) == pytest.approx(statistics.median(seconds) * 1000, abs=0.051)
     assert float(found[3]) == pytest.approx(max(seconds) * 1000, abs=0.051)
+
+
+def test_no_soft_penalties_reaches_the_episode(tmp_path: Path) -> None:
+    argv = ["run", "--planner", "greedy", "--no-progress", "--max-steps", "30"]
+    main([*argv, "--out", str(tmp_path / "soft")])
+    main([*argv, "--no-soft-penalties", "--out", str(tmp_path / "hard")])
+    soft = json.loads((tmp_path / "soft" / "result.json").read_text())["config"]
+    hard = json.loads((tmp_path / "hard" / "result.json").read_text())["config"]
+    assert soft["soft_penalties"] is True and hard["soft_penalties"] is False

@@ -10,6 +10,7 @@ import pytest
 from comres.planners.base import CoordinationInput, Coordinator, Plan, RobotSpec, TaskSpec
 from comres.simulation.episode import EpisodeConfig, Simulator, run_episode
 from comres.simulation.robot import Robot
+from comres.world.cells import FREE, OCCUPIED
 from comres.world.generator import generate_building
 from comres.world.world import World
 
@@ -150,6 +151,31 @@ def test_diagonals_never_cross_in_either_order() -> None:
         assert a.position == first[1]
         mover.advance(b, [a])
         assert b.position == second[0], "the second robot may not cross the first's diagonal"
+
+
+@pytest.mark.parametrize("soft", [True, False])
+def test_the_soft_penalties_near_another_robot_can_be_switched_off(soft: bool) -> None:
+    """Past a teammate standing in a corridor two cells wide, the short way runs beside it
+    and a loop through a second corridor is about seven moves longer: the reference's extra
+    costs near robots make the A* path take the loop, and without them the short way."""
+    from comres.simulation.motion import Mover
+
+    walls = np.ones((8, 14), bool)
+    walls[1:3, 1:13] = False  # the corridor the robots are in, rows 1-2
+    walls[6, 1:13] = False  # a second corridor ...
+    walls[1:7, 1] = walls[1:7, 12] = False  # ... joined to it at both ends
+    mover = Mover(walls, lambda robot: None, soft_penalties=soft)
+    passer = Robot.spawn(0, (2, 1), 0.0, RobotSpec(), walls.shape)
+    standing = Robot.spawn(1, (1, 6), 0.0, RobotSpec(), walls.shape)
+    for robot in (passer, standing):
+        robot.local_map[...] = np.where(walls, OCCUPIED, FREE)
+    passer.waypoints = [(2, 12)]
+    mover.begin_step()
+    mover.advance(passer, [standing])
+    loop = any(r == 6 for r, _ in passer.path)
+    assert loop is soft, passer.path
+    sim = Simulator(generate_building("small", 0), Scripted({}), EpisodeConfig(soft_penalties=soft))
+    assert sim.mover.soft_penalties is soft
 
 
 def test_a_dropped_wall_waypoint_does_not_cost_the_move() -> None:

@@ -162,6 +162,12 @@ def register(sub: Any) -> None:
     )
     p.add_argument("--step-seconds", type=float, default=1.0)
     p.add_argument(
+        "--no-soft-penalties",
+        action="store_true",
+        help="other robots are hard obstacles only in A* (the paper's text), without the "
+        "reference's extra costs near them",
+    )
+    p.add_argument(
         "--out", type=Path, default=None, help="folder for result.json and episode.jsonl"
     )
     p.add_argument(
@@ -282,6 +288,7 @@ def run(args: argparse.Namespace) -> int:
         coverage=args.coverage,
         plan_latency=args.plan_latency,
         step_seconds=args.step_seconds,
+        soft_penalties=not args.no_soft_penalties,
     )
     if prior or regions:
         _warn_about_prior(config, world, starts)

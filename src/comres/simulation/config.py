@@ -51,6 +51,10 @@ class EpisodeConfig:
         Wall seconds one step stands for in ``plan_latency="wall"`` mode.
     c_max : int
         Frontier clustering limit (cells).
+    soft_penalties : bool
+        The reference's extra A* entry costs of 5 and 3.33 moves at Chebyshev distance 1 and
+        2 from another robot (True, the default), or other robots as hard obstacles of radius
+        ``d_safe`` only, as the paper's text has it (False; docs/deviations.md, D11).
     """
 
     task: TaskSpec = field(default_factory=TaskSpec)
@@ -67,6 +71,7 @@ class EpisodeConfig:
     plan_latency: Literal["none", "wall"] = "none"
     step_seconds: float = 1.0
     c_max: int = 10
+    soft_penalties: bool = True
 
     def __post_init__(self) -> None:
         if self.t_h < 1:

@@ -91,7 +91,7 @@ class Simulator:
         self._pending: list[tuple[int, int, Plan]] = []  # (due step, requested step, plan)
         self._last_applied = -1
         self._last_frontiers: tuple[FrontierCluster, ...] = ()
-        self.mover = Mover(self.walls, self._sense)
+        self.mover = Mover(self.walls, self._sense, soft_penalties=config.soft_penalties)
         planner.reset(
             n_robots=len(self.robots), shape=world.shape, rng=np.random.default_rng(seeds[2])
         )

@@ -34,8 +34,11 @@ _NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1,
 class Mover:
     """Moves the robots of one world; counts dropped waypoints."""
 
-    def __init__(self, walls: np.ndarray, on_move: Callable[[Robot], None]) -> None:
+    def __init__(
+        self, walls: np.ndarray, on_move: Callable[[Robot], None], *, soft_penalties: bool = True
+    ) -> None:
         self.walls = walls
+        self.soft_penalties = soft_penalties
         self.shape = walls.shape
         self.on_move = on_move
         self.dropped = 0
@@ -134,9 +137,10 @@ class Mover:
                 # plan with the largest safety distance of each pair, as _can_enter enforces
                 d_safe = max([robot.spec.d_safe] + [o.spec.d_safe for o in others])
                 positions = [o.position for o in others]
-                path = find_path(
-                    cost_grid(robot.local_map, positions, d_safe=d_safe), robot.position, goal
+                costs = cost_grid(
+                    robot.local_map, positions, d_safe=d_safe, soft_penalty=self.soft_penalties
                 )
+                path = find_path(costs, robot.position, goal)
                 if path is None and others:  # blocked by robots only: head on and wait there
                     path = find_path(cost_grid(robot.local_map), robot.position, goal)
                 if path is None:
