@@ -284,6 +284,25 @@ def test_editing_only_the_presentation_keeps_resume(tmp_path: Path) -> None:
     assert exp["config"]["description"] == "now with words"
 
 
+def test_soft_penalties_reach_the_episodes_and_only_a_change_enters_the_hash() -> None:
+    """``soft_penalties: false`` reaches every episode's simulator configuration and changes
+    the hash; the default leaves the hash as it was before the field existed."""
+    from comres.benchmark.executor import episode_config
+    from comres.benchmark.identity import canonical_config, digest
+
+    cfg = parse_experiment(tiny())
+    before = {k: v for k, v in cfg.model_dump(mode="json").items() if k != "soft_penalties"}
+    assert cfg.legacy_config_hash() == digest(canonical_config(before))
+    assert parse_experiment({**tiny(), "soft_penalties": True}).config_hash() == cfg.config_hash()
+    off = parse_experiment({**tiny(), "soft_penalties": False})
+    assert off.config_hash() != cfg.config_hash()
+    for c, want in ((cfg, True), (off, False)):
+        maps = load_maps(c)
+        entries, _ = resolve_planners(c)
+        jobs = make_jobs(c, maps, build_scenarios(c, maps), entries)
+        assert {episode_config(j).soft_penalties for j in jobs} == {want}
+
+
 def test_a_database_hashed_the_older_way_still_resumes(tmp_path: Path) -> None:
     cfg = parse_experiment(tiny())
     with ResultStore(tmp_path / "results.sqlite") as st:

@@ -243,6 +243,8 @@ class ExperimentConfig(_Strict):
     seed: int = Field(0, ge=0)
     t_h: int = Field(50, ge=1)
     c_max: int = Field(10, ge=1)
+    #: The reference's extra A* costs near other robots (EpisodeConfig.soft_penalties).
+    soft_penalties: bool = True
     maps: list[MapGroup] = Field(min_length=1)
     #: One spec for every robot, or a list (a heterogeneous team; its length is the team size).
     team: TeamSpec | list[TeamSpec] = Field(default_factory=lambda: TeamSpec.model_validate({}))

@@ -72,6 +72,7 @@ class EpisodeJob:
     c_max: int
     n_robots: int
     team: tuple[dict[str, Any], ...]
+    soft_penalties: bool = True
     log_dir: str | None = None
     cost: float = field(default=1.0, compare=False)
 
@@ -140,6 +141,7 @@ def make_jobs(
                             c_max=cfg.c_max,
                             n_robots=m.n_robots,
                             team=tuple(t.model_dump() for t in cfg.team_specs(m.n_robots)),
+                            soft_penalties=cfg.soft_penalties,
                             log_dir=log_dir,
                             cost=float(m.world.n_reachable_free * m.n_robots),
                         )
@@ -171,6 +173,7 @@ def episode_config(job: EpisodeJob) -> EpisodeConfig:
         seed=job.seed,
         coverage=task.coverage,
         c_max=job.c_max,
+        soft_penalties=job.soft_penalties,
     )
 
 

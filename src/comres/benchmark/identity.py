@@ -20,6 +20,8 @@ def canonical_config(dumped: dict[str, Any]) -> dict[str, Any]:
 
     # credentials (a password in a base_url) do not change what was run
     data = redact(dumped)
+    if data.get("soft_penalties", True) is True:  # absent before the field existed: same hash
+        data.pop("soft_penalties", None)
     for task in data["tasks"]:
         if not task.get("prior_regions"):  # absent before the field existed: same hash
             task.pop("prior_regions", None)
