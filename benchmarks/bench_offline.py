@@ -31,6 +31,7 @@ import argparse
 import json
 import sys
 import time
+from collections import defaultdict
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from typing import Any
@@ -106,7 +107,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     )
     if job["fov"] is not None:  # the --fov diagnostic: the same team, another field of view
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
-    if job.get("hard_only"):  # --no-soft-penalties: other robots are hard obstacles only
+    if not job["soft_penalties"]:  # --no-soft-penalties: other robots are hard obstacles only
         cfg = replace(cfg, soft_penalties=False)
     watch = None
     sensor_range = RobotSpec().sensor_range  # the oracle and the watch see as the robots do
@@ -257,7 +258,7 @@ def main(argv: list[str] | None = None) -> int:
                     "start": s,
                     "bopts": bopts,
                     "fov": args.fov,
-                    "hard_only": args.no_soft_penalties,
+                    "soft_penalties": not args.no_soft_penalties,
                 }
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]
@@ -270,6 +271,9 @@ def main(argv: list[str] | None = None) -> int:
     else:
         rows = [_run(j) for j in jobs]
     n = args.maps * args.starts
+    cell: dict[tuple[str, str, str], list[dict[str, Any]]] = defaultdict(list)
+    for r in rows:  # the rows of one table cell: (scale, task, planner)
+        cell[(r["scale"], r["task"], r["planner"])].append(r)
     print(
         f"# {len(rows)} episodes, {n} runs per scale and planner, {time.perf_counter() - t0:.0f} s"
     )
@@ -279,12 +283,7 @@ def main(argv: list[str] | None = None) -> int:
             print("exploration (steps to 95% coverage):")
             stats = {}
             for p in planners:
-                sel = [
-                    r
-                    for r in rows
-                    if r["scale"] == scale and r["task"] == "explore" and r["planner"] == p
-                ]
-                stats[p] = _summary(sel)
+                stats[p] = _summary(cell[(scale, "explore", p)])
                 mean, std, cens, med = stats[p]
                 print(
                     f"  {p:10s} {mean:7.1f} ± {std:5.1f}  censored {cens}  "
@@ -306,12 +305,7 @@ def main(argv: list[str] | None = None) -> int:
             print("search with the paper's prior (steps until the target is seen):")
             st = {}
             for p in SEARCH_ROWS:
-                sel = [
-                    r
-                    for r in rows
-                    if r["scale"] == scale and r["task"] == "search" and r["planner"] == p
-                ]
-                st[p] = _summary(sel)
+                st[p] = _summary(cell[(scale, "search", p)])
                 mean, std, cens, _ = st[p]
                 note = {
                     KNOWN: "  (reference: knows the map and the target)",
@@ -319,11 +313,7 @@ def main(argv: list[str] | None = None) -> int:
                 }.get(p, "")
                 print(f"  {p:15s} {mean:7.1f} ± {std:5.1f}  censored {cens}{note}")
             for p in ("comres+prior", "comres-noprior"):
-                sel = [
-                    r
-                    for r in rows
-                    if r["scale"] == scale and r["task"] == "search" and r["planner"] == p
-                ]
+                sel = cell[(scale, "search", p)]
                 seen = np.array([r["steps"] for r in sel if r["in_view"] is not None], float)
                 first = np.array([r["in_view"] for r in sel if r["in_view"] is not None], float)
                 if len(first):
@@ -341,11 +331,7 @@ def main(argv: list[str] | None = None) -> int:
                         f"the likely region {inside:.1%}"
                     )
             for p in SEARCH_ROWS:
-                det = [
-                    r["detours"]
-                    for r in rows
-                    if r["scale"] == scale and r["planner"] == p and r["detours"] is not None
-                ]
+                det = [r["detours"] for r in cell[(scale, "search", p)] if r["detours"] is not None]
                 if det:
                     avg = {k: float(np.mean([d[k] for d in det])) for k in det[0]}
                     print(
@@ -355,8 +341,7 @@ def main(argv: list[str] | None = None) -> int:
                         f"{avg['corridor']:.1f} in the corridor, {avg['region']:.1f} in the "
                         f"likely region, {avg['elsewhere']:.1f} elsewhere"
                     )
-            sel = [r for r in rows if r["scale"] == scale and r["planner"] == KNOWN]
-            orc = np.array([r["oracle"] for r in sel], float)
+            orc = np.array([r["oracle"] for r in cell[(scale, "search", KNOWN)]], float)
             k, km = st[KNOWN][0], st[KNOWN_MAP][0]
             print(f"  oracle bound    {orc.mean():7.1f} ± {orc.std():5.1f}")
             a, b = st["comres+prior"][0], st["comres-noprior"][0]

@@ -268,10 +268,7 @@ class Simulator:
         # a waypoint reached by the last move is dropped first, so that a robot that has just
         # reached its last one asks for the next now and moves in this step (as the reference
         # does), instead of finding its queue empty only inside the move and losing the step
-        queued = len(robot.waypoints)
-        reached = list(robot.waypoints)
-        self.mover.pop_reached(robot)
-        for goal in reached[: queued - len(robot.waypoints)]:
+        for goal in self.mover.pop_reached(robot):
             if self._look_at(robot, goal):
                 return True
         # an idle robot asks again only once its map has changed (it looks around meanwhile)

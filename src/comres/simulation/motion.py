@@ -48,18 +48,21 @@ class Mover:
         """Forget the moves of the previous lockstep move."""
         self._moves.clear()
 
-    def pop_reached(self, robot: Robot) -> None:
-        """Drop the waypoints at the front of the queue that the robot has reached."""
+    def pop_reached(self, robot: Robot) -> list[Position]:
+        """Drop the waypoints at the front of the queue that the robot has reached; return
+        them, in queue order."""
         r, c = robot.position
+        reached: list[Position] = []
         while robot.waypoints:
             gr, gc = robot.waypoints[0]
             if (gr - r) ** 2 + (gc - c) ** 2 < REACHED_DISTANCE**2:
-                robot.waypoints.pop(0)
+                reached.append(robot.waypoints.pop(0))
                 robot.path = []
                 robot.path_goal = None
                 robot.failures = 0
             else:
                 break
+        return reached
 
     def _path_valid(self, robot: Robot, goal: Position) -> bool:
         if robot.path_goal != goal or len(robot.path) < 2 or robot.path[0] != robot.position:
