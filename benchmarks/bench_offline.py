@@ -206,6 +206,16 @@ def _summary(rows: list[dict[str, Any]]) -> tuple[float, float, int, float]:
     return float(steps.mean()), float(steps.std()), censored, med
 
 
+def _ratio_line(mine: list[dict[str, Any]], theirs: list[dict[str, Any]], goal: float = 0.5) -> str:
+    """The 95% interval of the ratio of mean steps, episodes paired by (map, start)."""
+    from comres.benchmark.report_stats import ratio_interval_text
+
+    b = {(r["map"], r["start"]): r["steps"] for r in theirs}
+    return ratio_interval_text(
+        [r["steps"] for r in mine], [b[(r["map"], r["start"])] for r in mine], goal=goal
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scales", default="small,medium,large")
@@ -294,12 +304,21 @@ def main(argv: list[str] | None = None) -> int:
                 if "greedy" in stats:
                     g = stats["greedy"][0]
                     print(f"  comres vs greedy: {c / g:.3f} ({(1 - c / g) * 100:+.1f}% fewer)")
+                    mine, theirs = (
+                        cell[(scale, "explore", "comres")],
+                        cell[(scale, "explore", "greedy")],
+                    )
+                    print(f"    {_ratio_line(mine, theirs, goal=1.0)}")
                 best = [(stats[b][0], b) for b in BASELINES if b in stats]
                 if best:
                     bm, bn = min(best)
                     print(
                         f"  comres vs best baseline ({bn}): {c / bm:.3f} "
                         f"({(1 - c / bm) * 100:+.1f}% fewer; goal >= 10%)"
+                    )
+                    theirs = cell[(scale, "explore", bn)]
+                    print(
+                        f"    {_ratio_line(cell[(scale, 'explore', 'comres')], theirs, goal=0.9)}"
                     )
         if not args.no_search:
             print("search with the paper's prior (steps until the target is seen):")
@@ -346,6 +365,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  oracle bound    {orc.mean():7.1f} ± {orc.std():5.1f}")
             a, b = st["comres+prior"][0], st["comres-noprior"][0]
             print(f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%)")
+            ratio_text = _ratio_line(
+                cell[(scale, "search", "comres+prior")], cell[(scale, "search", "comres-noprior")]
+            )
+            print(f"  {ratio_text}")
             print(
                 f"  the goal needs <= {b / 2:.1f} with the prior; knowing the map takes "
                 f"{km:.1f}, knowing the target {k:.1f}"

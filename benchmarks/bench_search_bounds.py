@@ -169,13 +169,21 @@ def main(argv: list[str] | None = None) -> int:
                 f"(x{steps.mean() / orc.mean():.3f} the bound; censored {censored})"
             )
         if not args.no_comres:
+            from comres.benchmark.report_stats import ratio_interval_text
+
             a, b = means["comres+prior"], means["comres-noprior"]
+            without = {(r[1], r[2]): r[3] for r in rows if r[0] == "comres-noprior"}
+            mine = [r for r in rows if r[0] == "comres+prior"]
+            ratio_text = ratio_interval_text(
+                [r[3] for r in mine], [without[(r[1], r[2])] for r in mine]
+            )
             print(
                 f"  prior / no prior: {a / b:.3f} ({(1 - a / b) * 100:+.1f}% fewer; goal >= 50%, "
                 f"i.e. <= {b / 2:.2f}; knowing the map takes {means[KNOWN_MAP]:.2f}, "
                 f"knowing the target {means[KNOWN]:.2f}; the region itself as the prior "
                 f"{means[COMRES_REGION]:.2f})"
             )
+            print(f"  {ratio_text}")
     print(f"# {time.perf_counter() - t0:.0f} s")
     return 0
 

@@ -33,6 +33,7 @@ def test_bench_offline_runs_and_reports_the_references(
     text = capsys.readouterr().out
     assert "known-target" in text and "oracle bound" in text and "prior / no prior" in text
     assert "known-map" in text
+    assert "no interval of the ratio on 1 pair" in text  # one run: no interval
     rows = json.loads(out.read_text())
     search = {r["planner"]: r for r in rows if r["task"] == "search"}
     assert set(search) == {"comres+prior", "comres-noprior", "known-map", "known-target"}
@@ -57,6 +58,19 @@ def test_bench_offline_runs_and_reports_the_references(
         assert row["oracle"] + sum(parts.values()) == row["in_view"], (row["planner"], parts)
 
 
+def test_bench_offline_gives_the_exploration_goals_an_interval(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    mod = _load("bench_offline")
+    args = ["--scales", "small", "--maps", "1", "--starts", "3", "--no-search"]
+    assert mod.main([*args, "--planners", "greedy,hungarian,comres"]) == 0
+    text = capsys.readouterr().out
+    assert "comres vs greedy" in text and "comres vs best baseline (hungarian)" in text
+    lines = [ln for ln in text.splitlines() if "95% interval of the ratio" in ln]
+    assert len(lines) == 2 and all("3 pairs" in ln for ln in lines)
+    assert all(ln.endswith(("met", "missed", "undecided on these runs")) for ln in lines)
+
+
 def test_bench_offline_rejects_bad_backend_options() -> None:
     mod = _load("bench_offline")
     with pytest.raises(SystemExit, match="JSON"):
@@ -78,6 +92,7 @@ def test_bench_search_bounds_runs_comres_with_text_and_with_the_region(
     text = capsys.readouterr().out
     for row in ("comres+prior", "comres-noprior", "comres+region", "prior / no prior"):
         assert row in text
+    assert "no interval of the ratio on 2 pairs" in text
     with pytest.raises(SystemExit):
         mod.main(["--backend-options", "[1]"])
 

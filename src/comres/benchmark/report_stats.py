@@ -23,6 +23,8 @@ __all__ = [
     "GroupStats",
     "coordination_cycles",
     "pool_moments",
+    "ratio_interval",
+    "ratio_interval_text",
     "summarize",
 ]
 
@@ -277,3 +279,75 @@ def pool_moments(parts: Iterable[tuple[float, float, int]]) -> tuple[float, floa
     ss = sum((n - 1) * s * s for _, s, n in ps if n > 1)
     ss += sum(n * (m - mean) ** 2 for m, _, n in ps)
     return mean, math.sqrt(ss / (total - 1)), total
+
+
+def ratio_interval(
+    a: Sequence[float],
+    b: Sequence[float],
+    *,
+    rng: np.random.Generator | int = 0,
+    level: float = 0.95,
+    resamples: int = 9999,
+) -> tuple[float, float, float]:
+    """Ratio of means ``mean(a) / mean(b)`` of paired samples and its bootstrap interval.
+
+    Parameters
+    ----------
+    a, b : sequence of float, length n
+        Paired values: ``a[i]`` and ``b[i]`` come from the same scenario (map, start, target).
+    rng : numpy Generator or int seed
+        The resampling's random source (the same seed gives the same interval).
+    level : float
+        Confidence level of the interval, in (0, 1).
+    resamples : int
+        Bootstrap resamples of the n pairs (scipy's BCa method).
+
+    Returns
+    -------
+    (ratio, low, high) : tuple of float
+        The interval is NaN when fewer than 3 pairs or all pairs alike leave it undefined.
+    """
+    from scipy import stats
+
+    x, y = np.asarray(a, float), np.asarray(b, float)
+    if x.shape != y.shape or x.ndim != 1:
+        raise ValueError(f"paired samples need equal 1-D shapes, got {x.shape} and {y.shape}")
+    if not 0.0 < level < 1.0:
+        raise ValueError(f"level must lie in (0, 1), got {level}")
+    if len(x) == 0 or y.mean() == 0:
+        raise ValueError("the ratio needs at least one pair and a non-zero mean of b")
+    ratio = float(x.mean() / y.mean())
+    if len(x) < 3 or (np.ptp(x) == 0 and np.ptp(y) == 0):
+        return ratio, math.nan, math.nan
+
+    def stat(u: np.ndarray, v: np.ndarray, axis: int = -1) -> np.ndarray:
+        return np.asarray(u.mean(axis=axis) / v.mean(axis=axis))
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # BCa warns on degenerate resamples; NaN says it
+        res = stats.bootstrap(
+            (x, y),
+            stat,
+            paired=True,
+            vectorized=True,
+            n_resamples=resamples,
+            confidence_level=level,
+            method="BCa",
+            random_state=np.random.default_rng(rng),
+        )
+    ci = res.confidence_interval
+    return ratio, float(ci.low), float(ci.high)
+
+
+def ratio_interval_text(a: Sequence[float], b: Sequence[float], goal: float = 0.5) -> str:
+    """One line on the 95% interval of ``mean(a) / mean(b)`` (paired) against a goal ratio:
+    met when the whole interval lies below ``goal``, missed when it lies above."""
+    n = len(a)
+    _, lo, hi = ratio_interval(a, b)
+    if math.isnan(lo):
+        return f"no interval of the ratio on {n} pair{'' if n == 1 else 's'}"
+    verdict = "met" if hi < goal else "missed" if lo > goal else "undecided on these runs"
+    return (
+        f"95% interval of the ratio (paired bootstrap, {n} pairs): {lo:.3f} to {hi:.3f}, "
+        f"i.e. {(1 - hi) * 100:.1f} to {(1 - lo) * 100:.1f}% fewer; goal {verdict}"
+    )
