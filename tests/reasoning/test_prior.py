@@ -153,6 +153,45 @@ def test_paper_prior_on_a_mostly_unknown_map_at_step_zero():
             (slice(17, 26), slice(2, 70)),
         ),
         ("top and bottom rooms", (slice(34, 43), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+        # negation, report verbs, "where we started", extremes, "then", "quadrant"
+        (
+            "avoid the rooms near the entrance",
+            (slice(34, 43), slice(50, 71)),
+            (slice(34, 43), slice(2, 11)),
+        ),
+        (
+            "the backpack was last seen in a room on the upper side, halfway down the corridor",
+            (slice(18, 25), slice(38, 44)),
+            (slice(34, 43), slice(38, 47)),
+        ),
+        (
+            "it's near where we started",
+            (slice(20, 40), slice(0, 10)),
+            (slice(20, 40), slice(40, 80)),
+        ),
+        ("the far left rooms", (slice(17, 26), slice(2, 11)), (slice(17, 26), slice(62, 71))),
+        (
+            "most likely in the lower right quadrant of the building",
+            (slice(34, 43), slice(62, 71)),
+            (slice(17, 26), slice(50, 80)),
+        ),
+        (
+            "first check the bottom rooms, then the top rooms",
+            (slice(34, 43), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        (
+            "it could be in the lower rooms, then again maybe the upper ones",
+            (slice(17, 26), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        ("at the hallway's end", (slice(28, 32), slice(72, 80)), (slice(28, 32), slice(40, 55))),
+        (
+            "the object is unlikely to be in the corridor",
+            (slice(34, 43), slice(0, 80)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        ("skip the top rooms", (slice(34, 43), slice(2, 70)), (slice(17, 26), slice(2, 70))),
     ],
 )
 def test_phrasings_ground_where_they_say(text, hot, cold):
@@ -191,6 +230,8 @@ def test_dead_ends_on_an_unknown_map_are_only_possible():
         "not",
         "the top rooms and away from the top rooms",
         "xyzzy plugh",
+        "the second room on the left",
+        "the cup is in the kitchen",
     ],
 )
 def test_not_understood_gives_warning_and_uniform(text):

@@ -23,8 +23,10 @@ def _add(symbols: tuple[str, ...], phrases: str) -> None:
 
 _add(("S:top",), "top|upper|uppermost|topmost|north|northern|northward")
 _add(("S:bottom",), "bottom|lower|lowest|bottommost|south|southern|southward")
-_add(("S:left",), "left|leftmost|west|western|westward|left hand")
-_add(("S:right",), "right|rightmost|east|eastern|eastward|right hand")
+_add(("S:left",), "left|leftmost|west|western|westward|left hand|far left|far west|very left")
+_add(("S:right",), "right|rightmost|east|eastern|eastward|right hand|far right|far east|very right")
+_add(("S:top",), "far top|far north|very top")
+_add(("S:bottom",), "far bottom|far south|very bottom")
 _add(("S:top", "S:right"), "northeast|north east|northeastern")
 _add(("S:top", "S:left"), "northwest|north west|northwestern")
 _add(("S:bottom", "S:right"), "southeast|south east|southeastern")
@@ -40,7 +42,8 @@ _add(
 )
 _add(
     ("D:far",),
-    "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus",
+    "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus|"
+    "end|ends",
 )
 _add(("D:mid",), "middle|center|centre|halfway|half way|midway|midpoint")
 _add(
@@ -48,7 +51,9 @@ _add(
     "entrance|entry|entryway|start|starting point|start point|starting position|"
     "starting positions|start position|start positions|starting area|start area|beginning|"
     "where the robots start|where the robots started|where robots start|"
-    "where the robots enter|doorway",
+    "where the robots enter|doorway|where we start|where we started|where we entered|"
+    "where we came in|where they started|where the team started|where the team starts|"
+    "front door|main entrance|lobby",
 )
 _add(
     ("T:corridor",),
@@ -58,12 +63,20 @@ _add(
 _add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
 _add(("T:corners",), "corner|corners")
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
-_add(("N:not",), "not|never|outside|outside of|anywhere but|nowhere in|no")
+_add(
+    ("N:not",),
+    "not|never|outside|outside of|anywhere but|nowhere in|no|avoid|avoiding|skip|skipping|"
+    "ignore|ignoring|unlikely|not likely|hardly",
+)
 _add(("N:not", "P:near"), "away from|far from|far away from|distant from|not near")
 _add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
 _add(("C:and",), "and|but|while|also|plus|as well as|and also|.|;")
-_add(("C:or",), "or|alternatively|otherwise|and or")
-_add((), "central")
+_add(
+    ("C:or",),
+    "or|alternatively|otherwise|and or|then|and then|then again|after that|afterwards|next",
+)
+# report verbs and the like: "last seen in ..." says nothing about where
+_add((), "central|last seen|was last seen|seen|spotted|noticed|reported|left behind")
 
 _FILLER_TEXT = (
     "the a an object target item thing it its is are was be been being likely most very "
@@ -74,7 +87,7 @@ _FILLER_TEXT = (
     "those these search look check explore go for first please should could can may might "
     "will would we you i think believe expect guess building map environment space place "
     "spot location wing wings all any whole entire either some among robots robot let us "
-    "start from anywhere everywhere"
+    "start from anywhere everywhere quadrant quadrants"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
