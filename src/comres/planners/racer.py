@@ -51,6 +51,7 @@ from comres.planners.racer_hgrid import (
 from comres.planners.racer_routing import (
     greedy_open_path,
     greedy_pair_split,
+    round_robin_pairs,
     search_parameters,
     solve_open_path,
     solve_pair_cvrp,
@@ -66,30 +67,6 @@ __all__ = ["PRESETS", "RacerCoordinator", "round_robin_pairs"]
 
 #: preset name -> (k_cells, reorder_each_cycle); ``k_cells=None`` = first coarse cell
 PRESETS: dict[str, tuple[int | None, bool]] = {"racer": (None, True), "paper": (3, False)}
-
-
-def round_robin_pairs(n: int) -> list[list[tuple[int, int]]]:
-    """Rounds of the circle method: every unordered pair of ``n`` robots exactly once.
-
-    Robot 0 stays fixed, the others rotate; a bye when ``n`` is odd. Pairs are ``(lo, hi)``
-    and sorted by ``lo`` within a round.
-    """
-    if n < 2:
-        return []
-    players: list[int | None] = list(range(n))
-    if n % 2:
-        players.append(None)
-    m = len(players)
-    rounds = []
-    for _ in range(m - 1):
-        pairs = []
-        for k in range(m // 2):
-            a, b = players[k], players[m - 1 - k]
-            if a is not None and b is not None:
-                pairs.append((min(a, b), max(a, b)))
-        rounds.append(sorted(pairs))
-        players = [players[0], players[-1], *players[1:-1]]
-    return rounds
 
 
 def _viewpoints(clusters: Any, here: Position) -> list[Position]:

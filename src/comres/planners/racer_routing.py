@@ -20,6 +20,7 @@ __all__ = [
     "METAHEURISTICS",
     "greedy_open_path",
     "greedy_pair_split",
+    "round_robin_pairs",
     "search_parameters",
     "solve_open_path",
     "solve_pair_cvrp",
@@ -226,3 +227,27 @@ def greedy_open_path(start_cost: np.ndarray, cost: np.ndarray) -> list[int]:
         left.remove(j)
         cur_cost = cost[j]
     return order
+
+
+def round_robin_pairs(n: int) -> list[list[tuple[int, int]]]:
+    """Rounds of the circle method: every unordered pair of ``n`` robots exactly once.
+
+    Robot 0 stays fixed, the others rotate; a bye when ``n`` is odd. Pairs are ``(lo, hi)``
+    and sorted by ``lo`` within a round.
+    """
+    if n < 2:
+        return []
+    players: list[int | None] = list(range(n))
+    if n % 2:
+        players.append(None)
+    m = len(players)
+    rounds = []
+    for _ in range(m - 1):
+        pairs = []
+        for k in range(m // 2):
+            a, b = players[k], players[m - 1 - k]
+            if a is not None and b is not None:
+                pairs.append((min(a, b), max(a, b)))
+        rounds.append(sorted(pairs))
+        players = [players[0], players[-1], *players[1:-1]]
+    return rounds

@@ -17,12 +17,11 @@ Order of one step ``t``:
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
 import numpy as np
 
@@ -32,6 +31,7 @@ from comres.planners.base import CoordinationInput, Coordinator, LocalInput, Pla
 from comres.sensing.sensor import observe
 from comres.simulation.config import EpisodeConfig, EpisodeResult
 from comres.simulation.motion import Mover
+from comres.simulation.observers import Fanout, JsonlLog
 from comres.simulation.robot import Robot
 from comres.simulation.starts import default_starts, default_target
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
@@ -399,36 +399,6 @@ class Simulator:
         )
 
 
-class _JsonlLog:
-    """Observer writing a JSON-lines log of the episode."""
-
-    def __init__(self, stream: IO[str]) -> None:
-        self.stream = stream
-
-    def write(self, record: dict[str, Any]) -> None:
-        self.stream.write(json.dumps(record, separators=(",", ":")) + "\n")
-
-    def on_plan(self, sim: Simulator, inp: CoordinationInput, plan: Plan) -> None:
-        self.write(
-            {
-                "event": "plan",
-                "step": sim.step,
-                "waypoints": {str(k): [list(p) for p in v] for k, v in plan.waypoints.items()},
-                "diagnostics": plan.diagnostics.to_dict(),
-            }
-        )
-
-    def on_step(self, sim: Simulator) -> None:
-        self.write(
-            {
-                "event": "step",
-                "step": sim.step,
-                "positions": [list(r.position) for r in sim.robots],
-                "coverage": round(sim.coverage, 6),
-            }
-        )
-
-
 def run_episode(
     world: World,
     planner: Coordinator,
@@ -459,7 +429,7 @@ def run_episode(
     log_file = open(log_path, "w", encoding="utf-8") if log_path else None  # noqa: SIM115
     try:
         if log_file is not None:
-            log = _JsonlLog(log_file)
+            log = JsonlLog(log_file)
             log.write(
                 {
                     "event": "start",
@@ -470,7 +440,7 @@ def run_episode(
                 }
             )
             observers.append(log)
-        multi = _Fanout(observers)
+        multi = Fanout(observers)
         for o in observers:
             if hasattr(o, "on_start"):
                 o.on_start(sim)
@@ -488,18 +458,3 @@ def run_episode(
     finally:
         if log_file is not None:
             log_file.close()
-
-
-class _Fanout:
-    def __init__(self, observers: list[Any]) -> None:
-        self.observers = observers
-
-    def on_plan(self, sim: Simulator, inp: CoordinationInput, plan: Plan) -> None:
-        for o in self.observers:
-            if hasattr(o, "on_plan"):
-                o.on_plan(sim, inp, plan)
-
-    def on_step(self, sim: Simulator) -> None:
-        for o in self.observers:
-            if hasattr(o, "on_step"):
-                o.on_step(sim)
