@@ -390,3 +390,15 @@ def test_a_wide_corridor_seen_across_at_step_zero_keeps_its_axis(
         assert g.layout.source == "map" and g.layout.band == (65, 85)
     else:
         assert g.layout.source == "geometry"
+
+
+def test_a_negated_part_is_named_as_unlikely_in_the_guidance():
+    g = grounded("anywhere except the corridor")
+    (out,) = [r for r in g.regions if r.excluded]
+    assert out.name == "corridor" and out.box == (CORR[0], 0, CORR[1], W)
+    assert "Unlikely region 'corridor': rows 27-32, cols 0-79" in g.guidance_text
+    likely = [r for r in g.regions if not r.excluded]
+    assert likely and not any(r.mask[CORR[0] : CORR[1]].any() for r in likely)
+    near = grounded("the bottom rooms but not near the entrance")
+    assert "Unlikely region 'near the entrance'" in near.guidance_text
+    assert not any(r.excluded for r in grounded(PAPER).regions)

@@ -76,12 +76,16 @@ class PriorRegion:
         Cells where the part's weight is at least half its peak.
     box : (r0, c0, r1, c1) or None
         Bounding box of ``mask``, rows ``r0..r1-1``, cols ``c0..c1-1``; None when empty.
+    excluded : bool
+        A part the prior rules out ("not near the entrance"): ``mask`` is where the target is
+        *unlikely*, and the likely regions already leave it out.
     """
 
     name: str
     weight: float
     mask: np.ndarray
     box: tuple[int, int, int, int] | None
+    excluded: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -145,10 +149,10 @@ def _box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
     return (int(rows.min()), int(cols.min()), int(rows.max()) + 1, int(cols.max()) + 1)
 
 
-def _region(name: str, w: np.ndarray) -> PriorRegion:
+def _region(name: str, w: np.ndarray, excluded: bool = False) -> PriorRegion:
     peak = float(w.max()) if w.size else 0.0
     mask = w >= max(0.5 * peak, 1e-6)
-    return PriorRegion(name=name, weight=peak, mask=mask, box=_box(mask))
+    return PriorRegion(name=name, weight=peak, mask=mask, box=_box(mask), excluded=excluded)
 
 
 def _uniform(
@@ -162,6 +166,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     groups = parse_groups(text)
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
+    excluded: list[PriorRegion] = []
     for group in groups:
         pos_terms: list[str] = []
         negs: list[list[str]] = []
@@ -190,7 +195,10 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             continue
         f = _pool_field(pos_terms, lay) if pos_terms else np.ones(lay.shape, np.float32)
         for nt in negs:
-            f = f * (1.0 - _pool_field(nt, lay))
+            out = _pool_field(nt, lay)
+            f = f * (1.0 - out)
+            if float(out.max()) >= 0.5:
+                excluded.append(_region(_describe(nt), out, excluded=True))
         fields.append(f)
         regions.append(_region(" and ".join(names), f))
     if not fields:
@@ -199,11 +207,16 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     weights = np.maximum.reduce(fields).astype(np.float32)
     if float(weights.max()) < 0.5:
         return None, [], [f"prior describes an empty region on this map: {text!r}; uniform"]
-    return weights, regions, warnings
+    return weights, regions + excluded, warnings
 
 
 def _describe(terms: list[str]) -> str:
-    words = {"F:depth": "(along the corridor)", "F:rel": "(by the corridor)"}
+    words = {
+        "F:depth": "(along the corridor)",
+        "F:rel": "(by the corridor)",
+        "D:near": "near the entrance",
+        "D:far": "far end",
+    }
     return " ".join(words.get(t, t[2:].replace("deadends", "dead ends")) for t in terms)
 
 
@@ -263,8 +276,15 @@ def _ground_structured(
 def _guidance(lay: Layout, regions: Sequence[PriorRegion]) -> str:
     lines = [f"Grounded prior (coordinates {CONVENTION}): {lay.describe()}."]
     for reg in regions:
-        if reg.box is not None:
-            r0, c0, r1, c1 = reg.box
+        if reg.box is None:
+            continue
+        r0, c0, r1, c1 = reg.box
+        if reg.excluded:
+            lines.append(
+                f"Unlikely region '{reg.name}': rows {r0}-{r1 - 1}, cols {c0}-{c1 - 1} "
+                "(ruled out by the prior; the likely regions leave it out)."
+            )
+        else:
             lines.append(
                 f"Likely region '{reg.name}': rows {r0}-{r1 - 1}, cols {c0}-{c1 - 1} "
                 f"(weight up to {reg.weight:.2f})."
