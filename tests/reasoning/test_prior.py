@@ -192,6 +192,74 @@ def test_paper_prior_on_a_mostly_unknown_map_at_step_zero():
             (slice(27, 33), slice(0, 80)),
         ),
         ("skip the top rooms", (slice(34, 43), slice(2, 70)), (slice(17, 26), slice(2, 70))),
+        # from a review of 91 phrasings on this building, its transpose and a generated map
+        ("north of the corridor", (slice(17, 26), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+        (
+            "the rooms on either side of the corridor",
+            (slice(34, 43), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        ("beside the hallway", (slice(17, 26), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+        (
+            "the corridor and the bottom rooms",
+            (slice(27, 33), slice(0, 80)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        (
+            "everywhere but the top rooms",
+            (slice(34, 43), slice(2, 70)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        (
+            "not in the top or bottom rooms",
+            (slice(27, 33), slice(0, 80)),
+            (slice(34, 43), slice(2, 70)),
+        ),
+        (
+            "skip the corridor and the bottom rooms",
+            (slice(17, 26), slice(2, 70)),
+            (slice(34, 43), slice(2, 70)),
+        ),
+        (
+            "neither the top rooms nor the corridor",
+            (slice(34, 43), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        (
+            "top rooms or bottom rooms, but not near the entrance",
+            (slice(34, 43), slice(50, 71)),
+            (slice(17, 26), slice(2, 11)),
+        ),
+        (
+            "at either end of the corridor",
+            (slice(28, 32), slice(0, 8)),
+            (slice(28, 32), slice(36, 44)),
+        ),
+        (
+            "in the first half of the corridor",
+            (slice(28, 32), slice(0, 14)),
+            (slice(28, 32), slice(50, 80)),
+        ),
+        ("the central rooms", (slice(17, 26), slice(38, 44)), (slice(17, 26), slice(2, 11))),
+        ("mid-corridor", (slice(28, 32), slice(36, 44)), (slice(28, 32), slice(70, 80))),
+        ("in the main hall", (slice(27, 33), slice(0, 80)), (slice(34, 43), slice(2, 70))),
+        (
+            "right next to the entrance",
+            (slice(20, 40), slice(0, 10)),
+            (slice(20, 40), slice(40, 80)),
+        ),
+        (
+            "it was left at the far end of the hallway",
+            (slice(28, 32), slice(72, 80)),
+            (slice(28, 32), slice(40, 55)),
+        ),
+        (
+            "I left it in the bottom rooms",
+            (slice(34, 43), slice(2, 70)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        ("all over the bottom rooms", (slice(34, 43), slice(2, 70)), (slice(17, 26), slice(2, 70))),
+        ("stay out of the corridor", (slice(17, 26), slice(2, 70)), (slice(27, 33), slice(0, 80))),
     ],
 )
 def test_phrasings_ground_where_they_say(text, hot, cold):
@@ -232,6 +300,8 @@ def test_dead_ends_on_an_unknown_map_are_only_possible():
         "xyzzy plugh",
         "the second room on the left",
         "the cup is in the kitchen",
+        "the first room on the left",
+        "on the robots' left",
     ],
 )
 def test_not_understood_gives_warning_and_uniform(text):
@@ -402,3 +472,13 @@ def test_a_negated_part_is_named_as_unlikely_in_the_guidance():
     near = grounded("the bottom rooms but not near the entrance")
     assert "Unlikely region 'near the entrance'" in near.guidance_text
     assert not any(r.excluded for r in grounded(PAPER).regions)
+
+
+def test_two_typed_parts_of_one_and_group_are_alternatives():
+    g = grounded("the corridor and the bottom rooms")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 70)) > 0.9  # the rooms are kept too
+    # the group's other parts still qualify each: "deep" cuts both the corridor and the rooms
+    deep = grounded("the corridor and the bottom rooms, deep")
+    assert mean_in(deep.weights, slice(27, 33), slice(0, 10)) < 0.1
+    assert mean_in(deep.weights, slice(34, 43), slice(62, 71)) > 0.9
+    assert mean_in(deep.weights, slice(27, 33), slice(70, 80)) > 0.9

@@ -20,9 +20,10 @@ Rooms are everything off the band; sides across the axis mean "beyond the band o
 Grammar (case-insensitive, punctuation ignored; a leading subject such as "the red mug is" is
 skipped)::
 
-    prior   := and_grp (("or" | ",") and_grp)*
+    prior   := and_grp (("or" | "nor" | "then" | ",") and_grp)*
     and_grp := item (("and" | "but" | "," | "." | "except" | "but not") item)*
-    item    := ["not" | "outside" | "away from" | "far from" | "anywhere but"] term+
+    item    := ["not" | "outside" | "away from" | "far from" | "everywhere but"] term+
+             | ("avoid" | "skip" | "stay out of" | "neither") item (("and" | "or") item)*
     term    := side | depth | type | "near"/"at" the entrance
     side    := top | upper | north | above | bottom | lower | south | below | left | west | right
                | east | northeast | ...
@@ -34,6 +35,10 @@ both sides) and terms of different kinds restrict each other (bottom rooms deep 
 corridor). A corridor named only as the frame of a depth or relative phrase ("deep in the
 corridor", "rooms along the corridor") does not restrict the region when the group names another
 type: "deep in the corridor and within the bottom rooms" is the bottom rooms far from the starts.
+Two items of one group that each name a type are alternatives ("the corridor and the bottom
+rooms"). A ruling-out verb, and a "not" that opens the prior before an "or", rule out every item
+they list; a trailing "but not ..." after an "or" list is every alternative's
+(docs/offline-reasoner.md, *Prior grounding*, has the whole list).
 
 Structured form: a sequence of dicts ``{"box": [r0, c0, r1, c1]}`` (rows ``r0..r1-1``, cols
 ``c0..c1-1``), ``{"polygon": [[r, c], ...]}``, ``{"heatmap": array or image/.npy path}`` or
@@ -169,6 +174,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     excluded: list[PriorRegion] = []
     for group in groups:
         pos_terms: list[str] = []
+        pos_items: list[list[str]] = []
         negs: list[list[str]] = []
         names: list[str] = []
         for item in group:
@@ -190,10 +196,11 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 negs.append(terms)
             else:
                 pos_terms.extend(terms)
+                pos_items.append(terms)
             names.append(("not " if item.negated else "") + _describe(terms))
         if not pos_terms and not negs:
             continue
-        f = _pool_field(pos_terms, lay) if pos_terms else np.ones(lay.shape, np.float32)
+        f = _positive_field(pos_terms, pos_items, lay)
         for nt in negs:
             out = _pool_field(nt, lay)
             f = f * (1.0 - out)
@@ -208,6 +215,19 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     if float(weights.max()) < 0.5:
         return None, [], [f"prior describes an empty region on this map: {text!r}; uniform"]
     return weights, regions + excluded, warnings
+
+
+def _positive_field(terms: list[str], items: list[list[str]], lay: Layout) -> np.ndarray:
+    """The field of a group's positive items: one pool of all their terms, except that items
+    naming a region type each ("the corridor and the bottom rooms") are alternatives, every
+    one with the group's other items as shared qualifiers."""
+    if not terms:
+        return np.ones(lay.shape, np.float32)
+    typed = [t for t in items if any(x.startswith("T:") for x in t)]
+    if len(typed) < 2:
+        return _pool_field(terms, lay)
+    shared = [x for t in items if t not in typed for x in t]
+    return np.maximum.reduce([_pool_field(t + shared, lay) for t in typed])
 
 
 def _describe(terms: list[str]) -> str:

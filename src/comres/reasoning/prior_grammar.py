@@ -31,21 +31,37 @@ _add(("S:top", "S:right"), "northeast|north east|northeastern")
 _add(("S:top", "S:left"), "northwest|north west|northwestern")
 _add(("S:bottom", "S:right"), "southeast|south east|southeastern")
 _add(("S:bottom", "S:left"), "southwest|south west|southwestern")
-_add(("S:top", "P:rel"), "above|over")
-_add(("S:bottom", "P:rel"), "below|beneath|under|underneath")
-_add(("P:rel",), "along|alongside|beside|off|adjacent to|opposite|lining")
-_add(("P:near",), "near|nearby|close to|next to|near to|by|around|closest to")
+_add(("S:top", "P:rel"), "above|over|north of|up from")
+_add(("S:bottom", "P:rel"), "below|beneath|under|underneath|south of")
+_add(("S:left", "P:rel"), "west of|left of")
+_add(("S:right", "P:rel"), "east of|right of")
+_add(("P:rel",), "along|alongside|opposite")
+# next to the corridor, not in it: the rooms by it
+_add(
+    ("T:rooms", "P:rel"),
+    "beside|off|adjacent to|lining|either side of|both sides of|each side of|either side|"
+    "both sides",
+)
+_add(
+    ("P:near",),
+    "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|"
+    "right near|right beside",
+)
+# intensifiers and the like that would otherwise read as a side ("right at", "all over")
+_add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
 _add(
     ("D:deep",),
-    "deep|deeper|deepest|deep inside|far|farther|further|farthest|furthest|back|rear|"
-    "remote|distant|far away|far inside",
+    "deep|deeper|deepest|deep inside|far|farther|further|back|rear|"
+    "remote|distant|far away|far inside|second half|back half|latter half|far half",
 )
 _add(
     ("D:far",),
     "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus|"
-    "end|ends",
+    "end|ends|farthest|furthest|last",
 )
-_add(("D:mid",), "middle|center|centre|halfway|half way|midway|midpoint")
+_add(("D:far", "D:near"), "either end|both ends|each end|either ends")
+_add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
+_add(("D:near",), "first half|front half")
 _add(
     ("L:entrance",),
     "entrance|entry|entryway|start|starting point|start point|starting position|"
@@ -58,25 +74,42 @@ _add(
 _add(
     ("T:corridor",),
     "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
-    "main corridor|central corridor|long corridor|main hallway|central hallway",
+    "main corridor|central corridor|long corridor|main hallway|central hallway|main hall",
 )
 _add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
 _add(("T:corners",), "corner|corners")
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
 _add(
     ("N:not",),
-    "not|never|outside|outside of|anywhere but|nowhere in|no|avoid|avoiding|skip|skipping|"
-    "ignore|ignoring|unlikely|not likely|hardly",
+    "not|never|outside|outside of|anywhere but|nowhere in|no|unlikely|not likely|hardly|"
+    "everywhere but|everything but|anything but|all but|everywhere except|anything except",
 )
-_add(("N:not", "P:near"), "away from|far from|far away from|distant from|not near")
+# a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
+_add(
+    ("N:avoid",),
+    "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither",
+)
+_add(("N:avoid", "P:near"), "stay away from|keep away from")
+_add(
+    ("N:not", "P:near"),
+    "away from|far from|far away from|distant from|not near|nowhere near",
+)
 _add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
-_add(("C:and",), "and|but|while|also|plus|as well as|and also|.|;")
+_add(("C:and",), "and|also|plus|as well as|and also|.|;")
+_add(("C:but",), "but|while|however|yet")
 _add(
     ("C:or",),
-    "or|alternatively|otherwise|and or|then|and then|then again|after that|afterwards|next",
+    "or|nor|alternatively|otherwise|and or|then|and then|then again|after that|afterwards|next",
 )
 # report verbs and the like: "last seen in ..." says nothing about where
-_add((), "central|last seen|was last seen|seen|spotted|noticed|reported|left behind")
+_add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
+# ordinals and the robots' own left and right cannot be grounded: they must be rejected
+_add(("?ordinal",), "first room|first door|first office|first rooms|first doors")
+_add(
+    ("?egocentric",),
+    "robots left|robot left|your left|my left|our left|their left|robots right|robot right|"
+    "your right|my right|our right|their right",
+)
 
 _FILLER_TEXT = (
     "the a an object target item thing it its is are was be been being likely most very "
@@ -93,6 +126,9 @@ _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
 _ANCHORS = frozenset(_ANCHOR_TEXT.split())
 _MAX_PHRASE = max(len(k) for k in _PHRASES)
+_PREPOSITIONS = frozenset(
+    ["in", "inside", "at", "near", "by", "on", "behind", "next", "close", "somewhere", "outside"]
+)
 
 
 def _tokens(text: str) -> list[str]:
@@ -134,32 +170,39 @@ def _strip_subject(words: list[str]) -> list[str]:
         if w in _ANCHORS:
             head = _lex(words[:i])
             if all(s.startswith("?") for s in head):
-                return words[i + 1 :]
+                rest = words[i + 1 :]
+                # "... was left near the door": the verb, not the side
+                if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
+                    rest = rest[1:]
+                return rest
             break
     return words
 
 
 @dataclass
 class Item:
-    """One "and" item: its symbols, whether it is negated and its words."""
+    """One "and" item: its symbols, whether it is negated and its words; ``exception`` marks
+    a negated item brought in by "except" or "but not"."""
 
     negated: bool
     symbols: list[str]
     text: str
+    exception: bool = False
 
 
 def _split(symbols: list[str]) -> list[list[Item]]:
     """Split into OR-groups of AND-items (commas follow the list's final connective)."""
     has_or = "C:or" in symbols
-    has_and = any(s in ("C:and", "C:except") for s in symbols)
+    has_and = any(s in ("C:and", "C:except", "C:but") for s in symbols)
     comma = "C:or" if has_or and not has_and else "C:and"
     symbols = [comma if s == "C:comma" else s for s in symbols]
     groups: list[list[Item]] = [[]]
     cur: list[str] = []
     neg_next = False
+    after_but = False
 
     def flush() -> None:
-        nonlocal cur, neg_next
+        nonlocal cur, neg_next, after_but
         if cur:
             neg = neg_next
             syms = []
@@ -168,23 +211,49 @@ def _split(symbols: list[str]) -> list[list[Item]]:
                     neg = not neg
                 else:
                     syms.append(s)
-            groups[-1].append(Item(neg, syms, " ".join(cur)))
+            exception = neg and (neg_next or (after_but and cur[0] == "N:not"))
+            groups[-1].append(Item(neg, syms, " ".join(cur), exception and not avoid))
         cur = []
         neg_next = False
+        after_but = False
 
+    avoid = False  # inside "avoid A, B or C": every item is ruled out, "or" joins as "and"
     for s in symbols:
-        if s == "C:or":
+        if s == "C:or" and not avoid and _leading_not(groups, cur):
+            avoid = True  # "not in the top or bottom rooms": neither (De Morgan)
+        if s == "C:or" and not avoid:
             flush()
             groups.append([])
-        elif s == "C:and":
+        elif s in ("C:and", "C:or"):
             flush()
+            neg_next = avoid
+        elif s == "C:but":
+            flush()
+            avoid = False
+            after_but = True
         elif s == "C:except":
             flush()
+            avoid = False
+            neg_next = True
+        elif s == "N:avoid":
+            flush()
+            avoid = True
             neg_next = True
         else:
             cur.append(s)
     flush()
-    return [g for g in groups if g]
+    groups = [g for g in groups if g]
+    # "the top or the bottom rooms, but not near the entrance": a trailing exception is
+    # every alternative's
+    tail: list[Item] = []
+    while len(groups) > 1 and len(groups[-1]) > 1 and groups[-1][-1].exception:
+        tail.insert(0, groups[-1].pop())
+    return [g + tail for g in groups]
+
+
+def _leading_not(groups: list[list[Item]], cur: list[str]) -> bool:
+    """Whether the item being read is the prior's first and opens with a "not"."""
+    return len(groups) == 1 and not groups[0] and bool(cur) and cur[0] == "N:not"
 
 
 def resolve_item(item: Item) -> tuple[list[str], list[str]]:
