@@ -119,8 +119,12 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         )
     t0 = time.perf_counter()
     res = run_episode(world, planner, cfg, observer=watch)
+    planned = None
+    if isinstance(planner, KnownMapPlanner) and target is not None:
+        planned = planner.planned_time(target)  # what its first plan promised for the target
     return {
         **job,
+        "planned": planned,
         "oracle": None
         if target is None
         else oracle_search_steps(world, starts, target, sensor_range=sensor_range),
@@ -360,6 +364,13 @@ def main(argv: list[str] | None = None) -> int:
                         f"{avg['corridor']:.1f} in the corridor, {avg['region']:.1f} in the "
                         f"likely region, {avg['elsewhere']:.1f} elsewhere"
                     )
+            promised = [r["planned"] for r in cell[(scale, "search", KNOWN_MAP)]]
+            if promised and all(p is not None for p in promised):
+                steps = [r["steps"] for r in cell[(scale, "search", KNOWN_MAP)]]
+                print(
+                    f"  known-map: its first plan, followed exactly, would see the target at "
+                    f"{np.mean(promised):.1f} on average; the episodes took {np.mean(steps):.1f}"
+                )
             orc = np.array([r["oracle"] for r in cell[(scale, "search", KNOWN)]], float)
             k, km = st[KNOWN][0], st[KNOWN_MAP][0]
             print(f"  oracle bound    {orc.mean():7.1f} ± {orc.std():5.1f}")

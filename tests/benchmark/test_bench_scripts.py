@@ -32,7 +32,7 @@ def test_bench_offline_runs_and_reports_the_references(
     assert mod.main([*args, "--out", str(out), *extra]) == 0
     text = capsys.readouterr().out
     assert "known-target" in text and "oracle bound" in text and "prior / no prior" in text
-    assert "known-map" in text
+    assert "known-map" in text and "its first plan, followed exactly" in text
     assert "no interval of the ratio on 1 pair" in text  # one run: no interval
     rows = json.loads(out.read_text())
     search = {r["planner"]: r for r in rows if r["task"] == "search"}

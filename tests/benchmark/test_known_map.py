@@ -81,10 +81,30 @@ def test_known_map_finds_region_targets_faster_than_greedy() -> None:
         cfg = EpisodeConfig(
             task=TaskSpec(kind="search"), starts=tuple(starts), target=target, seed=seed
         )
-        res = run_episode(world, KnownMapPlanner(world, region), cfg)
+        planner = KnownMapPlanner(world, region)
+        assert planner.planned_time(target) is None  # no plan yet
+        res = run_episode(world, planner, cfg)
         assert res.success
         bound = oracle_search_steps(world, starts, target)
         assert bound is not None and res.steps >= bound
+        # the first plan cannot promise to see the target before the shortest path allows
+        promised = planner.planned_time(target)
+        assert promised is not None and promised >= bound
         known.append(res.steps)
         greedy.append(run_episode(world, make_planner("greedy"), cfg).steps)
     assert np.mean(known) < np.mean(greedy)
+
+
+def test_the_first_plan_promises_a_time_for_every_region_cell() -> None:
+    world, region = _two_rooms()
+    planner = KnownMapPlanner(world, region)
+    unknown = np.full(world.shape, UNKNOWN, np.int8)
+    planner.plan(_input(world, [(6, 13), (6, 15)], unknown))
+    first = planner.first_plan_times
+    assert first is not None
+    left, right = planner.planned_time((10, 4)), planner.planned_time((10, 36))
+    assert left is not None and right is not None
+    assert 0 < left < right < 40  # the near room is seen first, both within the plan
+    assert planner.planned_time((6, 20)) is None  # the corridor is not in the region
+    planner.plan(_input(world, [(10, 4), (10, 36)], world.ground_truth))
+    assert planner.first_plan_times is first  # later plans do not overwrite the first

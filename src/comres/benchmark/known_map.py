@@ -116,6 +116,8 @@ class KnownMapPlanner(Coordinator):
         vps = np.argwhere(world.reachable & (lattice | region) & near)
         self._vps, self._vis = self._visibility(vps)
         self._dirs = np.array(_DIRS, np.int64)[self._vps[:, 2]]  # (V, 2) heading of each
+        #: (R,) planned moves until each region cell is seen, of the first plan made
+        self.first_plan_times: np.ndarray | None = None
 
     def _seen(self, cell: Position, heading: float) -> np.ndarray:
         """Region columns one look from ``cell`` with ``heading`` observes."""
@@ -168,15 +170,32 @@ class KnownMapPlanner(Coordinator):
         """
         fields: dict[Position, np.ndarray] = {}  # the plans share their distance fields
         best = min((self._greedy(inp, off, fields) for off in self.offsets), key=lambda x: x[0])
+        if self.first_plan_times is None:
+            self.first_plan_times = best[2]
         cap = max(1, int(inp.c_max))
         return Plan(waypoints={i: v[:cap] for i, v in best[1].items()})
 
+    def planned_time(self, cell: Position) -> float | None:
+        """Moves after the first plan at which that plan, followed exactly (the true shortest
+        paths, every look with its planned heading, no other robot in the way), sees ``cell``;
+        ``inf`` when it never does, None when ``cell`` is not a reachable region cell or no
+        plan was made yet. A diagnostic: what the plan promises, against what the episode
+        then takes."""
+        if self.first_plan_times is None:
+            return None
+        k = int(self._index[int(cell[0]) * self.world.shape[1] + int(cell[1])])
+        if k < 0:
+            return None
+        t = float(self.first_plan_times[k])
+        return math.inf if t >= 2.0 * self.horizon else t
+
     def _greedy(
         self, inp: CoordinationInput, offset: float, fields: dict[Position, np.ndarray]
-    ) -> tuple[float, dict[int, list[Position]]]:
-        """One greedy plan and its expected latency (mean moves until a still-unknown region
-        cell is seen; cells the plan never sees count twice the horizon). ``fields`` caches
-        the geodesic distance field from each cell a robot plans from."""
+    ) -> tuple[float, dict[int, list[Position]], np.ndarray]:
+        """One greedy plan, its expected latency (mean moves until a still-unknown region
+        cell is seen; cells the plan never sees count twice the horizon) and the planned moves
+        per region cell. ``fields`` caches the geodesic distance field from each cell a robot
+        plans from."""
         g = inp.global_map
         rc = self._region_cells
         unseen = g[rc[:, 0], rc[:, 1]] == UNKNOWN
@@ -219,4 +238,5 @@ class KnownMapPlanner(Coordinator):
             clock[rid] = t
             where[rid] = path[-1]
         latency = float(when[unseen].mean()) if unseen.any() else 0.0
-        return latency, wps
+        when[~unseen] = 0.0  # seen before the plan
+        return latency, wps, when
