@@ -215,6 +215,8 @@ def _ratio_line(mine: list[dict[str, Any]], theirs: list[dict[str, Any]], goal: 
     from comres.benchmark.report_stats import ratio_interval_text
 
     b = {(r["map"], r["start"]): r["steps"] for r in theirs}
+    if len(b) != len(theirs) or len({(r["map"], r["start"]) for r in mine}) != len(mine):
+        raise ValueError("pairing by (map, start) needs one episode per scenario and planner")
     return ratio_interval_text(
         [r["steps"] for r in mine], [b[(r["map"], r["start"])] for r in mine], goal=goal
     )

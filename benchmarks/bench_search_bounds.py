@@ -174,6 +174,8 @@ def main(argv: list[str] | None = None) -> int:
             a, b = means["comres+prior"], means["comres-noprior"]
             without = {(r[1], r[2]): r[3] for r in rows if r[0] == "comres-noprior"}
             mine = [r for r in rows if r[0] == "comres+prior"]
+            if len(without) != len(mine) or len({(r[1], r[2]) for r in mine}) != len(mine):
+                raise ValueError("pairing by (map, start) needs one episode per scenario and row")
             ratio_text = ratio_interval_text(
                 [r[3] for r in mine], [without[(r[1], r[2])] for r in mine]
             )

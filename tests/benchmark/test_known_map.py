@@ -108,3 +108,12 @@ def test_the_first_plan_promises_a_time_for_every_region_cell() -> None:
     assert planner.planned_time((6, 20)) is None  # the corridor is not in the region
     planner.plan(_input(world, [(10, 4), (10, 36)], world.ground_truth))
     assert planner.first_plan_times is first  # later plans do not overwrite the first
+
+
+def test_a_new_episode_forgets_the_first_plan() -> None:
+    world, region = _two_rooms()
+    planner = KnownMapPlanner(world, region)
+    planner.plan(_input(world, [(6, 13), (6, 15)], np.full(world.shape, UNKNOWN, np.int8)))
+    assert planner.planned_time((10, 4)) is not None
+    planner.reset(n_robots=2, shape=world.shape, rng=0)
+    assert planner.first_plan_times is None and planner.planned_time((10, 4)) is None

@@ -260,6 +260,54 @@ def test_paper_prior_on_a_mostly_unknown_map_at_step_zero():
         ),
         ("all over the bottom rooms", (slice(34, 43), slice(2, 70)), (slice(17, 26), slice(2, 70))),
         ("stay out of the corridor", (slice(17, 26), slice(2, 70)), (slice(27, 33), slice(0, 80))),
+        # from a review of the scope rules: a ruling-out verb stops at a sentence end, "then"
+        # and a clause after a comma; negated conditions are every alternative's
+        (
+            "avoid the corridor. it is in the bottom rooms",
+            (slice(34, 43), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        (
+            "avoid the corridor, then check the top rooms",
+            (slice(17, 26), slice(2, 70)),
+            (slice(34, 43), slice(2, 70)),
+        ),
+        (
+            "avoid the top rooms, the bottom rooms are likely",
+            (slice(34, 43), slice(2, 70)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        (
+            "away from the entrance, in the top or the bottom rooms",
+            (slice(34, 43), slice(50, 71)),
+            (slice(17, 26), slice(2, 11)),
+        ),
+        (
+            "outside the corridor, in the top rooms or the bottom rooms",
+            (slice(17, 26), slice(2, 70)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        (
+            "the top rooms or the bottom rooms, avoid the entrance",
+            (slice(34, 43), slice(50, 71)),
+            (slice(27, 33), slice(0, 80)),
+        ),
+        (
+            "in the top right in the rooms",
+            (slice(17, 26), slice(50, 71)),
+            (slice(17, 26), slice(2, 20)),
+        ),
+        ("beside the entrance", (slice(27, 33), slice(0, 8)), (slice(27, 33), slice(40, 80))),
+        (
+            "rooms and corners at the bottom",
+            (slice(34, 43), slice(2, 70)),
+            (slice(17, 26), slice(2, 70)),
+        ),
+        (
+            "the corridor and the rooms near the far end",
+            (slice(28, 32), slice(72, 80)),
+            (slice(28, 32), slice(0, 10)),
+        ),
     ],
 )
 def test_phrasings_ground_where_they_say(text, hot, cold):
@@ -482,3 +530,15 @@ def test_two_typed_parts_of_one_and_group_are_alternatives():
     assert mean_in(deep.weights, slice(27, 33), slice(0, 10)) < 0.1
     assert mean_in(deep.weights, slice(34, 43), slice(62, 71)) > 0.9
     assert mean_in(deep.weights, slice(27, 33), slice(70, 80)) > 0.9
+
+
+def test_a_ruled_out_part_is_reported_once_and_only_where_it_is_left_out():
+    g = grounded("top rooms or bottom rooms, but not near the entrance")
+    assert g.guidance_text.count("Unlikely region 'near the entrance'") == 1
+    # a "not" of one alternative that another alternative covers is not reported there
+    mixed = grounded(
+        "the bottom rooms near the entrance or the top rooms and not near the entrance"
+    )
+    (out,) = [r for r in mixed.regions if r.excluded]
+    assert not out.mask[34:43, 2:11].any()  # the bottom rooms by the entrance are likely
+    assert out.mask[17:26, 2:11].all()

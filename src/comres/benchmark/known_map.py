@@ -175,6 +175,13 @@ class KnownMapPlanner(Coordinator):
         cap = max(1, int(inp.c_max))
         return Plan(waypoints={i: v[:cap] for i, v in best[1].items()})
 
+    def reset(
+        self, *, n_robots: int, shape: tuple[int, int], rng: np.random.Generator | int | None
+    ) -> None:
+        """Start a new episode: the next plan is the first again."""
+        super().reset(n_robots=n_robots, shape=shape, rng=rng)
+        self.first_plan_times = None
+
     def planned_time(self, cell: Position) -> float | None:
         """Moves after the first plan at which that plan, followed exactly (the true shortest
         paths, every look with its planned heading, no other robot in the way), sees ``cell``;

@@ -171,7 +171,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     groups = parse_groups(text)
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
-    excluded: list[PriorRegion] = []
+    ruled_out: list[tuple[str, np.ndarray]] = []
     for group in groups:
         pos_terms: list[str] = []
         pos_items: list[list[str]] = []
@@ -204,8 +204,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         for nt in negs:
             out = _pool_field(nt, lay)
             f = f * (1.0 - out)
-            if float(out.max()) >= 0.5:
-                excluded.append(_region(_describe(nt), out, excluded=True))
+            ruled_out.append((_describe(nt), out))
         fields.append(f)
         regions.append(_region(" and ".join(names), f))
     if not fields:
@@ -214,7 +213,14 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     weights = np.maximum.reduce(fields).astype(np.float32)
     if float(weights.max()) < 0.5:
         return None, [], [f"prior describes an empty region on this map: {text!r}; uniform"]
-    return weights, regions + excluded, warnings
+    # a ruled-out part is reported where the combined weights really leave it out (a "not"
+    # of one alternative may be covered by another), once per name
+    excluded: dict[str, PriorRegion] = {}
+    for name, out in ruled_out:
+        left_out = np.where(weights < 0.5, out, 0.0)
+        if name not in excluded and float(left_out.max()) >= 0.5:
+            excluded[name] = _region(name, left_out, excluded=True)
+    return weights, regions + list(excluded.values()), warnings
 
 
 def _positive_field(terms: list[str], items: list[list[str]], lay: Layout) -> np.ndarray:
@@ -227,6 +233,12 @@ def _positive_field(terms: list[str], items: list[list[str]], lay: Layout) -> np
     if len(typed) < 2:
         return _pool_field(terms, lay)
     shared = [x for t in items if t not in typed for x in t]
+    # what follows the last type word qualifies the whole list: "rooms and corners at the
+    # bottom", "the corridor and the rooms near the far end"
+    last = typed[-1]
+    cut = max(k for k, x in enumerate(last) if x.startswith("T:")) + 1
+    shared += last[cut:]
+    typed[-1] = last[:cut]
     return np.maximum.reduce([_pool_field(t + shared, lay) for t in typed])
 
 

@@ -31,14 +31,14 @@ _add(("S:top", "S:right"), "northeast|north east|northeastern")
 _add(("S:top", "S:left"), "northwest|north west|northwestern")
 _add(("S:bottom", "S:right"), "southeast|south east|southeastern")
 _add(("S:bottom", "S:left"), "southwest|south west|southwestern")
-_add(("S:top", "P:rel"), "above|over|north of|up from")
+_add(("S:top", "P:rel"), "above|over|north of")
 _add(("S:bottom", "P:rel"), "below|beneath|under|underneath|south of")
 _add(("S:left", "P:rel"), "west of|left of")
 _add(("S:right", "P:rel"), "east of|right of")
 _add(("P:rel",), "along|alongside|opposite")
-# next to the corridor, not in it: the rooms by it
+# next to something: of the corridor, the rooms by it (not the corridor); otherwise near it
 _add(
-    ("T:rooms", "P:rel"),
+    ("P:beside",),
     "beside|off|adjacent to|lining|either side of|both sides of|each side of|either side|"
     "both sides",
 )
@@ -79,9 +79,10 @@ _add(
 _add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
 _add(("T:corners",), "corner|corners")
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
+_add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a whole "or" list
 _add(
     ("N:not",),
-    "not|never|outside|outside of|anywhere but|nowhere in|no|unlikely|not likely|hardly|"
+    "outside|outside of|anywhere but|nowhere in|unlikely|not likely|hardly|"
     "everywhere but|everything but|anything but|all but|everywhere except|anything except",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
@@ -95,12 +96,11 @@ _add(
     "away from|far from|far away from|distant from|not near|nowhere near",
 )
 _add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
-_add(("C:and",), "and|also|plus|as well as|and also|.|;")
+_add(("C:and",), "and|also|plus|as well as|and also")
+_add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops here
 _add(("C:but",), "but|while|however|yet")
-_add(
-    ("C:or",),
-    "or|nor|alternatively|otherwise|and or|then|and then|then again|after that|afterwards|next",
-)
+_add(("C:or",), "or|nor|alternatively|otherwise|and or")
+_add(("C:then",), "then|and then|then again|after that|afterwards|next")
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -151,6 +151,8 @@ def _lex(words: list[str]) -> list[str]:
         for n in range(min(_MAX_PHRASE, len(words) - i), 0, -1):
             key = tuple(words[i : i + n])
             if key in _PHRASES:
+                if not _PHRASES[key] and key[0] == "right" and out and out[-1].startswith("S:"):
+                    continue  # "top right in the rooms": the side, not "right in"
                 out.extend(_PHRASES[key])
                 i += n
                 break
@@ -190,70 +192,104 @@ class Item:
     exception: bool = False
 
 
+_NEG = ("N:not", "N:bare")
+_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "N:avoid")
+
+
 def _split(symbols: list[str]) -> list[list[Item]]:
-    """Split into OR-groups of AND-items (commas follow the list's final connective)."""
-    has_or = "C:or" in symbols
-    has_and = any(s in ("C:and", "C:except", "C:but") for s in symbols)
-    comma = "C:or" if has_or and not has_and else "C:and"
+    """Split into OR-groups of AND-items (commas follow the list's final connective).
+
+    A ruling-out verb ("avoid") negates every item it lists, up to a sentence end, "but",
+    "then", or a comma after which no "and" / "or" follows; a plain "not" that opens the prior
+    before a literal "or" negates the whole list (neither). Negated items that open the first
+    alternative or close the last one (exceptions) are every alternative's.
+    """
+    has_or = any(s in ("C:or", "C:then") for s in symbols)
+    has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
+    comma = "C:orc" if has_or and not has_and else "C:andc"
     symbols = [comma if s == "C:comma" else s for s in symbols]
+    # whether an "avoid" list goes on past each comma: an explicit "and" / "or" follows
+    # before the scope would end anyway
+    goes_on = [False] * len(symbols)
+    ahead = False
+    for k in range(len(symbols) - 1, -1, -1):
+        goes_on[k] = ahead
+        if symbols[k] in ("C:and", "C:or"):
+            ahead = True
+        elif symbols[k] in _SCOPE_ENDS:
+            ahead = False
     groups: list[list[Item]] = [[]]
     cur: list[str] = []
-    neg_next = False
+    neg_next = False  # the next item is negated (after "except", inside a scope)
+    exception = False  # ... and is an exception, shared by every alternative
     after_but = False
+    scope = ""  # "avoid" (a ruling-out verb) or "neither" (a leading plain "not" before "or")
 
     def flush() -> None:
-        nonlocal cur, neg_next, after_but
+        nonlocal cur, neg_next, exception, after_but
         if cur:
             neg = neg_next
             syms = []
-            for s in cur:
-                if s == "N:not":
+            for sym in cur:
+                if sym in _NEG:
                     neg = not neg
                 else:
-                    syms.append(s)
-            exception = neg and (neg_next or (after_but and cur[0] == "N:not"))
-            groups[-1].append(Item(neg, syms, " ".join(cur), exception and not avoid))
+                    syms.append(sym)
+            exc = neg and (exception or (after_but and cur[0] in _NEG))
+            groups[-1].append(Item(neg, syms, " ".join(cur), exc))
         cur = []
-        neg_next = False
-        after_but = False
+        neg_next = exception = after_but = False
 
-    avoid = False  # inside "avoid A, B or C": every item is ruled out, "or" joins as "and"
-    for s in symbols:
-        if s == "C:or" and not avoid and _leading_not(groups, cur):
-            avoid = True  # "not in the top or bottom rooms": neither (De Morgan)
-        if s == "C:or" and not avoid:
+    for k, s in enumerate(symbols):
+        opens_neither = not groups[0] and len(groups) == 1 and cur[:1] == ["N:bare"]
+        if s == "C:or" and not scope and opens_neither:
+            scope = "neither"  # "not in the top or bottom rooms": neither
+        in_list = s == "C:or" or (scope == "avoid" and (s == "C:and" or goes_on[k]))
+        if scope and s in ("C:or", "C:and", "C:andc") and in_list:
+            flush()  # the scope's next item
+            neg_next, exception = True, scope == "avoid"
+        elif s in ("C:or", "C:orc", "C:then"):
+            negated_condition = s == "C:orc" and cur[:1] and cur[0] in _NEG
             flush()
-            groups.append([])
-        elif s in ("C:and", "C:or"):
+            if not negated_condition:  # "away from the entrance, in the top or ...": a condition
+                groups.append([])
+            scope = ""
+        elif s in ("C:and", "C:andc", "C:stop"):
             flush()
-            neg_next = avoid
+            scope = ""
         elif s == "C:but":
             flush()
-            avoid = False
+            scope = ""
             after_but = True
         elif s == "C:except":
             flush()
-            avoid = False
-            neg_next = True
+            scope = ""
+            neg_next = exception = True
         elif s == "N:avoid":
             flush()
-            avoid = True
-            neg_next = True
+            scope = "avoid"
+            neg_next = exception = True
         else:
             cur.append(s)
     flush()
     groups = [g for g in groups if g]
-    # "the top or the bottom rooms, but not near the entrance": a trailing exception is
-    # every alternative's
+    if len(groups) < 2:
+        return groups
+    # "... the top or the bottom rooms, but not near the entrance": every alternative's
     tail: list[Item] = []
-    while len(groups) > 1 and len(groups[-1]) > 1 and groups[-1][-1].exception:
+    while len(groups[-1]) > 1 and groups[-1][-1].exception:
         tail.insert(0, groups[-1].pop())
-    return [g + tail for g in groups]
-
-
-def _leading_not(groups: list[list[Item]], cur: list[str]) -> bool:
-    """Whether the item being read is the prior's first and opens with a "not"."""
-    return len(groups) == 1 and not groups[0] and bool(cur) and cur[0] == "N:not"
+    # "away from the entrance, in the top or the bottom rooms": likewise
+    head: list[Item] = []
+    while len(groups[0]) > 1 and groups[0][0].negated:
+        head.append(groups[0].pop(0))
+    # an alternative that only rules out ("avoid the corridor, then check the top rooms")
+    # qualifies the others instead of standing for everything else
+    positive = [g for g in groups if not all(it.negated for it in g)]
+    if positive and len(positive) < len(groups):
+        head += [it for g in groups if g not in positive for it in g]
+        groups = positive
+    return [head + g + tail for g in groups]
 
 
 def resolve_item(item: Item) -> tuple[list[str], list[str]]:
@@ -266,11 +302,13 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
         nxt = syms[k + 1] if k + 1 < len(syms) else ""
         if s == "L:entrance":
             terms.append("D:near")
-        elif s == "P:near":
+        elif s in ("P:near", "P:beside") and nxt != "T:corridor":
             if not nxt.startswith(("L:", "T:", "S:", "D:")):
                 problems.append("near (what?)")
         elif s == "T:corridor" and prev.startswith(("D:", "L:")):
             terms.append("F:depth")
+        elif s == "T:corridor" and prev == "P:beside":
+            terms += ["F:rel", "T:rooms"]  # beside the corridor: the rooms by it
         elif s == "T:corridor" and prev.startswith("P:"):
             terms.append("F:rel")
         elif s.startswith(("S:", "D:", "T:")):
