@@ -175,3 +175,17 @@ def test_no_soft_penalties_reaches_the_episode(tmp_path: Path) -> None:
     soft = json.loads((tmp_path / "soft" / "result.json").read_text())["config"]
     hard = json.loads((tmp_path / "hard" / "result.json").read_text())["config"]
     assert soft["soft_penalties"] is True and hard["soft_penalties"] is False
+
+
+def test_run_says_how_a_prior_was_understood(capsys: pytest.CaptureFixture[str]) -> None:
+    common = ["run", "--task", "search", "--target", "38,50", "--no-progress", "--json"]
+    assert main([*common, "--prior", "the bottom rooms but not near the entrance"]) == 0
+    captured = capsys.readouterr()
+    json.loads(captured.out)  # stdout stays one JSON object
+    assert (
+        "comres run: prior understood as: likely 'bottom rooms and not near the entrance'; "
+        "unlikely 'near the entrance'" in captured.err
+    )
+    assert main([*common, "--prior", "in the kitchen"]) == 0
+    err = capsys.readouterr().err
+    assert "not understood" in err and "understood as" not in err

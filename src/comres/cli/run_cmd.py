@@ -219,7 +219,8 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
-    """Say at once when the prior cannot be understood (the run goes on with a uniform one)."""
+    """Say at once how the prior was understood, or that it was not (the run goes on with a
+    uniform one)."""
     import numpy as np
 
     from comres.reasoning.prior import ground_task_prior
@@ -229,6 +230,9 @@ def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
     grounded = ground_task_prior(config.task, np.full(world.shape, -1, np.int8), cells)
     for warning in grounded.warnings:
         print(f"comres run: prior: {warning}", file=sys.stderr)
+    if grounded.informative and grounded.regions:
+        parts = [f"{'unlikely' if r.excluded else 'likely'} '{r.name}'" for r in grounded.regions]
+        print(f"comres run: prior understood as: {'; '.join(parts)}", file=sys.stderr)
 
 
 def _explored(result: Any, metric: str) -> str:
