@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from comres.planners.base import TaskSpec
+from comres.reasoning import prior_grammar
 from comres.reasoning.prior import ground_prior, ground_task_prior
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
@@ -542,3 +545,25 @@ def test_a_ruled_out_part_is_reported_once_and_only_where_it_is_left_out():
     (out,) = [r for r in mixed.regions if r.excluded]
     assert not out.mask[34:43, 2:11].any()  # the bottom rooms by the entrance are likely
     assert out.mask[17:26, 2:11].all()
+
+
+_WORDS = sorted(
+    {w for phrase in prior_grammar._PHRASES for w in phrase}
+    | {"the", "is", "in", "kitchen", "second", ",", "red", "mug"}
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(_WORDS), min_size=0, max_size=12))
+def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str]) -> None:
+    text = " ".join(words)
+    g = ground_prior(text, GT, STARTS)
+    assert g.weights.shape == (H, W) and g.weights.dtype == np.float32
+    assert float(g.weights.min()) >= 0.0 and float(g.weights.max()) <= 1.0
+    if g.informative:
+        assert float(g.weights.max()) >= 0.5 and g.regions  # a real region, named
+        assert any(not r.excluded for r in g.regions)
+    elif g.source != "text":  # "text" here: understood, and it covers everything
+        assert g.source == ("none" if not text.strip() else "rejected")
+        assert g.warnings or not text.strip()
+    assert ground_prior(text, GT, STARTS).weights.tobytes() == g.weights.tobytes()
