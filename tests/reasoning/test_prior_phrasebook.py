@@ -143,28 +143,24 @@ def NOT(f):
     return lambda p: None if f(p) is None else 1 - f(p)
 
 
-def OR(*fs):
+def _combine(fs, decisive):
+    """Three-valued OR (``decisive`` 1) or AND (``decisive`` 0) of expectations."""
+
     def g(p):
         vals = [f(p) for f in fs]
-        if 1 in vals:
-            return 1
-        if None in vals:
-            return None
-        return 0
+        if decisive in vals:
+            return decisive
+        return None if None in vals else 1 - decisive
 
     return g
+
+
+def OR(*fs):
+    return _combine(fs, 1)
 
 
 def AND(*fs):
-    def g(p):
-        vals = [f(p) for f in fs]
-        if 0 in vals:
-            return 0
-        if None in vals:
-            return None
-        return 1
-
-    return g
+    return _combine(fs, 0)
 
 
 ROOMS = ("room",)
