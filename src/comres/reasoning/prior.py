@@ -173,7 +173,6 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     regions: list[PriorRegion] = []
     ruled_out: list[tuple[str, np.ndarray]] = []
     for group in groups:
-        pos_terms: list[str] = []
         pos_items: list[list[str]] = []
         negs: list[list[str]] = []
         names: list[str] = []
@@ -195,12 +194,11 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             if item.negated:
                 negs.append(terms)
             else:
-                pos_terms.extend(terms)
                 pos_items.append(terms)
             names.append(("not " if item.negated else "") + _describe(terms))
-        if not pos_terms and not negs:
+        if not pos_items and not negs:
             continue
-        f = _positive_field(pos_terms, pos_items, lay)
+        f = _positive_field(pos_items, lay)
         for nt in negs:
             out = _pool_field(nt, lay)
             f = f * (1.0 - out)
@@ -223,15 +221,15 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     return weights, regions + list(excluded.values()), warnings
 
 
-def _positive_field(terms: list[str], items: list[list[str]], lay: Layout) -> np.ndarray:
-    """The field of a group's positive items: one pool of all their terms, except that items
-    naming a region type each ("the corridor and the bottom rooms") are alternatives, every
-    one with the group's other items as shared qualifiers."""
-    if not terms:
+def _positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
+    """The field of a group's positive items (their terms each): one pool of all their terms,
+    except that items naming a region type each ("the corridor and the bottom rooms") are
+    alternatives, every one with the group's other items as shared qualifiers."""
+    if not items:
         return np.ones(lay.shape, np.float32)
     typed = [t for t in items if any(x.startswith("T:") for x in t)]
     if len(typed) < 2:
-        return _pool_field(terms, lay)
+        return _pool_field([x for t in items for x in t], lay)
     shared = [x for t in items if t not in typed for x in t]
     # what follows the last type word qualifies the whole list: "rooms and corners at the
     # bottom", "the corridor and the rooms near the far end"

@@ -441,9 +441,7 @@ def run_episode(
             )
             observers.append(log)
         multi = Fanout(observers)
-        for o in observers:
-            if hasattr(o, "on_start"):
-                o.on_start(sim)
+        multi.on_start(sim)
         success = sim.done()
         while not success and sim.step < cfg.max_steps:
             sim.advance(multi)

@@ -50,6 +50,11 @@ class Fanout:
     def __init__(self, observers: list[Any]) -> None:
         self.observers = observers
 
+    def on_start(self, sim: Any) -> None:
+        for o in self.observers:
+            if hasattr(o, "on_start"):
+                o.on_start(sim)
+
     def on_plan(self, sim: Any, inp: CoordinationInput, plan: Plan) -> None:
         for o in self.observers:
             if hasattr(o, "on_plan"):
