@@ -155,6 +155,49 @@ def test_long_trips_are_routed_along_the_corridor_centre_line():
     assert wps0[0][1] >= 55
 
 
+def wide_corridor_map() -> np.ndarray:
+    """40 x 120: a known corridor rows 10-29 cols 0-39, unknown beyond col 40."""
+    g = np.full((40, 120), UNKNOWN, np.int8)
+    g[9, 0:40] = OCCUPIED
+    g[30, 0:40] = OCCUPIED
+    g[10:30, 0:40] = FREE
+    return g
+
+
+def _via_rows(plan, ids, limit: int = 60) -> list[set[int]]:
+    return [{r for r, c in plan.waypoints[i] if c < limit} for i in ids]
+
+
+def test_a_team_travelling_together_gets_one_lane_each_with_a_prior():
+    g = wide_corridor_map()
+    w = np.zeros(g.shape, np.float32)
+    w[20:30, 100:120] = 1.0
+    robots = [(0, (20, 2)), (1, (18, 3)), (2, (21, 1))]
+    starts = [p for _, p in robots]
+    lanes = StructuralConfig(via_spacing=20, via_lanes="prior")
+    plan = plan_structural(g, robots, weights=w, starts=starts, config=lanes)
+    rows = _via_rows(plan, (1, 0, 2))  # in the order of the robots' rows
+    assert all(len(r) == 1 for r in rows), rows
+    flat = [r.pop() for r in rows]
+    assert flat == sorted(flat) and len(set(flat)) == 3 and flat[-1] - flat[0] >= 10
+    centre = StructuralConfig(via_spacing=20, via_lanes="off")
+    plan0 = plan_structural(g, robots, weights=w, starts=starts, config=centre)
+    assert all(r == {19} for r in _via_rows(plan0, (0, 1, 2)) if r)
+    # "prior" keeps the centre line in exploration, where lanes measured slower
+    far = [((20, 100), 20), ((15, 101), 10), ((25, 101), 10)]
+
+    def explore(mode: str) -> dict[int, list[tuple[int, int]]]:
+        cfg = StructuralConfig(via_spacing=20, joint="assignment", via_lanes=mode)
+        return plan_structural(g, robots, frontiers=far, starts=starts, config=cfg).waypoints
+
+    assert explore("prior") == explore("off") != explore("on")
+
+
+def test_via_lanes_must_be_a_known_mode():
+    with pytest.raises(ValueError, match="via_lanes"):
+        StructuralConfig(via_lanes="sideways")
+
+
 def test_tee_junction_branches_split_between_two_robots():
     inp = make_input(tee_map(), [(29, 19), (29, 20)])
     got = answer(request(inp))

@@ -26,7 +26,9 @@ the VLM does well, made explicit (docs/offline-reasoner.md has the measurements)
      by a second assignment and each robot's waypoints are ordered by geodesic distance.
 
 4. **Via points** — long trips along the corridor get centre-line cells in front (A* on a
-   robot's own map otherwise follows whatever the robot happened to see).
+   robot's own map otherwise follows whatever the robot happened to see); with a prior, one
+   lane per robot across the corridor instead (``via_lanes``), so a team travelling to a
+   distant region does not converge on one line and push itself apart.
 
 Distances come from one geodesic distance field per robot (``tcod.path.dijkstra2d``,
 8-connected, unknown passable at ``unknown_cost`` per move). Identical robots at one start get
@@ -146,7 +148,8 @@ def plan_structural(
         d_rc = point_distances(grid, pos, [c.cell for c in cands], unknown_cost=cfg.unknown_cost)
         region_of, note = _assign_regions(out, ids, d_rc, cands, grid, cfg)
     if cfg.via_spacing > 0 and layout is not None:
-        _add_via_points(out, pos, ids, grid, layout, cfg)
+        lanes = cfg.via_lanes == "on" or (cfg.via_lanes == "prior" and weights is not None)
+        _add_via_points(out, pos, ids, grid, layout, cfg, lanes)
     srcs = sorted({c.source for c in cands})
     return StructuralPlan(
         out, cands, region_of, f"{len(cands)} candidates ({', '.join(srcs)}); {note}"
@@ -244,13 +247,24 @@ def _add_via_points(
     grid: np.ndarray,
     lay: Layout,
     cfg: StructuralConfig,
+    lanes: bool = False,
 ) -> None:
     """Route long trips along the corridor: prepend centre-line cells every ``via_spacing``
     cells between a robot and a first waypoint far along the axis (A* on a robot's own map
-    otherwise follows whatever it happened to see, rooms included)."""
+    otherwise follows whatever it happened to see, rooms included). With ``lanes`` each
+    robot gets its own line across the band instead, in the order of the robots' positions
+    (``StructuralConfig.via_lanes``)."""
     lo, hi = lay.band
     line = (lo + hi - 1) // 2
     horiz = lay.axis == "horizontal"
+    lane = {rid: line for rid in ids}
+    if lanes and len(ids) > 1 and hi - lo >= 4:
+        # one lane per robot across the band, in the order of where the robots are, so a team
+        # travelling together does not converge on one line and push itself apart
+        lat = 0 if horiz else 1
+        order = sorted(range(len(ids)), key=lambda k: (pos[k][lat], ids[k]))
+        rows = np.rint(np.linspace(lo + 1, hi - 2, len(ids))).astype(int)
+        lane = {ids[k]: int(rows[j]) for j, k in enumerate(order)}
     # the validator drops a waypoint two robots share: each robot gets its own via cells
     taken = {p for wps in out.values() for p in wps}
     n_along = grid.shape[1] if horiz else grid.shape[0]
@@ -265,7 +279,7 @@ def _add_via_points(
         for a in range(a0 + step, a1 - step // 2, step) if far else ():
             for shift in (0, 1, -1, 2, -2, 3, -3):
                 b = a + shift
-                cell = (line, b) if horiz else (b, line)
+                cell = (lane[rid], b) if horiz else (b, lane[rid])
                 if 0 <= b < n_along and grid[cell] != OCCUPIED and cell not in taken:
                     via.append(cell)
                     taken.add(cell)

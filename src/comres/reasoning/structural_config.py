@@ -14,6 +14,7 @@ from comres.world.cells import OCCUPIED, UNKNOWN, Position
 
 __all__ = [
     "JOINT_METHODS",
+    "VIA_LANES",
     "Candidate",
     "StructuralConfig",
     "StructuralPlan",
@@ -29,6 +30,10 @@ _SCALE = 2  # integer costs: a free move costs 2, an unknown one 2 * unknown_cos
 #: How the joint decision is made: "tours" (team routing), "assignment" (regions and
 #: linear_sum_assignment) or "auto" (tours in exploration, assignment with a prior).
 JOINT_METHODS = ("auto", "tours", "assignment")
+#: Where the corridor via points lie: "off" (all on the centre line), "on" (one lane per robot
+#: across the band, in the order of the robots' positions) or "prior" (lanes with an
+#: informative prior only, the centre line in exploration).
+VIA_LANES = ("off", "on", "prior")
 
 
 @dataclass(frozen=True)
@@ -54,6 +59,7 @@ class StructuralConfig:
     stale_radius: float = 2.5
     unknown_cost: float = 1.0
     via_spacing: int = 25
+    via_lanes: str = "prior"
     # joint routing ("tours")
     tour_prize: float = 0.3
     tour_span: float = 1.0
@@ -84,6 +90,8 @@ class StructuralConfig:
             raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
         if self.tour_prize < 0 or self.tour_span < 0 or self.tour_horizon < 0:
             raise ValueError("tour_prize, tour_span and tour_horizon must be >= 0")
+        if self.via_lanes not in VIA_LANES:
+            raise ValueError(f"via_lanes must be one of {VIA_LANES}, got {self.via_lanes!r}")
         if self.tour_candidates < 1 or self.tour_solutions < 1:
             raise ValueError("tour_candidates and tour_solutions must be >= 1")
 
