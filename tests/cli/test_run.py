@@ -31,6 +31,16 @@ def test_json_summary_has_the_documented_keys(capsys: pytest.CaptureFixture[str]
     assert out["success"] and out["coverage"] >= 0.95 and out["robots"] == 2
 
 
+def test_a_search_that_hits_the_step_limit_says_the_target_was_not_found(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    argv = ["run", "--planner", "greedy", "--task", "search", "--target", "30,50"]
+    code = main([*argv, "--start", "30,2", "--max-steps", "3", "--no-progress"])
+    out = capsys.readouterr().out
+    assert code == 1 and "NOT done (step limit) in 3 steps, the target not found" in out
+    assert "found the target;" not in out
+
+
 def test_search_with_start_and_target(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     code = main(
         [

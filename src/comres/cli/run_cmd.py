@@ -392,7 +392,10 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({k: summary[k] for k in keys}))
     else:
         state = "done" if result.success else "NOT done (step limit)"
-        what = "found the target" if args.task == "search" else _explored(result, args.coverage)
+        if args.task == "search":
+            what = "found the target" if result.success else "the target not found"
+        else:
+            what = _explored(result, args.coverage)
         print(
             f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
             f"{state} in {result.steps} steps, {what}; {_coordination_text(result)}, "
