@@ -193,6 +193,19 @@ def test_a_team_travelling_together_gets_one_lane_each_with_a_prior():
     assert explore("prior") == explore("off") != explore("on")
 
 
+def test_lanes_run_along_a_vertical_corridor_too():
+    g = wide_corridor_map().T.copy()
+    w = np.zeros(g.shape, np.float32)
+    w[100:120, 20:30] = 1.0
+    robots = [(0, (2, 20)), (1, (3, 18)), (2, (1, 21))]
+    cfg = StructuralConfig(via_spacing=20)  # the default, "prior"
+    plan = plan_structural(g, robots, weights=w, starts=[p for _, p in robots], config=cfg)
+    cols = [{c for r, c in plan.waypoints[i] if r < 60} for i in (1, 0, 2)]
+    assert all(len(c) == 1 for c in cols), cols
+    flat = [c.pop() for c in cols]
+    assert flat == sorted(flat) and len(set(flat)) == 3
+
+
 def test_via_lanes_must_be_a_known_mode():
     with pytest.raises(ValueError, match="via_lanes"):
         StructuralConfig(via_lanes="sideways")
