@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 
 import numpy as np
@@ -12,7 +13,12 @@ from comres.planners.base import CoordinationInput, RobotSpec, RobotState, TaskS
 from comres.reasoning.backend import ModelRequest, make_backend
 from comres.reasoning.offline import OfflineReasoner, schema_limits
 from comres.reasoning.schema import answer_schema
-from comres.reasoning.structural import StructuralConfig, geodesic_fields, plan_structural
+from comres.reasoning.structural import (
+    StructuralConfig,
+    geodesic_fields,
+    nearest_neighbour_chain,
+    plan_structural,
+)
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
 FULL = ViewSwitches()
@@ -204,6 +210,38 @@ def test_lanes_run_along_a_vertical_corridor_too():
     assert all(len(c) == 1 for c in cols), cols
     flat = [c.pop() for c in cols]
     assert flat == sorted(flat) and len(set(flat)) == 3
+
+
+def test_nearest_neighbour_chain_sweeps_instead_of_zigzagging():
+    # by distance from a robot at (10, 0) these cells alternate between rows 6 and 14
+    cells = [(10, 5), (14, 6), (6, 7), (14, 9), (6, 10)]
+    assert nearest_neighbour_chain(cells) == [0, 1, 3, 2, 4]
+    assert nearest_neighbour_chain(cells[:2]) == [0, 1]
+    assert nearest_neighbour_chain([]) == []
+
+
+def _moves(wps: list[tuple[int, int]]) -> int:
+    return sum(max(abs(a[0] - b[0]), abs(a[1] - b[1])) for a, b in itertools.pairwise(wps))
+
+
+def test_a_robot_sweeps_its_region_in_a_chain_with_a_prior():
+    g = wide_corridor_map()
+    w = np.zeros(g.shape, np.float32)
+    w[0:40, 50:80] = 1.0
+    robots, starts = [(0, (20, 30))], [(20, 2)]
+
+    def plan(order: str) -> list[tuple[int, int]]:
+        cfg = StructuralConfig(waypoint_order=order, via_spacing=0)
+        return plan_structural(g, robots, weights=w, starts=starts, config=cfg).waypoints[0]
+
+    chain, by_distance = plan("chain"), plan("distance")
+    assert chain[0] == by_distance[0] and sorted(chain) == sorted(by_distance)
+    assert _moves(chain) < _moves(by_distance)
+
+
+def test_waypoint_order_must_be_a_known_mode():
+    with pytest.raises(ValueError, match="waypoint_order"):
+        StructuralConfig(waypoint_order="random")
 
 
 def test_via_lanes_must_be_a_known_mode():

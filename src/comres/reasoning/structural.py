@@ -23,7 +23,8 @@ the VLM does well, made explicit (docs/offline-reasoner.md has the measurements)
      of each other form a region; ``scipy.optimize.linear_sum_assignment`` over robots x
      region slots with utility ``value * share_decay**k / (d_geo + cost_offset)`` (value per
      unit of path cost; slot ``k`` is the k-th robot in that region); a shared region is split
-     by a second assignment and each robot's waypoints are ordered by geodesic distance.
+     by a second assignment; each robot's waypoints start at its nearest one and go on as a
+     nearest-neighbour chain (``waypoint_order``), so it sweeps its region without zigzags.
 
 4. **Via points** — long trips along the corridor get centre-line cells in front (A* on a
    robot's own map otherwise follows whatever the robot happened to see); with a prior, one
@@ -59,6 +60,7 @@ __all__ = [
     "StructuralConfig",
     "StructuralPlan",
     "geodesic_fields",
+    "nearest_neighbour_chain",
     "plan_structural",
 ]
 
@@ -203,12 +205,44 @@ def _assign_regions(
         for i in robots_in:
             mine = [j for j, o in owner.items() if o == i and np.isfinite(d_rc[i, j])]
             mine.sort(key=lambda j: (d_rc[i, j], cands[j].cell))
+            if cfg.waypoint_order == "chain":
+                mine = [mine[k] for k in nearest_neighbour_chain([cands[j].cell for j in mine])]
             if mine:
                 out[ids[i]] = [cands[j].cell for j in mine[: cfg.max_waypoints]]
     note = f"{n_reg} regions; " + "; ".join(
         f"R{rid}->region {reg}" for rid, reg in sorted(region_of.items())
     )
     return region_of, note
+
+
+def nearest_neighbour_chain(cells: Sequence[Position]) -> list[int]:
+    """Visiting order of ``cells`` as a nearest-neighbour chain from the first one.
+
+    Each next cell is the nearest unvisited one to the last (Chebyshev distance: moves
+    between the cells on an open grid); ties go to the earlier cell in ``cells``.
+
+    Parameters
+    ----------
+    cells : sequence of (row, col)
+
+    Returns
+    -------
+    list of int
+        A permutation of ``range(len(cells))`` starting with 0.
+    """
+    n = len(cells)
+    if n <= 2:
+        return list(range(n))
+    pts = np.asarray(cells, np.int64).reshape(n, 2)
+    d = np.abs(pts[:, None, :] - pts[None, :, :]).max(axis=2)
+    order = [0]
+    left = list(range(1, n))
+    while left:
+        last = order[-1]
+        k = min(left, key=lambda q: (int(d[last, q]), q))
+        order.append(k)
+        left.remove(k)
+    return order
 
 
 def _group(cands: list[Candidate], grid: np.ndarray, cfg: StructuralConfig) -> np.ndarray:

@@ -15,6 +15,7 @@ from comres.world.cells import OCCUPIED, UNKNOWN, Position
 __all__ = [
     "JOINT_METHODS",
     "VIA_LANES",
+    "WAYPOINT_ORDERS",
     "Candidate",
     "StructuralConfig",
     "StructuralPlan",
@@ -34,6 +35,9 @@ JOINT_METHODS = ("auto", "tours", "assignment")
 #: across the band, in the order of the robots' positions) or "prior" (lanes with an
 #: informative prior only, the centre line in exploration).
 VIA_LANES = ("off", "on", "prior")
+#: How a robot's waypoints in its region are ordered ("assignment"): "chain" (from the nearest
+#: one on, each next the nearest to the last) or "distance" (by the moves from the robot).
+WAYPOINT_ORDERS = ("chain", "distance")
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,7 @@ class StructuralConfig:
     group_radius: float = 12.0
     cost_offset: float = 30.0
     share_decay: float = 0.35
+    waypoint_order: str = "chain"
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -90,6 +95,10 @@ class StructuralConfig:
             raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
         if self.tour_prize < 0 or self.tour_span < 0 or self.tour_horizon < 0:
             raise ValueError("tour_prize, tour_span and tour_horizon must be >= 0")
+        if self.waypoint_order not in WAYPOINT_ORDERS:
+            raise ValueError(
+                f"waypoint_order must be one of {WAYPOINT_ORDERS}, got {self.waypoint_order!r}"
+            )
         if self.via_lanes not in VIA_LANES:
             raise ValueError(f"via_lanes must be one of {VIA_LANES}, got {self.via_lanes!r}")
         if self.tour_candidates < 1 or self.tour_solutions < 1:
