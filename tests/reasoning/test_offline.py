@@ -244,6 +244,38 @@ def test_waypoint_order_must_be_a_known_mode():
         StructuralConfig(waypoint_order="random")
 
 
+def test_prior_candidates_hidden_behind_known_walls_from_nearby_free_space_are_dropped():
+    """Rock behind a wall (a real building's surroundings): free cells see the wall, never
+    its inside, so a robot sent there never sees it; a room seen through a door is kept."""
+    g = np.full((40, 60), OCCUPIED, np.int8)
+    g[5:15, 0:60] = FREE  # a known corridor
+    g[16:40, 0:30] = UNKNOWN  # rock whose inside was never seen, behind the known wall row 15
+    g[15, 0:2] = UNKNOWN  # an unseen bit of that wall: the rock is reachable on the map
+    g[16:26, 34:44] = UNKNOWN  # a room behind the same wall, its door at col 38
+    g[15, 38] = FREE
+    w = np.zeros(g.shape, np.float32)
+    w[16:40, :] = 1.0
+    robots, starts = [(0, (10, 5))], [(10, 5)]
+
+    def prior_cells(radius: float) -> set[tuple[int, int]]:
+        cfg = StructuralConfig(hidden_radius=radius, via_spacing=0)
+        plan = plan_structural(g, robots, weights=w, starts=starts, config=cfg)
+        return {c.cell for c in plan.candidates if c.source == "prior"}
+
+    kept, all_ = prior_cells(10.0), prior_cells(0)
+    # rock within 10 cells of the corridor, away from the unseen bit of wall
+    rock = {p for p in all_ if 8 <= p[1] < 30 and p[0] <= 24}
+    assert rock and not (rock & kept)
+    assert any(34 <= c < 44 for r, c in kept)  # the room behind the door
+    # farther than 10 cells from any known free cell there is nothing to judge by: kept
+    assert any(r > 24 and 8 <= c < 30 for r, c in kept)
+
+
+def test_hidden_radius_must_be_off_or_a_sensible_range():
+    with pytest.raises(ValueError, match="hidden_radius"):
+        StructuralConfig(hidden_radius=0.5)
+
+
 def test_via_lanes_must_be_a_known_mode():
     with pytest.raises(ValueError, match="via_lanes"):
         StructuralConfig(via_lanes="sideways")

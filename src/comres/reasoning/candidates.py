@@ -112,7 +112,11 @@ def build_candidates(
             anchor = anchor | layout.corridor
         near = ndimage.distance_transform_edt(~anchor) <= cfg.prior_reach
         likely = unknown & reachable & (w >= 0.5) & near
-        for p, n in _tile_reps(likely, max(cfg.tile, cfg.gain_radius)):
+        reps = _tile_reps(likely, max(cfg.tile, cfg.gain_radius))
+        if cfg.hidden_radius > 0 and reps:
+            keep = _not_hidden([p for p, _ in reps], grid, cfg.hidden_radius)
+            reps = [rep for rep, k in zip(reps, keep, strict=True) if k]
+        for p, n in reps:
             cands.append(Candidate(p, 0.0, "prior", n))
     wp = w if weights is not None else None
     if cfg.gain_model == "visible" and weights is None:
@@ -160,27 +164,51 @@ def skeleton_tips(
     return out
 
 
+def _ray_view(
+    cells: Sequence[Position], grid: np.ndarray, radius: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """What an all-round look from each cell meets: the code of every cell in the disc of
+    ``radius`` and whether a known wall hides it (unknown cells are see-through).
+
+    Returns
+    -------
+    codes : (N, K) ndarray of int8
+        Cell code per ray target; OCCUPIED outside the grid.
+    hidden : (N, K) ndarray of bool
+        A known-occupied (or out-of-grid) cell lies on the line before the target.
+    """
+    from comres.sensing.sensor import ray_table
+
+    rays = ray_table(radius)
+    h, w = grid.shape
+    pts = np.asarray(cells, np.int64).reshape(-1, 2)
+
+    def codes_at(off: np.ndarray) -> np.ndarray:
+        q = pts.reshape((-1,) + (1,) * (off.ndim - 1) + (2,)) + off[None]
+        inb = (q[..., 0] >= 0) & (q[..., 0] < h) & (q[..., 1] >= 0) & (q[..., 1] < w)
+        got = grid[np.clip(q[..., 0], 0, h - 1), np.clip(q[..., 1], 0, w - 1)]
+        return np.where(inb, got, OCCUPIED)
+
+    hidden = ((codes_at(rays.cells) == OCCUPIED) & rays.before[None]).any(axis=2)
+    return codes_at(rays.targets), hidden
+
+
+def _not_hidden(cells: Sequence[Position], grid: np.ndarray, radius: float) -> np.ndarray:
+    """``(N,)`` bool: False where known free cells lie within ``radius`` of the cell but known
+    walls hide it from every one of them (rock behind a wall whose inside no sensor sees)."""
+    codes, hidden = _ray_view(cells, grid, radius)
+    free = codes == FREE
+    return ~free.any(axis=1) | (free & ~hidden).any(axis=1)
+
+
 def _visible_gain(cands: list[Candidate], grid: np.ndarray, view_range: float) -> list[Candidate]:
     """Each candidate's value: the unknown cells one all-round look from it would reveal
     (rays of ``view_range`` cells, stopped by known walls, unknown cells see-through), plus the
     cluster size."""
-    from comres.sensing.sensor import ray_table
-
     if not cands:
         return cands
-    rays = ray_table(view_range)
-    h, w = grid.shape
-    pts = np.array([c.cell for c in cands])  # (N, 2)
-    cells = pts[:, None, None, :] + rays.cells[None]  # (N, K, L, 2)
-    inb = (cells[..., 0] >= 0) & (cells[..., 0] < h) & (cells[..., 1] >= 0) & (cells[..., 1] < w)
-    cr = np.clip(cells[..., 0], 0, h - 1)
-    cc = np.clip(cells[..., 1], 0, w - 1)
-    vals = np.where(inb, grid[cr, cc], OCCUPIED)
-    blocked = ((vals == OCCUPIED) & rays.before[None]).any(axis=2)  # (N, K)
-    tgt = pts[:, None, :] + rays.targets[None]
-    tin = (tgt[..., 0] >= 0) & (tgt[..., 0] < h) & (tgt[..., 1] >= 0) & (tgt[..., 1] < w)
-    tv = np.where(tin, grid[np.clip(tgt[..., 0], 0, h - 1), np.clip(tgt[..., 1], 0, w - 1)], 0)
-    seen = (~blocked & tin & (tv == UNKNOWN)).sum(axis=1)
+    codes, hidden = _ray_view([c.cell for c in cands], grid, view_range)
+    seen = (~hidden & (codes == UNKNOWN)).sum(axis=1)
     return [
         Candidate(c.cell, float(n) + _size_term(c, None), c.source, c.size)
         for c, n in zip(cands, seen, strict=True)

@@ -57,6 +57,7 @@ class StructuralConfig:
     tile: int = 8
     prior_floor: float = 0.05
     prior_reach: float = 12.0
+    hidden_radius: float = 10.0
     corridor_spacing: int = 6
     skeleton_tips: bool = True
     tip_radius: int = 3
@@ -87,6 +88,10 @@ class StructuralConfig:
             raise ValueError("gain_radius and explore_gain_radius must be >= 1 and tile >= 2")
         if self.view_range < 1 or self.tip_radius < 0:
             raise ValueError("view_range must be >= 1 and tip_radius >= 0")
+        if not (self.hidden_radius == 0 or 1.0 <= self.hidden_radius <= 50.0):
+            raise ValueError(
+                f"hidden_radius must be 0 (off) or in [1, 50] cells, got {self.hidden_radius}"
+            )
         if not (0.0 <= self.prior_floor <= 1.0):
             raise ValueError(f"prior_floor must lie in [0, 1], got {self.prior_floor}")
         if not (0.0 < self.share_decay <= 1.0):
