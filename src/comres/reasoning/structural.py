@@ -43,6 +43,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from comres.planners.racer_routing import greedy_open_path
 from comres.reasoning.candidates import build_candidates, move_off_robots
 from comres.reasoning.prior_layout import Layout, infer_layout
 from comres.reasoning.structural_config import (
@@ -235,14 +236,8 @@ def nearest_neighbour_chain(cells: Sequence[Position]) -> list[int]:
         return list(range(n))
     pts = np.asarray(cells, np.int64).reshape(n, 2)
     d = np.abs(pts[:, None, :] - pts[None, :, :]).max(axis=2)
-    order = [0]
-    left = list(range(1, n))
-    while left:
-        last = order[-1]
-        k = min(left, key=lambda q: (int(d[last, q]), q))
-        order.append(k)
-        left.remove(k)
-    return order
+    start = np.arange(n)  # the first cell is where the chain starts
+    return greedy_open_path(start, d)
 
 
 def _group(cands: list[Candidate], grid: np.ndarray, cfg: StructuralConfig) -> np.ndarray:
