@@ -6,11 +6,13 @@ import argparse
 import json
 import statistics
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
+from comres.cli.prior_check import prior_messages, target_in_prior, target_message, team_starts
 from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, team_specs
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
@@ -153,6 +155,12 @@ def register(sub: Any) -> None:
         metavar="ROW,COL",
         help="search target (default: a seeded free cell in a room)",
     )
+    p.add_argument(
+        "--target-in-prior",
+        action="store_true",
+        help="draw the search target (seeded) inside the region the prior names, by the "
+        "benchmark's own rule (its 'target_region: prior')",
+    )
     p.add_argument("--coverage", choices=("paper", "reference"), default="paper")
     p.add_argument(
         "--plan-latency",
@@ -218,21 +226,20 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     return opts
 
 
-def _warn_about_prior(config: EpisodeConfig, world: World, starts: Any) -> None:
-    """Say at once how the prior was understood, or that it was not (the run goes on with a
-    uniform one)."""
-    import numpy as np
+def _say(line: str) -> None:
+    if line:
+        print(line, file=sys.stderr)
 
-    from comres.reasoning.prior import ground_task_prior
-    from comres.simulation.starts import default_starts
 
-    cells = list(starts) if starts else default_starts(world, config.n_robots or 1)
-    grounded = ground_task_prior(config.task, np.full(world.shape, -1, np.int8), cells)
-    for warning in grounded.warnings:
-        print(f"comres run: prior: {warning}", file=sys.stderr)
-    if grounded.informative and grounded.regions:
-        parts = [f"{'unlikely' if r.excluded else 'likely'} '{r.name}'" for r in grounded.regions]
-        print(f"comres run: prior understood as: {'; '.join(parts)}", file=sys.stderr)
+def _check_target_in_prior(
+    args: argparse.Namespace, prior: str | None, regions: tuple[dict[str, Any], ...]
+) -> None:
+    if args.task != "search":
+        raise ValueError("--target-in-prior applies to --task search only")
+    if args.target is not None:
+        raise ValueError("--target-in-prior draws the target; do not give --target as well")
+    if not (prior or regions):
+        raise ValueError("--target-in-prior needs a prior (--prior, --prior-regions, ...)")
 
 
 def _explored(result: Any, metric: str) -> str:
@@ -294,8 +301,21 @@ def run(args: argparse.Namespace) -> int:
         step_seconds=args.step_seconds,
         soft_penalties=not args.no_soft_penalties,
     )
+    if args.target_in_prior:
+        _check_target_in_prior(args, prior, regions)
     if prior or regions:
-        _warn_about_prior(config, world, starts)
+        cells = team_starts(world, n, specs, starts)
+        if args.target_in_prior:
+            target = target_in_prior(world, config.task, cells, specs, args.seed)
+            config = replace(config, target=target)
+        for line in prior_messages(config.task, world, cells):
+            print(line, file=sys.stderr)
+        if target is not None and args.task == "search":
+            _say(
+                target_message(
+                    config.task, world, cells, target, drawn_in_prior=args.target_in_prior
+                )
+            )
     if args.plan_latency == "wall" and (args.backend == "replay" or args.cassette):
         print(
             "note: --plan-latency wall delays each plan by the planning time measured now, not"
@@ -338,6 +358,9 @@ def run(args: argparse.Namespace) -> int:
     finally:
         if bar is not None:
             bar.close()
+    if (prior or regions) and target is None and result.target is not None:
+        # the simulator's default target is drawn only now
+        _say(target_message(config.task, world, result.starts, result.target))
     summary = result.to_dict()
     summary.update(
         {

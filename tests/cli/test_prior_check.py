@@ -1,0 +1,126 @@
+"""What ``comres run`` says about a search prior, and ``--target-in-prior``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from comres.benchmark.config import TaskEntry
+from comres.benchmark.scenarios import task_region_mask
+from comres.cli.main import main
+from comres.cli.prior_check import prior_messages, target_in_prior, target_message, team_starts
+from comres.planners.base import RobotSpec, TaskSpec
+from comres.reasoning.prior import ground_prior
+from comres.simulation.starts import default_starts
+from comres.world.generator import generate_building
+
+PAPER = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+@pytest.fixture(scope="module")
+def small():  # type: ignore[no-untyped-def]
+    return generate_building("small", 0)
+
+
+def test_the_whole_map_line_counts_the_likely_reachable_cells(small) -> None:  # type: ignore[no-untyped-def]
+    starts = default_starts(small, 2)
+    lines = prior_messages(TaskSpec("search", prior=PAPER), small, starts)
+    likely = (ground_prior(PAPER, small.ground_truth, starts).weights >= 0.5) & small.reachable
+    n, total = int(likely.sum()), int(small.reachable.sum())
+    assert 0 < n < total
+    assert lines[0].startswith("comres run: prior understood as:")
+    assert (
+        f"the likely region holds {n} of the {total} reachable free cells ({n / total:.1%})"
+        in lines[1]
+    )
+    assert not any("warning" in line for line in lines)
+
+
+def test_a_region_without_free_cells_and_one_covering_everything_warn(small) -> None:  # type: ignore[no-untyped-def]
+    h, w = small.shape
+    starts = default_starts(small, 2)
+    rock = np.argwhere(~np.isin(np.arange(h), np.nonzero(small.reachable.any(axis=1))[0]))
+    r = int(rock[0, 0])  # a whole row without a reachable free cell (the outer wall)
+    none = TaskSpec("search", prior_regions=({"name": "wall", "box": [r, 0, r + 1, w]},))
+    assert any("no reachable free cell" in line for line in prior_messages(none, small, starts))
+    every = TaskSpec("search", prior_regions=({"name": "all", "box": [0, 0, h // 2 + 1, w]},))
+    lines = prior_messages(every, small, starts)
+    assert not any("hardly narrows" in line for line in lines)  # half the grid
+    broad = ({"name": "all but the wall", "box": [r + 1, 0, h, w] if r == 0 else [0, 0, r, w]},)
+    lines = prior_messages(TaskSpec("search", prior_regions=broad), small, starts)
+    assert any("hardly narrows" in line for line in lines)
+
+
+def test_the_target_line_names_a_target_outside_the_likely_region(small) -> None:  # type: ignore[no-untyped-def]
+    starts = default_starts(small, 2)
+    task = TaskSpec("search", prior=PAPER)
+    likely = (ground_prior(PAPER, small.ground_truth, starts).weights >= 0.5) & small.reachable
+    inside = tuple(int(v) for v in np.argwhere(likely)[0])
+    outside = tuple(int(v) for v in np.argwhere(small.reachable & ~likely)[0])
+    assert target_message(task, small, starts, inside) == ""
+    said = target_message(task, small, starts, outside)
+    assert f"the target {outside} lies outside the likely region, so" in said
+    said = target_message(task, small, starts, outside, drawn_in_prior=True)
+    assert "inside the prior's region by the benchmark's rule" in said
+
+
+def test_target_in_prior_follows_the_benchmark_rule_and_the_seed(small) -> None:  # type: ignore[no-untyped-def]
+    starts = default_starts(small, 2)
+    task = TaskSpec("search", prior=PAPER)
+    region = task_region_mask(small, TaskEntry(kind="search", prior=PAPER), starts)
+    drawn = {target_in_prior(small, task, starts, None, seed) for seed in range(8)}
+    assert all(region[p] for p in drawn) and len(drawn) > 1
+    assert target_in_prior(small, task, starts, None, 3) == target_in_prior(
+        small, task, starts, None, 3
+    )
+    far = [min(np.hypot(p[0] - s[0], p[1] - s[1]) for s in starts) for p in drawn]
+    assert min(far) > RobotSpec().sensor_range
+    with pytest.raises(ValueError, match="needs a prior"):
+        target_in_prior(small, TaskSpec("search"), starts, None, 0)
+
+
+def test_team_starts_are_the_simulators(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    small = generate_building("small", 0)
+    spec = RobotSpec(d_safe=4.0)
+    argv = ["run", "--task", "search", "--spec", "10,60,1,4", "--robots", "3", "--json"]
+    assert main([*argv, "--max-steps", "1", "--no-progress"]) in (0, 1)
+    out = json.loads(capsys.readouterr().out)
+    assert [tuple(p) for p in out["starts"]] == team_starts(small, 3, [spec] * 3, None)
+    assert team_starts(small, 3, [spec] * 3, None) != default_starts(small, 3)
+
+
+def test_run_draws_the_target_inside_the_prior(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["run", "--task", "search", "--prior", "paper", "--json", "--no-progress"]
+    assert main([*argv, "--target-in-prior", "--max-steps", "5"]) in (0, 1)
+    captured = capsys.readouterr()
+    out = json.loads(captured.out)
+    small = generate_building("small", 0)
+    starts = [tuple(p) for p in out["starts"]]
+    region = task_region_mask(small, TaskEntry(kind="search", prior=PAPER), starts)
+    assert region[tuple(out["target"])]
+    assert "the likely region holds" in captured.err
+    # without the flag seed 0's default target is in a room the grounded prior does not
+    # weigh as likely, and the run says so
+    assert main([*argv, "--max-steps", "5"]) in (0, 1)
+    captured = capsys.readouterr()
+    target = tuple(json.loads(captured.out)["target"])
+    grounded = ground_prior(PAPER, small.ground_truth, starts).weights
+    assert grounded[target] < 0.5 and f"the target {target} lies outside" in captured.err
+
+
+@pytest.mark.parametrize(
+    ("extra", "why"),
+    [
+        (["--task", "explore", "--prior", "paper"], "--task search only"),
+        (["--task", "search", "--prior", "paper", "--target", "38,50"], "do not give --target"),
+        (["--task", "search"], "needs a prior"),
+    ],
+)
+def test_target_in_prior_rejects_what_it_cannot_do(
+    extra: list[str], why: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["run", "--target-in-prior", *extra]) == 2
+    assert why in capsys.readouterr().err
