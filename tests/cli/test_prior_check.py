@@ -45,7 +45,10 @@ def test_a_region_without_free_cells_and_one_covering_everything_warn(small) -> 
     rock = np.argwhere(~np.isin(np.arange(h), np.nonzero(small.reachable.any(axis=1))[0]))
     r = int(rock[0, 0])  # a whole row without a reachable free cell (the outer wall)
     none = TaskSpec("search", prior_regions=({"name": "wall", "box": [r, 0, r + 1, w]},))
-    assert any("no reachable free cell" in line for line in prior_messages(none, small, starts))
+    assert any(
+        "no reachable free cell of this map is likely" in line
+        for line in prior_messages(none, small, starts)
+    )
     every = TaskSpec("search", prior_regions=({"name": "all", "box": [0, 0, h // 2 + 1, w]},))
     lines = prior_messages(every, small, starts)
     assert not any("hardly narrows" in line for line in lines)  # half the grid

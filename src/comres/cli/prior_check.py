@@ -80,8 +80,9 @@ def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[
     )
     if n_likely == 0:
         out.append(
-            f"{head} warning: no reachable free cell of this map is likely; the prior cannot "
-            "guide the search here (a structured prior, --prior-regions, names places exactly)"
+            f"{head} warning: no reachable free cell of this map is likely once it is known: "
+            "the words fit this building poorly and guide the search only while the map is "
+            "partly known (a structured prior, --prior-regions, names places exactly)"
         )
     elif share >= BROAD_SHARE:
         out.append(
