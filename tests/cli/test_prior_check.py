@@ -127,3 +127,22 @@ def test_target_in_prior_rejects_what_it_cannot_do(
 ) -> None:
     assert main(["run", "--target-in-prior", *extra]) == 2
     assert why in capsys.readouterr().err
+
+
+HOUSE = Path("/work/shared/maps/aws_small_house/map.yaml")
+
+
+def test_a_prior_empty_on_the_blank_start_map_is_read_on_the_whole_map() -> None:
+    if not HOUSE.is_file():
+        pytest.skip(f"{HOUSE} is not present")
+    from comres.world.mapfiles import load_map
+    from comres.world.sampling import sample_starts
+
+    house = load_map(HOUSE)
+    starts = sample_starts(house, 4, 0, d_safe=RobotSpec().d_safe)
+    blank = ground_prior(PAPER, np.full(house.shape, -1, np.int8), starts)
+    assert not blank.informative  # the case this test is about
+    lines = prior_messages(TaskSpec("search", prior=PAPER), house, starts)
+    assert "describes an empty region" in lines[0]
+    assert "(on the whole map; the planner uses it once its map shows such a region)" in lines[1]
+    assert "the likely region holds" in lines[2]

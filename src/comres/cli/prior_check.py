@@ -58,18 +58,24 @@ def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[
     cells = list(starts)
     start_view = ground_task_prior(task, np.full(world.shape, -1, np.int8), cells)
     out = [f"{head} {w}" for w in start_view.warnings]
-    if not (start_view.informative and start_view.regions):
-        return out
-    parts = [f"{'unlikely' if r.excluded else 'likely'} '{r.name}'" for r in start_view.regions]
-    out.append(f"comres run: prior understood as: {'; '.join(parts)}")
+    if start_view.informative and start_view.regions:
+        out.append(f"comres run: prior understood as: {_regions(start_view)}")
     full = ground_task_prior(task, world.ground_truth, cells)
     if not full.informative:
-        why = "; ".join(full.warnings) or "uniform weights"
-        out.append(
-            f"{head} warning: on the whole map the prior names no region ({why}); the search "
-            "is guided only while the map is partly known"
-        )
+        if start_view.informative:
+            why = "; ".join(full.warnings) or "uniform weights"
+            out.append(
+                f"{head} warning: on the whole map the prior names no region ({why}); the "
+                "search is guided only while the map is partly known"
+            )
         return out
+    if not start_view.informative and full.regions:
+        # the words name nothing on the blank map of step 0, but the planner grounds the
+        # prior again on every coordination step's map
+        out.append(
+            f"comres run: prior understood as: {_regions(full)} (on the whole map; the "
+            "planner uses it once its map shows such a region)"
+        )
     free = world.reachable
     likely = (full.weights >= 0.5) & free
     n_free, n_likely = int(free.sum()), int(likely.sum())
@@ -90,6 +96,12 @@ def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[
             "the prior hardly narrows the search on this map"
         )
     return out
+
+
+def _regions(grounded: Any) -> str:
+    return "; ".join(
+        f"{'unlikely' if r.excluded else 'likely'} '{r.name}'" for r in grounded.regions
+    )
 
 
 def target_message(
