@@ -161,6 +161,31 @@ def test_long_trips_are_routed_along_the_corridor_centre_line():
     assert wps0[0][1] >= 55
 
 
+def test_via_points_stop_where_a_known_wall_crosses_the_band():
+    # the band runs on, but a wall across it (open only at row 1, far off) makes the next
+    # via point a trip round the building: the robot would walk there and the next plan back
+    g = np.full((40, 80), UNKNOWN, np.int8)
+    g[17, :40] = OCCUPIED
+    g[22, :40] = OCCUPIED
+    g[18:22, :] = FREE
+    g[17, 5] = FREE  # a door up, into unknown space that reaches the opening
+    g[:, 40] = OCCUPIED
+    g[1, 40] = FREE
+    w = np.zeros(g.shape, np.float32)
+    w[23:40, 60:80] = 1.0
+    robot = [(0, (19, 1))]
+
+    def vias(detour: float) -> list[tuple[int, int]]:
+        cfg = StructuralConfig(via_spacing=20, via_detour=detour)
+        wps = plan_structural(g, robot, weights=w, starts=[(19, 1)], config=cfg).waypoints[0]
+        return [p for p in wps if 18 <= p[0] <= 21]
+
+    assert vias(1.5) == [(19, 21)]
+    assert vias(0.0)[:2] == [(19, 21), (19, 41)]  # the check off: the old via points
+    g[:, 40] = FREE  # no wall: the via points go on
+    assert vias(1.5)[:2] == [(19, 21), (19, 41)]
+
+
 def wide_corridor_map() -> np.ndarray:
     """40 x 120: a known corridor rows 10-29 cols 0-39, unknown beyond col 40."""
     g = np.full((40, 120), UNKNOWN, np.int8)
@@ -274,6 +299,11 @@ def test_prior_candidates_hidden_behind_known_walls_from_nearby_free_space_are_d
 def test_hidden_radius_must_be_off_or_a_sensible_range():
     with pytest.raises(ValueError, match="hidden_radius"):
         StructuralConfig(hidden_radius=0.5)
+
+
+def test_via_detour_is_off_or_at_least_one():
+    with pytest.raises(ValueError, match="via_detour"):
+        StructuralConfig(via_detour=0.5)
 
 
 def test_via_lanes_must_be_a_known_mode():

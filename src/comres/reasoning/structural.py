@@ -306,12 +306,36 @@ def _add_via_points(
         via: list[Position] = []
         far = abs(a1 - a0) > 1.5 * cfg.via_spacing
         for a in range(a0 + step, a1 - step // 2, step) if far else ():
-            for shift in (0, 1, -1, 2, -2, 3, -3):
-                b = a + shift
-                cell = (lane[rid], b) if horiz else (b, lane[rid])
-                if 0 <= b < n_along and grid[cell] != OCCUPIED and cell not in taken:
-                    via.append(cell)
-                    taken.add(cell)
-                    break
+            cell = next(
+                (
+                    q
+                    for b in (a + s for s in (0, 1, -1, 2, -2, 3, -3))
+                    if 0 <= b < n_along
+                    for q in [(lane[rid], b) if horiz else (b, lane[rid])]
+                    if grid[q] != OCCUPIED and q not in taken
+                ),
+                None,
+            )
+            if cell is None:
+                continue
+            # a band that is no corridor here (a wall across it, known): the hop would send
+            # the robot round the building and the next plan back; A* takes the trip from here
+            if cfg.via_detour and not _short_hop(grid, via[-1] if via else here, cell, cfg):
+                break
+            via.append(cell)
+            taken.add(cell)
         if via:
             out[rid] = (via[: cfg.max_waypoints - 1] + wps)[: cfg.max_waypoints]
+
+
+def _short_hop(grid: np.ndarray, a: Position, b: Position, cfg: StructuralConfig) -> bool:
+    """Whether ``b`` is reachable from ``a`` within ``via_detour`` times their Chebyshev
+    distance (plus 2 moves), through the window around the two cells widened by
+    ``via_spacing // 2`` (paths leaving it count as too long)."""
+    far = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
+    m = max(4, cfg.via_spacing // 2)
+    h, w = grid.shape
+    r0, r1 = max(0, min(a[0], b[0]) - m), min(h, max(a[0], b[0]) + m + 1)
+    c0, c1 = max(0, min(a[1], b[1]) - m), min(w, max(a[1], b[1]) + m + 1)
+    f = geodesic_fields(grid[r0:r1, c0:c1], [(a[0] - r0, a[1] - c0)], unknown_cost=cfg.unknown_cost)
+    return bool(f[0, b[0] - r0, b[1] - c0] <= cfg.via_detour * far + 2)

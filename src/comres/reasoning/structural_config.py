@@ -65,6 +65,7 @@ class StructuralConfig:
     unknown_cost: float = 1.0
     via_spacing: int = 25
     via_lanes: str = "prior"
+    via_detour: float = 1.5
     # joint routing ("tours")
     tour_prize: float = 0.3
     tour_span: float = 1.0
@@ -98,6 +99,8 @@ class StructuralConfig:
             raise ValueError(f"share_decay must lie in (0, 1], got {self.share_decay}")
         if self.unknown_cost < 1.0 or self.cost_offset <= 0 or self.group_radius <= 0:
             raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
+        if not (self.via_detour == 0 or self.via_detour >= 1):
+            raise ValueError(f"via_detour must be 0 (off) or >= 1, got {self.via_detour}")
         if self.tour_prize < 0 or self.tour_span < 0 or self.tour_horizon < 0:
             raise ValueError("tour_prize, tour_span and tour_horizon must be >= 0")
         if self.waypoint_order not in WAYPOINT_ORDERS:
