@@ -294,6 +294,12 @@ def test_prior_candidates_hidden_behind_known_walls_from_nearby_free_space_are_d
     assert any(34 <= c < 44 for r, c in kept)  # the room behind the door
     # farther than 10 cells from any known free cell there is nothing to judge by: kept
     assert any(r > 24 and 8 <= c < 30 for r, c in kept)
+    # the default radius (20) reaches every candidate prior_reach (12) lets in next to free
+    # space, so no rock is kept (bwi real_2 stalled with 10) but what the unseen bit of wall
+    # at cols 0-1 lets a ray through to
+    default = prior_cells(StructuralConfig().hidden_radius)
+    assert {p for p in kept if 14 <= p[1] < 30} and not {p for p in default if 14 <= p[1] < 30}
+    assert any(34 <= c < 44 for r, c in default)
 
 
 def test_hidden_radius_must_be_off_or_a_sensible_range():

@@ -57,7 +57,7 @@ class StructuralConfig:
     tile: int = 8
     prior_floor: float = 0.05
     prior_reach: float = 12.0
-    hidden_radius: float = 10.0
+    hidden_radius: float = 20.0
     corridor_spacing: int = 6
     skeleton_tips: bool = True
     tip_radius: int = 3
