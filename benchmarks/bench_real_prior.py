@@ -9,8 +9,9 @@ Per (map, seed): the starts ``comres run`` would sample for that seed
 (``comres.world.sampling.sample_starts``), a target drawn inside the prior's region by the
 benchmark's own rule (``comres run --target-in-prior``), then the offline COMRES reasoner with
 and without the prior from the same starts to the same target. Prints one line per episode
-pair (steps with / without the prior, the ``comres run`` prior warnings), then per map the
-mean steps and the share of steps the prior saves. Step counts are deterministic.
+pair (where the target was drawn: ``prior`` or, when the rule names nothing narrower on that
+map, ``whole``; steps with / without the prior; the ``comres run`` prior warnings), then per
+map the mean steps and the share of steps the prior saves. Step counts are deterministic.
 """
 
 from __future__ import annotations
@@ -40,9 +41,10 @@ def _pair(job: tuple[str, int, int, str, int]) -> dict[str, Any]:
     world = load_map(path)
     starts = sample_starts(world, n, seed, d_safe=RobotSpec().d_safe)
     with_prior = TaskSpec("search", prior=prior)
-    target = target_in_prior(world, with_prior, starts, None, seed)
+    target, narrower = target_in_prior(world, with_prior, starts, None, seed)
     warnings = sum("warning" in line for line in prior_messages(with_prior, world, starts))
     row: dict[str, Any] = {"map": path, "seed": seed, "target": target, "warnings": warnings}
+    row["region"] = "prior" if narrower else "whole"
     for key, task in (("prior", with_prior), ("noprior", TaskSpec("search"))):
         cfg = EpisodeConfig(
             task=task, starts=tuple(starts), target=target, seed=seed, max_steps=max_steps
@@ -71,22 +73,26 @@ def main(argv: list[str] | None = None) -> int:
     with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         rows = list(pool.map(_pair, jobs))
     print(f"# prior: {args.prior!r}; {args.robots} robots; limit {args.max_steps} steps")
-    print(f"{'map':32} {'seed':>4} {'target':>10} {'prior':>6} {'no prior':>8} {'warn':>4}")
+    print(
+        f"{'map':32} {'seed':>4} {'target':>10} {'drawn in':>8} {'prior':>6} {'no prior':>8} "
+        f"{'warn':>4}"
+    )
     for r in rows:
         name = str(Path(r["map"]).relative_to(args.maps))
         mark = "" if r["prior_ok"] and r["noprior_ok"] else "  (step limit)"
         tgt = f"{r['target'][0]},{r['target'][1]}"
         print(
-            f"{name:32} {r['seed']:>4} {tgt:>10} {r['prior']:>6} {r['noprior']:>8} "
-            f"{r['warnings']:>4}{mark}"
+            f"{name:32} {r['seed']:>4} {tgt:>10} {r['region']:>8} {r['prior']:>6} "
+            f"{r['noprior']:>8} {r['warnings']:>4}{mark}"
         )
-    print(f"\n{'map':32} {'prior':>8} {'no prior':>9} {'fewer':>7}")
+    print(f"\n{'map':32} {'prior':>8} {'no prior':>9} {'fewer':>7} {'drawn in the prior':>19}")
     for f in files:
         mine = [r for r in rows if r["map"] == str(f)]
         a = float(np.mean([r["prior"] for r in mine]))
         b = float(np.mean([r["noprior"] for r in mine]))
         name = str(f.relative_to(args.maps))
-        print(f"{name:32} {a:>8.1f} {b:>9.1f} {1 - a / b:>7.1%}")
+        inside = sum(r["region"] == "prior" for r in mine)
+        print(f"{name:32} {a:>8.1f} {b:>9.1f} {1 - a / b:>7.1%} {inside:>12} of {len(mine)}")
     return 0
 
 

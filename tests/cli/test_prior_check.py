@@ -40,21 +40,19 @@ def test_the_whole_map_line_counts_the_likely_reachable_cells(small) -> None:  #
 
 
 def test_a_region_without_free_cells_and_one_covering_everything_warn(small) -> None:  # type: ignore[no-untyped-def]
-    h, w = small.shape
+    w = small.shape[1]
     starts = default_starts(small, 2)
-    rock = np.argwhere(~np.isin(np.arange(h), np.nonzero(small.reachable.any(axis=1))[0]))
-    r = int(rock[0, 0])  # a whole row without a reachable free cell (the outer wall)
-    none = TaskSpec("search", prior_regions=({"name": "wall", "box": [r, 0, r + 1, w]},))
-    assert any(
-        "no reachable free cell of this map is likely" in line
-        for line in prior_messages(none, small, starts)
-    )
-    every = TaskSpec("search", prior_regions=({"name": "all", "box": [0, 0, h // 2 + 1, w]},))
-    lines = prior_messages(every, small, starts)
-    assert not any("hardly narrows" in line for line in lines)  # half the grid
-    broad = ({"name": "all but the wall", "box": [r + 1, 0, h, w] if r == 0 else [0, 0, r, w]},)
-    lines = prior_messages(TaskSpec("search", prior_regions=broad), small, starts)
-    assert any("hardly narrows" in line for line in lines)
+    rows = np.nonzero(small.reachable.any(axis=1))[0]
+    lo, hi = int(rows.min()), int(rows.max()) + 1
+    assert lo > 0  # rock above the building: a box of all free rows is not the whole grid
+    none = TaskSpec("search", prior_regions=({"name": "rock", "box": [0, 0, lo, w]},))
+    said = prior_messages(none, small, starts)
+    assert any("the structured prior weighs no reachable free cell" in line for line in said)
+    assert not any("the words fit" in line for line in said)  # boxes are no words
+    half = TaskSpec("search", prior_regions=({"name": "half", "box": [0, 0, (lo + hi) // 2, w]},))
+    assert not any("hardly narrows" in line for line in prior_messages(half, small, starts))
+    broad = TaskSpec("search", prior_regions=({"name": "all free rows", "box": [lo, 0, hi, w]},))
+    assert any("hardly narrows" in line for line in prior_messages(broad, small, starts))
 
 
 def test_the_target_line_names_a_target_outside_the_likely_region(small) -> None:  # type: ignore[no-untyped-def]
@@ -67,15 +65,16 @@ def test_the_target_line_names_a_target_outside_the_likely_region(small) -> None
     said = target_message(task, small, starts, outside)
     assert f"the target {outside} lies outside the likely region, so" in said
     said = target_message(task, small, starts, outside, drawn_in_prior=True)
-    assert "inside the prior's region by the benchmark's rule" in said
+    assert "inside the prior's region by the benchmark's own rule" in said
 
 
 def test_target_in_prior_follows_the_benchmark_rule_and_the_seed(small) -> None:  # type: ignore[no-untyped-def]
     starts = default_starts(small, 2)
     task = TaskSpec("search", prior=PAPER)
     region = task_region_mask(small, TaskEntry(kind="search", prior=PAPER), starts)
-    drawn = {target_in_prior(small, task, starts, None, seed) for seed in range(8)}
-    assert all(region[p] for p in drawn) and len(drawn) > 1
+    got = [target_in_prior(small, task, starts, None, seed) for seed in range(8)]
+    drawn = {p for p, _ in got}
+    assert all(region[p] for p in drawn) and len(drawn) > 1 and all(n for _, n in got)
     assert target_in_prior(small, task, starts, None, 3) == target_in_prior(
         small, task, starts, None, 3
     )
@@ -85,7 +84,7 @@ def test_target_in_prior_follows_the_benchmark_rule_and_the_seed(small) -> None:
         target_in_prior(small, TaskSpec("search"), starts, None, 0)
 
 
-def test_team_starts_are_the_simulators(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_team_starts_are_the_simulators(capsys: pytest.CaptureFixture[str]) -> None:
     small = generate_building("small", 0)
     spec = RobotSpec(d_safe=4.0)
     argv = ["run", "--task", "search", "--spec", "10,60,1,4", "--robots", "3", "--json"]
@@ -132,7 +131,7 @@ def test_target_in_prior_rejects_what_it_cannot_do(
 HOUSE = Path("/work/shared/maps/aws_small_house/map.yaml")
 
 
-def test_a_prior_empty_on_the_blank_start_map_is_read_on_the_whole_map() -> None:
+def test_a_prior_whose_region_holds_no_free_cell_is_not_said_to_be_understood() -> None:
     if not HOUSE.is_file():
         pytest.skip(f"{HOUSE} is not present")
     from comres.world.mapfiles import load_map
@@ -141,8 +140,63 @@ def test_a_prior_empty_on_the_blank_start_map_is_read_on_the_whole_map() -> None
     house = load_map(HOUSE)
     starts = sample_starts(house, 4, 0, d_safe=RobotSpec().d_safe)
     blank = ground_prior(PAPER, np.full(house.shape, -1, np.int8), starts)
-    assert not blank.informative  # the case this test is about
+    assert not blank.informative  # empty on the blank map, and on the ground truth ...
     lines = prior_messages(TaskSpec("search", prior=PAPER), house, starts)
     assert "describes an empty region" in lines[0]
-    assert "(on the whole map; the planner uses it once its map shows such a region)" in lines[1]
-    assert "the likely region holds" in lines[2]
+    assert not any("understood as" in line for line in lines)
+    # ... a region of walls only: no free cell, and the warning says the words fit poorly
+    assert "holds 0 of the" in lines[1] and "the words fit this building poorly" in lines[2]
+
+
+def test_a_prior_empty_on_the_blank_start_map_is_read_on_the_whole_map(
+    small, monkeypatch: pytest.MonkeyPatch
+) -> None:  # type: ignore[no-untyped-def]
+    import comres.reasoning.prior as prior_module
+
+    real = prior_module.ground_task_prior
+
+    def blank_says_nothing(task, grid, starts, **kw):  # type: ignore[no-untyped-def]
+        if (np.asarray(grid) == -1).all():
+            return prior_module.GroundedPrior(np.ones(grid.shape, np.float32), source="rejected")
+        return real(task, grid, starts, **kw)
+
+    monkeypatch.setattr(prior_module, "ground_task_prior", blank_says_nothing)
+    lines = prior_messages(TaskSpec("search", prior=PAPER), small, default_starts(small, 2))
+    assert lines[0].endswith(
+        "(on the whole map; the planner uses it once its map shows such a region)"
+    )
+    assert "the likely region holds" in lines[1]
+
+
+def test_target_in_prior_says_when_the_rule_names_nothing_narrower(
+    small, capsys: pytest.CaptureFixture[str]
+) -> None:  # type: ignore[no-untyped-def]
+    starts = default_starts(small, 2)
+    _, narrower = target_in_prior(
+        small, TaskSpec("search", prior="near the kitchen"), starts, None, 0
+    )
+    assert not narrower
+    argv = ["run", "--task", "search", "--prior", "near the kitchen", "--target-in-prior"]
+    assert main([*argv, "--max-steps", "2", "--no-progress"]) in (0, 1)
+    assert "so the target is drawn anywhere" in capsys.readouterr().err
+    argv = ["run", "--task", "search", "--prior", "paper", "--target-in-prior"]
+    assert main([*argv, "--max-steps", "2", "--no-progress"]) in (0, 1)
+    assert "drawn anywhere" not in capsys.readouterr().err
+
+
+def test_target_in_prior_keeps_given_starts(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["run", "--task", "search", "--prior", "paper", "--target-in-prior", "--json"]
+    starts = ["--start", "30,2", "--start", "28,2"]
+    assert main([*argv, *starts, "--max-steps", "2", "--no-progress"]) in (0, 1)
+    out = json.loads(capsys.readouterr().out)
+    small = generate_building("small", 0)
+    region = task_region_mask(small, TaskEntry(kind="search", prior=PAPER), [(30, 2), (28, 2)])
+    assert out["starts"] == [[30, 2], [28, 2]] and region[tuple(out["target"])]
+
+
+def test_a_prior_in_exploration_is_reported_too(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = ["run", "--task", "explore", "--prior", "paper", "--max-steps", "2", "--no-progress"]
+    assert main(argv) in (0, 1)
+    err = capsys.readouterr().err
+    assert "understood as" in err and "the likely region holds" in err
+    assert "the target" not in err  # no target in exploration

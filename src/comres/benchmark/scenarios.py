@@ -36,6 +36,7 @@ __all__ = [
     "build_scenarios",
     "load_maps",
     "prior_region_mask",
+    "sample_scenario_target",
     "stable_seed",
     "task_region_mask",
 ]
@@ -324,14 +325,16 @@ def _middle_row(world: World) -> float:
     return float(np.median(np.nonzero(world.reachable)[0]))
 
 
-def _sample_target(
+def sample_scenario_target(
     world: World,
     starts: Sequence[Position],
     rng: np.random.Generator,
     region: np.ndarray | None,
     min_distance: float,
 ) -> Position:
-    """:func:`comres.world.sampling.sample_target`, relaxing the start distance if needed."""
+    """A scenario's search target: :func:`comres.world.sampling.sample_target` inside
+    ``region`` (None: anywhere), at least ``min_distance`` from every start unless the region
+    lies nearer than that (then only not on a start)."""
     from comres.world.sampling import sample_target
 
     try:
@@ -438,4 +441,4 @@ def _target_for(
     region = None
     if task.target_region == "prior" and (task.prior or task.prior_regions):
         region = task_region_mask(m.world, task, starts)
-    return _sample_target(m.world, starts, rng, region, min_dist)
+    return sample_scenario_target(m.world, starts, rng, region, min_dist)

@@ -12,12 +12,19 @@ from typing import Any
 
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
-from comres.cli.prior_check import prior_messages, target_in_prior, target_message, team_starts
+from comres.cli.prior_check import (
+    prior_messages,
+    target_in_prior,
+    target_message,
+    team,
+    team_starts,
+)
 from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, team_specs
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
 from comres.reasoning.redact import redact
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig, EpisodeResult
+from comres.world.cells import Position
 from comres.world.generator import SCALE_ROBOTS, SCALES, generate_building
 from comres.world.world import World
 
@@ -231,6 +238,37 @@ def _say(line: str) -> None:
         print(line, file=sys.stderr)
 
 
+def _target_in_prior(config: EpisodeConfig, world: World, n: int, seed: int) -> Position:
+    """``--target-in-prior``: the seeded target inside the prior's region (a note when the
+    region is the whole map, so the target is drawn anywhere)."""
+    cells = team_starts(world, n, config.specs, config.starts)
+    target, narrower = target_in_prior(world, config.task, cells, config.specs, seed)
+    if not narrower:
+        _say(
+            "comres run: --target-in-prior: the prior's region by the benchmark's rule is the "
+            "whole reachable map here (its words name nothing narrower), so the target is "
+            "drawn anywhere"
+        )
+    return target
+
+
+def _say_what_the_prior_means(
+    args: argparse.Namespace, config: EpisodeConfig, world: World, n: int
+) -> None:
+    """How the prior was understood and what it means on the ground truth; for a search,
+    whether the target (the given, drawn or the simulator's default one) lies outside it."""
+    from comres.simulation.starts import episode_default_target
+
+    cells = team_starts(world, n, config.specs, config.starts)
+    for line in prior_messages(config.task, world, cells):
+        _say(line)
+    if args.task == "search":
+        target = config.target or episode_default_target(
+            world, config.seed, cells, team(n, config.specs)
+        )
+        _say(target_message(config.task, world, cells, target, drawn_in_prior=args.target_in_prior))
+
+
 def _check_target_in_prior(
     args: argparse.Namespace, prior: str | None, regions: tuple[dict[str, Any], ...]
 ) -> None:
@@ -303,19 +341,9 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.target_in_prior:
         _check_target_in_prior(args, prior, regions)
+        config = replace(config, target=_target_in_prior(config, world, n, args.seed))
     if prior or regions:
-        cells = team_starts(world, n, specs, starts)
-        if args.target_in_prior:
-            target = target_in_prior(world, config.task, cells, specs, args.seed)
-            config = replace(config, target=target)
-        for line in prior_messages(config.task, world, cells):
-            print(line, file=sys.stderr)
-        if target is not None and args.task == "search":
-            _say(
-                target_message(
-                    config.task, world, cells, target, drawn_in_prior=args.target_in_prior
-                )
-            )
+        _say_what_the_prior_means(args, config, world, n)
     if args.plan_latency == "wall" and (args.backend == "replay" or args.cassette):
         print(
             "note: --plan-latency wall delays each plan by the planning time measured now, not"
@@ -358,9 +386,6 @@ def run(args: argparse.Namespace) -> int:
     finally:
         if bar is not None:
             bar.close()
-    if (prior or regions) and target is None and result.target is not None:
-        # the simulator's default target is drawn only now
-        _say(target_message(config.task, world, result.starts, result.target))
     summary = result.to_dict()
     summary.update(
         {

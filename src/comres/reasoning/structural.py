@@ -330,12 +330,13 @@ def _add_via_points(
 
 def _short_hop(grid: np.ndarray, a: Position, b: Position, cfg: StructuralConfig) -> bool:
     """Whether ``b`` is reachable from ``a`` within ``via_detour`` times their Chebyshev
-    distance (plus 2 moves), through the window around the two cells widened by
-    ``via_spacing // 2`` (paths leaving it count as too long)."""
+    distance plus 2 moves (unit moves through cells not known to be occupied, unknown ones
+    included whatever ``unknown_cost`` is), inside the box round the two cells widened by
+    ``max(4, via_spacing // 2)`` (paths leaving it count as too long)."""
     far = max(abs(a[0] - b[0]), abs(a[1] - b[1]))
     m = max(4, cfg.via_spacing // 2)
     h, w = grid.shape
     r0, r1 = max(0, min(a[0], b[0]) - m), min(h, max(a[0], b[0]) + m + 1)
     c0, c1 = max(0, min(a[1], b[1]) - m), min(w, max(a[1], b[1]) + m + 1)
-    f = geodesic_fields(grid[r0:r1, c0:c1], [(a[0] - r0, a[1] - c0)], unknown_cost=cfg.unknown_cost)
+    f = geodesic_fields(grid[r0:r1, c0:c1], [(a[0] - r0, a[1] - c0)], unknown_cost=1.0)
     return bool(f[0, b[0] - r0, b[1] - c0] <= cfg.via_detour * far + 2)

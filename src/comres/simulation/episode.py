@@ -33,7 +33,7 @@ from comres.simulation.config import EpisodeConfig, EpisodeResult
 from comres.simulation.motion import Mover
 from comres.simulation.observers import Fanout, JsonlLog
 from comres.simulation.robot import Robot
-from comres.simulation.starts import default_starts, default_target
+from comres.simulation.starts import episode_default_target, team_default_starts
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
 from comres.world.world import World
 
@@ -49,14 +49,11 @@ class Simulator:
         self.config = config
         seeds = np.random.SeedSequence(config.seed).spawn(3)
         self._heading_rng = np.random.default_rng(seeds[0])
-        self._target_rng = np.random.default_rng(seeds[1])
         self.walls = world.ground_truth == OCCUPIED
         self._gt_flat = world.ground_truth.ravel()
         specs = self._team_specs()
         starts = (
-            list(config.starts)
-            if config.starts is not None
-            else default_starts(world, len(specs), min_gap=max(2.0, max(s.d_safe for s in specs)))
+            list(config.starts) if config.starts is not None else team_default_starts(world, specs)
         )
         self._check_starts(starts, specs)
         if config.headings is not None:
@@ -70,11 +67,8 @@ class Simulator:
         self.starts: list[Position] = [r.position for r in self.robots]
         self.target: Position | None = None
         if config.task.kind == "search":
-            self.target = config.target or default_target(
-                world,
-                self._target_rng,
-                starts=self.starts,
-                min_distance=max(r.spec.sensor_range for r in self.robots) + 1,
+            self.target = config.target or episode_default_target(
+                world, config.seed, self.starts, specs
             )
             self._check_target(self.target)
         self.step = 0

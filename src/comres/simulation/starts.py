@@ -7,10 +7,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from comres.navigation.astar import distance_field
+from comres.planners.base import RobotSpec
 from comres.world.cells import FREE, Position
 from comres.world.world import World
 
-__all__ = ["default_starts", "default_target"]
+__all__ = ["default_starts", "default_target", "episode_default_target", "team_default_starts"]
 
 
 def default_starts(world: World, n: int, *, min_gap: float = 2.0) -> list[Position]:
@@ -71,3 +72,21 @@ def default_target(
     cells = np.flatnonzero(mask.ravel())
     f = int(rng.choice(cells))
     return (f // world.shape[1], f % world.shape[1])
+
+
+def team_default_starts(world: World, specs: Sequence[RobotSpec]) -> list[Position]:
+    """The start cells of an episode without given ones: :func:`default_starts` for the team,
+    at least the team's largest safety distance (and 2 cells) apart."""
+    return default_starts(world, len(specs), min_gap=max(2.0, max(s.d_safe for s in specs)))
+
+
+def episode_default_target(
+    world: World, seed: int, starts: Sequence[Position], specs: Sequence[RobotSpec]
+) -> Position:
+    """The search target of an episode without a given one: :func:`default_target` drawn
+    with the episode seed's target stream, farther than the team's largest sensor range
+    from every start when it can be (what :class:`~comres.simulation.episode.Simulator`
+    uses, so a caller can know the target before the episode)."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(3)[1])
+    reach = max(s.sensor_range for s in specs)
+    return default_target(world, rng, starts=starts, min_distance=reach + 1)
