@@ -501,3 +501,20 @@ def test_unknown_space_behind_a_known_wall_adds_no_value():
     box = value_map[4:17, 4:17].sum()
     above = value_map[4:10, 4:17].sum()
     assert c.value <= above < box
+
+
+def test_the_hidden_check_traces_only_rays_to_free_cells_with_the_same_answer():
+    """``_not_hidden`` (rays to known free cells only) against every ray of ``_ray_view``."""
+    from comres.reasoning.candidates import _not_hidden, _ray_view
+
+    rng = np.random.default_rng(7)
+    for _ in range(60):
+        g = rng.choice(
+            np.array([FREE, OCCUPIED, UNKNOWN], np.int8), size=(30, 40), p=rng.dirichlet([1, 1, 1])
+        )
+        cells = [(int(r), int(c)) for r, c in rng.integers(0, (30, 40), size=(6, 2))]
+        for radius in (4.0, 10.0, 20.0):
+            codes, hidden = _ray_view(cells, g, radius)
+            free = codes == FREE
+            expected = ~free.any(axis=1) | (free & ~hidden).any(axis=1)
+            assert np.array_equal(_not_hidden(cells, g, radius), expected)

@@ -164,6 +164,14 @@ def skeleton_tips(
     return out
 
 
+def _codes(grid: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """The code of every cell ``q`` ``(..., 2)``; OCCUPIED outside the grid."""
+    h, w = grid.shape
+    inb = (q[..., 0] >= 0) & (q[..., 0] < h) & (q[..., 1] >= 0) & (q[..., 1] < w)
+    got = grid[np.clip(q[..., 0], 0, h - 1), np.clip(q[..., 1], 0, w - 1)]
+    return np.where(inb, got, OCCUPIED)
+
+
 def _ray_view(
     cells: Sequence[Position], grid: np.ndarray, radius: float
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -180,25 +188,28 @@ def _ray_view(
     from comres.sensing.sensor import ray_table
 
     rays = ray_table(radius)
-    h, w = grid.shape
     pts = np.asarray(cells, np.int64).reshape(-1, 2)
-
-    def codes_at(off: np.ndarray) -> np.ndarray:
-        q = pts.reshape((-1,) + (1,) * (off.ndim - 1) + (2,)) + off[None]
-        inb = (q[..., 0] >= 0) & (q[..., 0] < h) & (q[..., 1] >= 0) & (q[..., 1] < w)
-        got = grid[np.clip(q[..., 0], 0, h - 1), np.clip(q[..., 1], 0, w - 1)]
-        return np.where(inb, got, OCCUPIED)
-
-    hidden = ((codes_at(rays.cells) == OCCUPIED) & rays.before[None]).any(axis=2)
-    return codes_at(rays.targets), hidden
+    on_rays = _codes(grid, pts[:, None, None, :] + rays.cells[None])
+    hidden = ((on_rays == OCCUPIED) & rays.before[None]).any(axis=2)
+    return _codes(grid, pts[:, None, :] + rays.targets[None]), hidden
 
 
 def _not_hidden(cells: Sequence[Position], grid: np.ndarray, radius: float) -> np.ndarray:
     """``(N,)`` bool: False where known free cells lie within ``radius`` of the cell but known
-    walls hide it from every one of them (rock behind a wall whose inside no sensor sees)."""
-    codes, hidden = _ray_view(cells, grid, radius)
-    free = codes == FREE
-    return ~free.any(axis=1) | (free & ~hidden).any(axis=1)
+    walls hide it from every one of them (rock behind a wall whose inside no sensor sees).
+
+    Only the rays that end on a known free cell are traced (:func:`_ray_view` traces all).
+    """
+    from comres.sensing.sensor import ray_table
+
+    rays = ray_table(radius)
+    pts = np.asarray(cells, np.int64).reshape(-1, 2)
+    free = _codes(grid, pts[:, None, :] + rays.targets[None]) == FREE
+    which, ray = np.nonzero(free)
+    on_rays = _codes(grid, pts[which][:, None, :] + rays.cells[ray])
+    seen = ~((on_rays == OCCUPIED) & rays.before[ray]).any(axis=1)
+    sees_free = np.bincount(which[seen], minlength=len(pts)) > 0
+    return ~free.any(axis=1) | sees_free
 
 
 def _visible_gain(cands: list[Candidate], grid: np.ndarray, view_range: float) -> list[Candidate]:
