@@ -84,6 +84,10 @@ def test_heterogeneous_team_runs() -> None:
         ({"headings": (float("inf"),)}, "start heading 0 must be a finite number"),
         ({"headings": (-float("inf"), 0.0)}, "start heading 0 must be a finite number"),
         ({"headings": ("north",)}, "start heading 0 must be a finite number"),
+        ({"target": ((30, 40), True)}, "target must be a \\(row, col\\) pair of integers"),
+        ({"target": (30.0, 40)}, "target must be a \\(row, col\\) pair"),
+        ({"target": (30, 40, 1)}, "target must be a \\(row, col\\) pair"),
+        ({"starts": ((30, 2), (28, True))}, "start 1 must be a \\(row, col\\) pair"),
     ],
 )
 def test_bad_config(kwargs: dict[str, object], message: str) -> None:

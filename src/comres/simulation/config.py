@@ -86,6 +86,11 @@ class EpisodeConfig:
             raise ValueError(f"plan_latency must be 'none' or 'wall', got {self.plan_latency!r}")
         if not (self.step_seconds > 0 and math.isfinite(self.step_seconds)):
             raise ValueError(f"step_seconds must be > 0, got {self.step_seconds}")
+        if self.target is not None and not _is_cell(self.target):
+            raise ValueError(f"target must be a (row, col) pair of integers, got {self.target!r}")
+        for i, p in enumerate(self.starts or ()):
+            if not _is_cell(p):
+                raise ValueError(f"start {i} must be a (row, col) pair of integers, got {p!r}")
         if self.headings is not None:
             for i, h in enumerate(self.headings):
                 if not _finite_number(h):
@@ -155,6 +160,19 @@ class EpisodeResult:
         d["starts"] = [list(p) for p in self.starts]
         d["target"] = list(self.target) if self.target is not None else None
         return d
+
+
+def _is_cell(p: object) -> bool:
+    """Whether ``p`` is a pair of integers (Python or numpy, not bool)."""
+    import numbers
+
+    try:
+        pair = tuple(p)  # type: ignore[call-overload]
+    except TypeError:
+        return False
+    return len(pair) == 2 and all(
+        isinstance(v, numbers.Integral) and not isinstance(v, bool) for v in pair
+    )
 
 
 def _finite_number(v: object) -> bool:
