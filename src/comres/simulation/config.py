@@ -167,7 +167,7 @@ def _is_cell(p: object) -> bool:
     import numbers
 
     try:
-        pair = tuple(p)  # type: ignore[call-overload]
+        pair: tuple[object, ...] = tuple(p)  # type: ignore[arg-type]
     except TypeError:
         return False
     return len(pair) == 2 and all(
