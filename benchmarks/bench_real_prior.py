@@ -6,7 +6,7 @@ Usage::
         [--prior TEXT] [--jobs 2] [--max-steps 2000]
 
 Per (map, seed): the starts ``comres run`` would sample for that seed
-(``comres.world.sampling.sample_starts``), a target drawn inside the prior's region by the
+(``comres.cli.scenario.starts_and_target``), a target drawn inside the prior's region by the
 benchmark's own rule (``comres run --target-in-prior``), then the offline COMRES reasoner with
 and without the prior from the same starts to the same target. Prints one line per episode
 pair (where the target was drawn: ``prior`` or, when the rule names nothing narrower on that
@@ -29,17 +29,19 @@ from bench_real_maps import DEFAULT_MAPS, map_files
 
 from comres.benchmark.protocols import PAPER_PRIOR
 from comres.cli.prior_check import prior_messages, target_in_prior
-from comres.planners.base import RobotSpec, TaskSpec
+from comres.cli.scenario import starts_and_target
+from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
 from comres.simulation.episode import EpisodeConfig, run_episode
 from comres.world.mapfiles import load_map
-from comres.world.sampling import sample_starts
 
 
 def _pair(job: tuple[str, int, int, str, int]) -> dict[str, Any]:
     path, seed, n, prior, max_steps = job
     world = load_map(path)
-    starts = sample_starts(world, n, seed, d_safe=RobotSpec().d_safe)
+    starts, _ = starts_and_target(world, n, None, task="explore", seed=seed)  # comres run's
+    if starts is None:  # a map file has no entrance, so comres run always samples them
+        raise ValueError(f"{path}: no start cells sampled")
     with_prior = TaskSpec("search", prior=prior)
     target, narrower = target_in_prior(world, with_prior, starts, None, seed)
     warnings = sum("warning" in line for line in prior_messages(with_prior, world, starts))

@@ -61,7 +61,14 @@ def _has_words(task: Any) -> bool:
     return bool(getattr(task, "prior", None)) or any("text" in e for e in regions)
 
 
-def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[str]:
+def prior_messages(
+    task: Any,
+    world: World,
+    starts: Sequence[Position],
+    *,
+    target: Position | None = None,
+    drawn_in_prior: bool = False,
+) -> list[str]:
     """Lines for stderr: how the prior was understood, and what it means on this map.
 
     Parameters
@@ -71,6 +78,9 @@ def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[
     world : World
     starts : sequence of (row, col)
         The team's start cells.
+    target, drawn_in_prior : optional
+        A search target: the line of :func:`target_message` ends the list (one grounding
+        on the ground truth serves both).
 
     Returns
     -------
@@ -81,6 +91,13 @@ def prior_messages(task: Any, world: World, starts: Sequence[Position]) -> list[
 
     blank = ground_task_prior(task, np.full(world.shape, -1, np.int8), list(starts))
     full, likely = _likely(task, world, starts)
+    out = _meaning(task, world, blank, full, likely)
+    line = "" if target is None else _target_line(likely, target, drawn_in_prior)
+    return out + ([line] if line else [])
+
+
+def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray) -> list[str]:
+    """The lines of :func:`prior_messages` but the target's."""
     n_free, n_likely = int(world.reachable.sum()), int(likely.sum())
     out = [f"{_HEAD} {w}" for w in blank.warnings]
     if blank.informative and blank.regions:
@@ -137,7 +154,10 @@ def target_message(
     target's cell as likely ("" otherwise): such a search is expected to be slower with the
     prior than without it. ``drawn_in_prior``: the target came from :func:`target_in_prior`,
     whose rule is the benchmark's own reading of the words, independent of the grounding."""
-    _, likely = _likely(task, world, starts)
+    return _target_line(_likely(task, world, starts)[1], target, drawn_in_prior)
+
+
+def _target_line(likely: np.ndarray, target: Position, drawn_in_prior: bool) -> str:
     if not likely.any() or likely[target]:
         return ""
     where = f"{_HEAD} the target {tuple(target)} lies outside the likely region"

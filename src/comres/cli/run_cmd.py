@@ -12,13 +12,7 @@ from typing import Any
 
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
-from comres.cli.prior_check import (
-    prior_messages,
-    target_in_prior,
-    target_message,
-    team,
-    team_starts,
-)
+from comres.cli.prior_check import prior_messages, target_in_prior, team, team_starts
 from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, team_specs
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
@@ -238,10 +232,11 @@ def _say(line: str) -> None:
         print(line, file=sys.stderr)
 
 
-def _target_in_prior(config: EpisodeConfig, world: World, n: int, seed: int) -> Position:
+def _target_in_prior(
+    config: EpisodeConfig, world: World, cells: list[Position], seed: int
+) -> Position:
     """``--target-in-prior``: the seeded target inside the prior's region (a note when the
     region is the whole map, so the target is drawn anywhere)."""
-    cells = team_starts(world, n, config.specs, config.starts)
     target, narrower = target_in_prior(world, config.task, cells, config.specs, seed)
     if not narrower:
         _say(
@@ -253,20 +248,21 @@ def _target_in_prior(config: EpisodeConfig, world: World, n: int, seed: int) -> 
 
 
 def _say_what_the_prior_means(
-    args: argparse.Namespace, config: EpisodeConfig, world: World, n: int
+    args: argparse.Namespace, config: EpisodeConfig, world: World, cells: list[Position], n: int
 ) -> None:
     """How the prior was understood and what it means on the ground truth; for a search,
     whether the target (the given, drawn or the simulator's default one) lies outside it."""
     from comres.simulation.starts import episode_default_target
 
-    cells = team_starts(world, n, config.specs, config.starts)
-    for line in prior_messages(config.task, world, cells):
-        _say(line)
+    target = None
     if args.task == "search":
         target = config.target or episode_default_target(
             world, config.seed, cells, team(n, config.specs)
         )
-        _say(target_message(config.task, world, cells, target, drawn_in_prior=args.target_in_prior))
+    for line in prior_messages(
+        config.task, world, cells, target=target, drawn_in_prior=args.target_in_prior
+    ):
+        _say(line)
 
 
 def _check_target_in_prior(
@@ -341,9 +337,11 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.target_in_prior:
         _check_target_in_prior(args, prior, regions)
-        config = replace(config, target=_target_in_prior(config, world, n, args.seed))
     if prior or regions:
-        _say_what_the_prior_means(args, config, world, n)
+        cells = team_starts(world, n, config.specs, config.starts)
+        if args.target_in_prior:
+            config = replace(config, target=_target_in_prior(config, world, cells, args.seed))
+        _say_what_the_prior_means(args, config, world, cells, n)
     if args.plan_latency == "wall" and (args.backend == "replay" or args.cassette):
         print(
             "note: --plan-latency wall delays each plan by the planning time measured now, not"

@@ -296,7 +296,6 @@ def _add_via_points(
         lane = {ids[k]: int(rows[j]) for j, k in enumerate(order)}
     # the validator drops a waypoint two robots share: each robot gets its own via cells
     taken = {p for wps in out.values() for p in wps}
-    n_along = grid.shape[1] if horiz else grid.shape[0]
     for rid, here in zip(ids, pos, strict=True):
         wps = out[rid]
         if not wps or wps[0] == here:
@@ -306,16 +305,7 @@ def _add_via_points(
         via: list[Position] = []
         far = abs(a1 - a0) > 1.5 * cfg.via_spacing
         for a in range(a0 + step, a1 - step // 2, step) if far else ():
-            cell = next(
-                (
-                    q
-                    for b in (a + s for s in (0, 1, -1, 2, -2, 3, -3))
-                    if 0 <= b < n_along
-                    for q in [(lane[rid], b) if horiz else (b, lane[rid])]
-                    if grid[q] != OCCUPIED and q not in taken
-                ),
-                None,
-            )
+            cell = _lane_cell(grid, lane[rid], a, horiz, taken)
             if cell is None:
                 continue
             # a band that is no corridor here (a wall across it, known): the hop would send
@@ -326,6 +316,19 @@ def _add_via_points(
             taken.add(cell)
         if via:
             out[rid] = (via[: cfg.max_waypoints - 1] + wps)[: cfg.max_waypoints]
+
+
+def _lane_cell(
+    grid: np.ndarray, line: int, a: int, horiz: bool, taken: set[Position]
+) -> Position | None:
+    """The cell of ``line`` at along-axis ``a`` (or up to 3 cells either way) that is not
+    known to be occupied and no robot has yet, or None."""
+    n_along = grid.shape[1] if horiz else grid.shape[0]
+    for b in (a, a + 1, a - 1, a + 2, a - 2, a + 3, a - 3):
+        cell = (line, b) if horiz else (b, line)
+        if 0 <= b < n_along and grid[cell] != OCCUPIED and cell not in taken:
+            return cell
+    return None
 
 
 def _short_hop(grid: np.ndarray, a: Position, b: Position, cfg: StructuralConfig) -> bool:
