@@ -22,7 +22,7 @@ Usage::
 
     python benchmarks/bench_offline.py [--scales small,medium,large] [--maps 10] [--starts 3]
         [--jobs 2] [--no-search] [--no-explore] [--planners greedy,hungarian,...] [--out f.json]
-        [--backend-options JSON] [--fov RADIANS] [--no-soft-penalties]
+        [--backend-options JSON] [--fov RADIANS] [--no-soft-penalties] [--t-h STEPS]
 """
 
 from __future__ import annotations
@@ -109,6 +109,8 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
         cfg = replace(cfg, specs=tuple(RobotSpec(fov=job["fov"]) for _ in starts))
     if not job["soft_penalties"]:  # --no-soft-penalties: other robots are hard obstacles only
         cfg = replace(cfg, soft_penalties=False)
+    if job["t_h"] is not None:  # --t-h: every planner coordinates at another period
+        cfg = replace(cfg, t_h=job["t_h"])
     watch = None
     sensor_range = RobotSpec().sensor_range  # the oracle and the watch see as the robots do
     if target is not None:
@@ -248,7 +250,16 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="every episode without the reference's extra A* costs near other robots",
     )
+    ap.add_argument(
+        "--t-h",
+        type=int,
+        default=None,
+        help="steps between coordination calls for every planner (a diagnostic; default the "
+        "paper's 50)",
+    )
     args = ap.parse_args(argv)
+    if args.t_h is not None and args.t_h < 1:
+        raise SystemExit(f"--t-h must be at least 1 step, got {args.t_h}")
 
     from comres.planners.registry import available_planners
 
@@ -275,6 +286,7 @@ def main(argv: list[str] | None = None) -> int:
                     "bopts": bopts,
                     "fov": args.fov,
                     "soft_penalties": not args.no_soft_penalties,
+                    "t_h": args.t_h,
                 }
                 if not args.no_explore:
                     jobs += [{**base, "task": "explore", "planner": p} for p in planners]

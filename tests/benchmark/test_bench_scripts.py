@@ -71,6 +71,19 @@ def test_bench_offline_gives_the_exploration_goals_an_interval(
     assert all(ln.endswith(("met", "missed", "undecided on these runs")) for ln in lines)
 
 
+def test_bench_offline_coordinates_every_t_h_steps(tmp_path: Path) -> None:
+    mod = _load("bench_offline")
+    out = tmp_path / "rows.json"
+    args = ["--scales", "small", "--maps", "1", "--starts", "1", "--planners", "greedy"]
+    assert mod.main([*args, "--t-h", "7", "--out", str(out)]) == 0
+    rows = json.loads(out.read_text())
+    assert rows and all(r["t_h"] == 7 for r in rows)
+    for r in rows:  # a call at step 0 and at every 7th step before the last
+        assert len(r["coord_s"]) == -(-r["steps"] // 7), (r["planner"], r["steps"])
+    with pytest.raises(SystemExit, match="--t-h"):
+        mod.main([*args, "--t-h", "0"])
+
+
 def test_bench_offline_rejects_bad_backend_options() -> None:
     mod = _load("bench_offline")
     with pytest.raises(SystemExit, match="JSON"):
