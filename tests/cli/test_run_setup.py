@@ -172,3 +172,33 @@ def test_wall_latency_with_a_cassette_says_replays_can_differ(
     assert "can differ from its recording" in capsys.readouterr().err
     assert main([*argv, "--plan-latency", "none"]) == 1
     assert "can differ" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("extra", "noted"),
+    [
+        (["--t-h", "10", "--robots", "4"], True),
+        (["--t-h", "50", "--robots", "4"], False),  # the period the horizon was chosen for
+        (["--t-h", "10", "--robots", "2"], False),  # two robots do better with the default
+        (["--t-h", "10", "--robots", "4", "--task", "search", "--prior", "paper"], False),
+        (
+            [
+                "--t-h",
+                "10",
+                "--robots",
+                "4",
+                "--planner-opt",
+                'backend_options={"tour_horizon": 20}',
+            ],
+            False,
+        ),
+    ],
+)
+def test_a_short_period_for_a_large_team_notes_the_tour_horizon(
+    extra: list[str], noted: bool, capsys: pytest.CaptureFixture[str]
+) -> None:
+    main(["run", "--no-progress", "--max-steps", "1", *extra])
+    err = capsys.readouterr().err
+    assert ("tour_horizon of 60 moves was chosen for T_H = 50" in err) is noted, err
+    if noted:
+        assert '{"tour_horizon": 20}' in err  # T_H + 10, in the form --planner-opt takes
