@@ -269,7 +269,7 @@ def _say_what_the_prior_means(
 
 def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
     """A note when the offline reasoner's default tour horizon, chosen for T_H = 50, plans
-    routes for a team of four or more replanned more often (docs/offline-reasoner.md, *The
+    routes for a team of three or more replanned more often (docs/offline-reasoner.md, *The
     coordination period T_H*); "" otherwise."""
     from comres.reasoning.structural_config import StructuralConfig
 
@@ -279,12 +279,12 @@ def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
         return ""
     prior = bool(config.task.prior or config.task.prior_regions)
     tours = cfg.joint == "tours" or (cfg.joint == "auto" and not prior)
-    if not tours or config.t_h >= 50 or n < 4:
+    if not tours or config.t_h >= 50 or n < 3:
         return ""
     suggested = config.t_h + 10
     return (
         f"comres run: note: the offline reasoner's tour_horizon of {default:g} moves was chosen"
-        f" for T_H = 50; at T_H = 25 and 10, teams of 4 and 6 robots explored 4 to 14% faster"
+        f" for T_H = 50; at T_H = 25 and 10, teams of 3 to 6 robots explored 4 to 14% faster"
         f" with a horizon near T_H + 10 (docs/offline-reasoner.md): --planner-opt"
         f" 'backend_options={{\"tour_horizon\": {suggested}}}'"
     )
