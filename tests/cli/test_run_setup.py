@@ -182,6 +182,7 @@ def test_wall_latency_with_a_cassette_says_replays_can_differ(
         (["--t-h", "50", "--robots", "4"], False),  # the period the horizon was chosen for
         (["--t-h", "10", "--robots", "2"], False),  # two robots do better with the default
         (["--t-h", "10", "--robots", "4", "--task", "search", "--prior", "paper"], False),
+        (["--t-h", "10", "--robots", "4", "--task", "search"], False),  # measured: no gain
         (
             [
                 "--t-h",

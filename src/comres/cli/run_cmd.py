@@ -268,9 +268,9 @@ def _say_what_the_prior_means(
 
 
 def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
-    """A note when the offline reasoner's default tour horizon, chosen for T_H = 50, plans
-    routes for a team of three or more replanned more often (docs/offline-reasoner.md, *The
-    coordination period T_H*); "" otherwise."""
+    """A note when the offline reasoner's default tour horizon, chosen for T_H = 50, plans the
+    exploration routes of a team of three or more replanned more often
+    (docs/offline-reasoner.md, *The coordination period T_H*); "" otherwise."""
     from comres.reasoning.structural_config import StructuralConfig
 
     cfg = getattr(getattr(planner, "backend", None), "config", None)
@@ -279,7 +279,8 @@ def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
         return ""
     prior = bool(config.task.prior or config.task.prior_regions)
     tours = cfg.joint == "tours" or (cfg.joint == "auto" and not prior)
-    if not tours or config.t_h >= 50 or n < 3:
+    # measured in exploration only: a search without a prior gained nothing on 4 and 6 robots
+    if config.task.kind != "explore" or not tours or config.t_h >= 50 or n < 3:
         return ""
     suggested = config.t_h + 10
     return (
