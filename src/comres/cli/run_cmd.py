@@ -278,7 +278,7 @@ def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
     if not isinstance(cfg, StructuralConfig) or cfg.tour_horizon != default:
         return ""
     prior = bool(config.task.prior or config.task.prior_regions)
-    tours = cfg.joint == "tours" or (cfg.joint == "auto" and not prior)
+    tours = cfg.joint_method(informative_prior=prior) == "tours"
     # measured in exploration only: a search without a prior gained nothing on 4 and 6 robots
     if config.task.kind != "explore" or not tours or config.t_h >= 50 or n < 3:
         return ""

@@ -134,9 +134,7 @@ def plan_structural(
     out: dict[int, list[Position]] = {i: [p] for i, p in zip(ids, pos, strict=True)}
     if not cands:
         return StructuralPlan(out, [], {}, "nothing left to explore")
-    joint = cfg.joint
-    if joint == "auto":
-        joint = "assignment" if weights is not None else "tours"
+    joint = cfg.joint_method(informative_prior=weights is not None)
     if joint == "tours":
         from comres.reasoning.tours import plan_tours
 

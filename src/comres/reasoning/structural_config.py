@@ -78,6 +78,13 @@ class StructuralConfig:
     share_decay: float = 0.35
     waypoint_order: str = "chain"
 
+    def joint_method(self, informative_prior: bool) -> str:
+        """The joint decision ``joint`` names: "auto" is "assignment" with an informative
+        (non-uniform) prior and "tours" without one."""
+        if self.joint != "auto":
+            return self.joint
+        return "assignment" if informative_prior else "tours"
+
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
             raise ValueError(f"max_waypoints must be >= 1, got {self.max_waypoints}")
