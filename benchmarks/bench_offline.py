@@ -21,8 +21,8 @@ Runs that hit the step limit count with the limit and are reported as censored.
 Usage::
 
     python benchmarks/bench_offline.py [--scales small,medium,large] [--maps 10] [--starts 3]
-        [--jobs 2] [--no-search] [--no-explore] [--planners greedy,hungarian,...] [--out f.json]
-        [--backend-options JSON] [--fov RADIANS] [--no-soft-penalties] [--t-h STEPS]
+        [--first-map 0] [--jobs 2] [--no-search] [--no-explore] [--planners greedy,...]
+        [--out f.json] [--backend-options JSON] [--fov RADIANS] [--no-soft-penalties] [--t-h STEPS]
 """
 
 from __future__ import annotations
@@ -228,6 +228,13 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scales", default="small,medium,large")
     ap.add_argument("--maps", type=int, default=10)
+    ap.add_argument(
+        "--first-map",
+        type=int,
+        default=0,
+        help="seed of the first generated building (maps first-map .. first-map + maps - 1; "
+        "e.g. 30 for a set held out from the default 0 .. 29)",
+    )
     ap.add_argument("--starts", type=int, default=3)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--planners", default="greedy,hungarian,racer,aep-dvc,comres")
@@ -258,6 +265,8 @@ def main(argv: list[str] | None = None) -> int:
         "paper's 50)",
     )
     args = ap.parse_args(argv)
+    if args.first_map < 0:
+        raise SystemExit(f"--first-map must be >= 0, got {args.first_map}")
     if args.t_h is not None and args.t_h < 1:
         raise SystemExit(f"--t-h must be at least 1 step, got {args.t_h}")
 
@@ -277,7 +286,7 @@ def main(argv: list[str] | None = None) -> int:
         raise SystemExit("--backend-options must be a JSON object")
     jobs: list[dict[str, Any]] = []
     for scale in scales:
-        for m in range(args.maps):
+        for m in range(args.first_map, args.first_map + args.maps):
             for s in range(args.starts):
                 base = {
                     "scale": scale,

@@ -84,6 +84,16 @@ def test_bench_offline_coordinates_every_t_h_steps(tmp_path: Path) -> None:
         mod.main([*args, "--t-h", "0"])
 
 
+def test_bench_offline_runs_a_held_out_map_set(tmp_path: Path) -> None:
+    mod = _load("bench_offline")
+    out = tmp_path / "rows.json"
+    args = ["--scales", "small", "--maps", "2", "--starts", "1", "--planners", "greedy"]
+    assert mod.main([*args, "--first-map", "30", "--no-search", "--out", str(out)]) == 0
+    assert sorted(r["map"] for r in json.loads(out.read_text())) == [30, 31]
+    with pytest.raises(SystemExit, match="--first-map"):
+        mod.main([*args, "--first-map", "-1"])
+
+
 def test_bench_offline_rejects_bad_backend_options() -> None:
     mod = _load("bench_offline")
     with pytest.raises(SystemExit, match="JSON"):
