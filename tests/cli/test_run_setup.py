@@ -172,36 +172,3 @@ def test_wall_latency_with_a_cassette_says_replays_can_differ(
     assert "can differ from its recording" in capsys.readouterr().err
     assert main([*argv, "--plan-latency", "none"]) == 1
     assert "can differ" not in capsys.readouterr().err
-
-
-@pytest.mark.parametrize(
-    ("extra", "noted"),
-    [
-        (["--t-h", "10", "--robots", "4"], True),
-        (["--t-h", "25", "--robots", "3"], True),
-        (["--t-h", "50", "--robots", "4"], False),  # the period the horizon was chosen for
-        (["--t-h", "10", "--robots", "2"], False),  # two robots do better with the default
-        (["--t-h", "10", "--robots", "4", "--task", "search", "--prior", "paper"], False),
-        (["--t-h", "10", "--robots", "4", "--task", "search"], False),  # measured: no gain
-        (
-            [
-                "--t-h",
-                "10",
-                "--robots",
-                "4",
-                "--planner-opt",
-                'backend_options={"tour_horizon": 20}',
-            ],
-            False,
-        ),
-    ],
-)
-def test_a_short_period_for_a_large_team_notes_the_tour_horizon(
-    extra: list[str], noted: bool, capsys: pytest.CaptureFixture[str]
-) -> None:
-    main(["run", "--no-progress", "--max-steps", "1", *extra])
-    err = capsys.readouterr().err
-    assert ("tour_horizon of 60 moves was chosen for T_H = 50" in err) is noted, err
-    if noted:  # T_H + 10, in the form --planner-opt takes
-        t_h = int(extra[extra.index("--t-h") + 1])
-        assert f'{{"tour_horizon": {t_h + 10}}}' in err

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from test_offline import _episode, corridor_map, tee_map
+from test_offline import _episode, corridor_map, make_input, request, tee_map
 
+import comres.reasoning.offline as offline
 from comres.reasoning.candidates import (
     _visible_gain,
     corridor_points,
@@ -280,3 +283,51 @@ def test_the_capped_legs_give_the_routes_of_the_full_costs(horizon: float) -> No
     )
     assert routes == full
     assert routes == ([[0]] if round(horizon * 10) >= 605 else [[1]])
+
+
+@pytest.mark.parametrize(
+    ("t_h", "n", "explore", "expected"),
+    [
+        (10, 4, True, 20.0),  # T_H + 10: only the first leg of a route is driven
+        (25, 3, True, 35.0),
+        (49, 6, True, 59.0),
+        (5, 4, True, 20.0),  # not below 20 moves
+        (50, 4, True, 60.0),  # the paper's period: the default
+        (100, 6, True, 60.0),  # a longer horizon was worse at T_H 100
+        (10, 2, True, 60.0),  # two robots did not gain
+        (10, 4, False, 60.0),  # a search without a prior did not gain
+    ],
+)
+def test_the_auto_tour_horizon_follows_the_period_and_the_team(
+    t_h: int, n: int, explore: bool, expected: float
+) -> None:
+    assert StructuralConfig().horizon_for(t_h, n, explore=explore) == expected
+    # a number is taken as given, whatever the period
+    assert StructuralConfig(tour_horizon=15).horizon_for(t_h, n, explore=explore) == 15.0
+    assert StructuralConfig(tour_horizon=0).horizon_for(t_h, n, explore=explore) == 0.0
+
+
+def test_a_tour_horizon_is_auto_or_a_number() -> None:
+    with pytest.raises(ValueError, match="tour_horizon must be 'auto'"):
+        StructuralConfig(tour_horizon="short")
+    with pytest.raises(ValueError, match="tour_horizon"):
+        StructuralConfig(tour_horizon=-1.0)
+
+
+@pytest.mark.parametrize(("t_h", "expected"), [(10, 20.0), (50, 60.0)])
+def test_the_offline_reasoner_plans_with_the_horizon_of_the_inputs_period(
+    monkeypatch: pytest.MonkeyPatch, t_h: int, expected: float
+) -> None:
+    seen: list[StructuralConfig] = []
+    real = offline.plan_structural
+
+    def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
+        seen.append(kwargs["config"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(offline, "plan_structural", spy)
+    inp = replace(make_input(corridor_map(), [(19, 1), (20, 1), (19, 2), (20, 2)]), t_h=t_h)
+    offline.OfflineReasoner().complete(request(inp))
+    assert seen[-1].tour_horizon == expected
+    offline.OfflineReasoner(tour_horizon=45).complete(request(inp))
+    assert seen[-1].tour_horizon == 45

@@ -267,30 +267,6 @@ def _say_what_the_prior_means(
         _say(line)
 
 
-def tour_horizon_note(planner: Any, config: EpisodeConfig, n: int) -> str:
-    """A note when the offline reasoner's default tour horizon, chosen for T_H = 50, plans the
-    exploration routes of a team of three or more replanned more often
-    (docs/offline-reasoner.md, *The coordination period T_H*); "" otherwise."""
-    from comres.reasoning.structural_config import StructuralConfig
-
-    cfg = getattr(getattr(planner, "backend", None), "config", None)
-    default = StructuralConfig().tour_horizon
-    if not isinstance(cfg, StructuralConfig) or cfg.tour_horizon != default:
-        return ""
-    prior = bool(config.task.prior or config.task.prior_regions)
-    tours = cfg.joint_method(informative_prior=prior) == "tours"
-    # measured in exploration only: a search without a prior gained nothing on 4 and 6 robots
-    if config.task.kind != "explore" or not tours or config.t_h >= 50 or n < 3:
-        return ""
-    suggested = config.t_h + 10
-    return (
-        f"comres run: note: the offline reasoner's tour_horizon of {default:g} moves was chosen"
-        f" for T_H = 50; at T_H = 25 and 10, teams of 3 to 6 robots explored 4 to 14% faster"
-        f" with a horizon near T_H + 10 (docs/offline-reasoner.md): --planner-opt"
-        f" 'backend_options={{\"tour_horizon\": {suggested}}}'"
-    )
-
-
 def _check_target_in_prior(
     args: argparse.Namespace, prior: str | None, regions: tuple[dict[str, Any], ...]
 ) -> None:
@@ -368,7 +344,6 @@ def run(args: argparse.Namespace) -> int:
         if args.target_in_prior:
             config = replace(config, target=_target_in_prior(config, world, cells, args.seed))
         _say_what_the_prior_means(args, config, world, cells, n)
-    _say(tour_horizon_note(planner, config, n))
     if args.plan_latency == "wall" and (args.backend == "replay" or args.cassette):
         print(
             "note: --plan-latency wall delays each plan by the planning time measured now, not"

@@ -98,8 +98,14 @@ class OfflineReasoner(Backend):
         weights = req.prior_weights if sw.prior else None
         if weights is not None:
             weights = np.asarray(weights, np.float32)
-        cfg = replace(self.config, max_waypoints=min(self.config.max_waypoints, k_max))
         robots = [(r.id, r.position) for r in inp.robots if r.id in set(ids)]
+        cfg = replace(
+            self.config,
+            max_waypoints=min(self.config.max_waypoints, k_max),
+            tour_horizon=self.config.horizon_for(
+                inp.t_h, len(robots), explore=inp.task.kind == "explore"
+            ),
+        )
         plan = plan_structural(
             inp.global_map,
             robots,

@@ -15,7 +15,8 @@ the VLM does well, made explicit (docs/offline-reasoner.md has the measurements)
 
    - ``"tours"`` (:mod:`comres.reasoning.tours`, the default in exploration): a min-max,
      prize-collecting team routing problem over all candidates, solved with OR-Tools. Each
-     robot gets an open route of at most ``tour_horizon`` moves from its position; a candidate
+     robot gets an open route of at most ``tour_horizon`` moves from its position
+     (:meth:`StructuralConfig.horizon_for`: "auto" follows the period T_H); a candidate
      can be left out at a penalty of ``tour_prize * value``; the longest route is penalised
      (``tour_span``), so the work is balanced and two robots do not expand the same region.
      The waypoints are the route's first stops, in order along it.

@@ -13,6 +13,7 @@ from comres.navigation.astar import passable_components
 from comres.world.cells import OCCUPIED, UNKNOWN, Position
 
 __all__ = [
+    "AUTO_TOUR_HORIZON",
     "JOINT_METHODS",
     "VIA_LANES",
     "WAYPOINT_ORDERS",
@@ -38,6 +39,9 @@ VIA_LANES = ("off", "on", "prior")
 #: How a robot's waypoints in its region are ordered ("assignment"): "chain" (from the nearest
 #: one on, each next the nearest to the last) or "distance" (by the moves from the robot).
 WAYPOINT_ORDERS = ("chain", "distance")
+#: The tours' horizon (moves) of ``tour_horizon="auto"`` at the paper's period T_H = 50 and
+#: above, for teams of one or two robots and in a search.
+AUTO_TOUR_HORIZON = 60.0
 
 
 @dataclass(frozen=True)
@@ -69,7 +73,7 @@ class StructuralConfig:
     # joint routing ("tours")
     tour_prize: float = 0.3
     tour_span: float = 1.0
-    tour_horizon: float = 60.0
+    tour_horizon: float | str = "auto"
     tour_candidates: int = 40
     tour_solutions: int = 200
     # region assignment ("assignment")
@@ -84,6 +88,18 @@ class StructuralConfig:
         if self.joint != "auto":
             return self.joint
         return "assignment" if informative_prior else "tours"
+
+    def horizon_for(self, t_h: int, n_robots: int, explore: bool = True) -> float:
+        """The tours' horizon in moves (0 = none) for a team of ``n_robots`` replanned every
+        ``t_h`` steps: ``tour_horizon`` when it is a number. "auto" is
+        :data:`AUTO_TOUR_HORIZON` (60), except in an exploration by three or more robots at
+        T_H < 50, where it is T_H + 10, at least 20: only the first leg of each route is driven
+        before the next plan (docs/offline-reasoner.md, *The coordination period T_H*)."""
+        if not isinstance(self.tour_horizon, str):
+            return float(self.tour_horizon)
+        if not explore or n_robots < 3 or t_h >= 50:
+            return AUTO_TOUR_HORIZON
+        return float(min(AUTO_TOUR_HORIZON, max(20, t_h + 10)))
 
     def __post_init__(self) -> None:
         if self.max_waypoints < 1:
@@ -108,8 +124,15 @@ class StructuralConfig:
             raise ValueError("unknown_cost must be >= 1, cost_offset and group_radius > 0")
         if not (self.via_detour == 0 or self.via_detour >= 1):
             raise ValueError(f"via_detour must be 0 (off) or >= 1, got {self.via_detour}")
-        if self.tour_prize < 0 or self.tour_span < 0 or self.tour_horizon < 0:
-            raise ValueError("tour_prize, tour_span and tour_horizon must be >= 0")
+        if isinstance(self.tour_horizon, str):
+            if self.tour_horizon != "auto":
+                raise ValueError(
+                    f"tour_horizon must be 'auto' or a number >= 0, got {self.tour_horizon!r}"
+                )
+        elif self.tour_horizon < 0:
+            raise ValueError(f"tour_horizon must be 'auto' or >= 0, got {self.tour_horizon}")
+        if self.tour_prize < 0 or self.tour_span < 0:
+            raise ValueError("tour_prize and tour_span must be >= 0")
         if self.waypoint_order not in WAYPOINT_ORDERS:
             raise ValueError(
                 f"waypoint_order must be one of {WAYPOINT_ORDERS}, got {self.waypoint_order!r}"

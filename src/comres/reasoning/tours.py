@@ -143,7 +143,9 @@ def plan_tours(
     # no route is longer than the horizon, so neither is any leg of it; the limit is the
     # capacity the solver enforces on its integer costs (a leg it would round down to the
     # horizon must stay finite)
-    horizon = cfg.tour_horizon or None
+    # "auto" is resolved by the caller that knows the period (OfflineReasoner); called
+    # directly, the horizon of the paper's period
+    horizon = cfg.horizon_for(50, len(robots)) or None
     limit = None if horizon is None else (round(horizon * _SCALE) + 0.5) / _SCALE
     d_rc = point_distances(grid, robots, cells, unknown_cost=cfg.unknown_cost, limit=limit)
     cc = pairwise_geodesic(grid, cells, unknown_cost=cfg.unknown_cost, limit=limit)
