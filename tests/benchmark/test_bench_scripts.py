@@ -211,3 +211,29 @@ def test_the_detours_are_split_by_where_the_first_robot_there_lost_them() -> Non
         "elsewhere": 0,
     }
     assert int(dist[starts[1]]) + sum(parts.values()) == watch.first
+
+
+def test_bench_tour_horizon_pairs_the_two_horizons_per_case(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    mod = _load("bench_tour_horizon")
+    out = tmp_path / "rows.json"
+    args = ["--maps", "1", "--starts", "1", "--out", str(out)]
+    assert mod.main([*args, "--cases", "small:3:explore:10,small:2:explore:50"]) == 0
+    text = capsys.readouterr().out
+    assert "horizon 60" in text and "auto picks 20" in text and "auto picks 60" in text
+    rows = json.loads(out.read_text())
+    assert sorted((r["t_h"], r["horizon"]) for r in rows) == [
+        (10, 20),
+        (10, 60),
+        (50, 60),
+        (50, 60),
+    ]
+    assert all(r["map"] == 30 for r in rows)  # held out from the maps the rule was read from
+    assert (
+        mod.short_horizon(1) == 20 and mod.short_horizon(25) == 35 and mod.short_horizon(90) == 60
+    )
+    with pytest.raises(SystemExit, match="--cases"):
+        mod.main([*args, "--cases", "small:3:explore"])
+    with pytest.raises(SystemExit, match="--cases"):
+        mod.main([*args, "--cases", "tiny:3:explore:10"])

@@ -295,7 +295,9 @@ def test_the_capped_legs_give_the_routes_of_the_full_costs(horizon: float) -> No
         (50, 4, True, 60.0),  # the paper's period: the default
         (100, 6, True, 60.0),  # a longer horizon was worse at T_H 100
         (10, 2, True, 60.0),  # two robots did not gain
-        (10, 4, False, 60.0),  # a search without a prior did not gain
+        (10, 4, False, 20.0),  # a search without a prior gains too
+        (10, 2, False, 20.0),  # even with two robots
+        (50, 2, False, 60.0),
     ],
 )
 def test_the_auto_tour_horizon_follows_the_period_and_the_team(

@@ -40,7 +40,7 @@ VIA_LANES = ("off", "on", "prior")
 #: one on, each next the nearest to the last) or "distance" (by the moves from the robot).
 WAYPOINT_ORDERS = ("chain", "distance")
 #: The tours' horizon (moves) of ``tour_horizon="auto"`` at the paper's period T_H = 50 and
-#: above, for teams of one or two robots and in a search.
+#: above, and for exploration teams of one or two robots at every period.
 AUTO_TOUR_HORIZON = 60.0
 
 
@@ -92,12 +92,14 @@ class StructuralConfig:
     def horizon_for(self, t_h: int, n_robots: int, explore: bool = True) -> float:
         """The tours' horizon in moves (0 = none) for a team of ``n_robots`` replanned every
         ``t_h`` steps: ``tour_horizon`` when it is a number. "auto" is
-        :data:`AUTO_TOUR_HORIZON` (60), except in an exploration by three or more robots at
-        T_H < 50, where it is T_H + 10, at least 20: only the first leg of each route is driven
-        before the next plan (docs/offline-reasoner.md, *The coordination period T_H*)."""
+        :data:`AUTO_TOUR_HORIZON` (60) at T_H >= 50; below, where only the first leg of each
+        route is driven before the next plan, it is T_H + 10, at least 20, for a search
+        (without an informative prior, the tours) and for an exploration by three or more
+        robots; teams of two explore with 60 (docs/offline-reasoner.md, *The coordination
+        period T_H*)."""
         if not isinstance(self.tour_horizon, str):
             return float(self.tour_horizon)
-        if not explore or n_robots < 3 or t_h >= 50:
+        if t_h >= 50 or (explore and n_robots < 3):
             return AUTO_TOUR_HORIZON
         return float(min(AUTO_TOUR_HORIZON, max(20, t_h + 10)))
 
