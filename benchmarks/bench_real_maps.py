@@ -3,10 +3,13 @@
 Usage::
 
     python benchmarks/bench_real_maps.py [--maps DIR] [--cell-size 0.4] [--robots 2,4]
-        [--planners greedy,racer] [--seeds 0,1,2] [--max-steps 4000]
+        [--planners greedy,racer] [--seeds 0,1,2] [--max-steps 4000] [--only warehouse,real_1]
+        [--t-h 50] [--backend-options JSON]
 
 Prints one line per (map, planner, team size): median steps to the paper's 95 % coverage over
-the seeds, the final coverage, success count and the median wall time per episode. Starts are
+the seeds (and every seed's steps), the final coverage, success count and the median wall time
+per episode. ``--t-h`` replans every N steps instead of 50; ``--backend-options`` are the
+offline reasoner's options for comres (e.g. ``{"tour_horizon": 60}``). Starts are
 sampled clustered at a seeded entrance (``comres.world.sampling.sample_starts``). The map
 loading time is printed per map (median of 3 loads).
 """
@@ -14,6 +17,7 @@ loading time is printed per map (median of 3 loads).
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
 import time
@@ -51,8 +55,26 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--planners", default=",".join(available_planners()))
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--max-steps", type=int, default=4000)
+    ap.add_argument(
+        "--only", default="", help="comma-separated parts of map paths to run (e.g. warehouse)"
+    )
+    ap.add_argument("--t-h", type=int, default=50, help="steps between coordination calls")
+    ap.add_argument(
+        "--backend-options", default="{}", help="offline reasoner options for comres (JSON)"
+    )
     args = ap.parse_args(argv)
+    if args.t_h < 1:
+        raise SystemExit(f"--t-h must be at least 1 step, got {args.t_h}")
+    try:
+        bopts = json.loads(args.backend_options)
+    except json.JSONDecodeError as exc:
+        raise SystemExit(f"--backend-options is not JSON: {exc}") from None
+    if not isinstance(bopts, dict):
+        raise SystemExit("--backend-options must be a JSON object")
     files = map_files(args.maps)
+    if args.only:
+        wanted = [w for w in args.only.split(",") if w]
+        files = [f for f in files if any(w in str(f.relative_to(args.maps)) for w in wanted)]
     if not files:
         print(f"no maps under {args.maps}", file=sys.stderr)
         return 1
@@ -86,11 +108,13 @@ def main(argv: list[str] | None = None) -> int:
                         starts=starts,
                         seed=seed,
                         max_steps=args.max_steps,
+                        t_h=args.t_h,
                     )
+                    opts = dict(PLANNER_OPTIONS.get(planner, {}))
+                    if planner == "comres" and bopts:
+                        opts["backend_options"] = bopts
                     t0 = time.perf_counter()
-                    res = run_episode(
-                        world, make_planner(planner, **PLANNER_OPTIONS.get(planner, {})), cfg
-                    )
+                    res = run_episode(world, make_planner(planner, **opts), cfg)
                     walls.append(time.perf_counter() - t0)
                     steps.append(res.steps)
                     covs.append(res.coverage)
@@ -99,7 +123,7 @@ def main(argv: list[str] | None = None) -> int:
                     f"{name:28s} {world.shape[0]:>4d}x{world.shape[1]:<4d} {planner:10s} {n:>2d} "
                     f"{statistics.median(steps):>10.0f} {min(covs):>8.3f} "
                     f"{ok:>2d}/{len(seeds):<2d} "
-                    f"{statistics.median(walls):>9.2f}",
+                    f"{statistics.median(walls):>9.2f}  steps {steps}",
                     flush=True,
                 )
     return 0

@@ -237,3 +237,22 @@ def test_bench_tour_horizon_pairs_the_two_horizons_per_case(
         mod.main([*args, "--cases", "small:3:explore"])
     with pytest.raises(SystemExit, match="--cases"):
         mod.main([*args, "--cases", "tiny:3:explore:10"])
+
+
+def test_bench_real_maps_takes_a_period_and_reasoner_options(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    maps = Path("/work/shared/maps")
+    if not (maps / "aws_small_house" / "map.yaml").is_file():
+        pytest.skip(f"{maps} is not present")
+    mod = _load("bench_real_maps")
+    args = ["--maps", str(maps), "--only", "aws_small", "--robots", "3", "--seeds", "0"]
+    args += ["--planners", "comres", "--t-h", "10"]
+    for opts in ('{"tour_horizon": 60}', '{"tour_horizon": 20}'):
+        assert mod.main([*args, "--backend-options", opts]) == 0
+        lines = [ln for ln in capsys.readouterr().out.splitlines() if "aws_small_house" in ln]
+        assert len(lines) == 2 and "steps [" in lines[1]  # the load line and one result line
+    with pytest.raises(SystemExit, match="JSON"):
+        mod.main([*args, "--backend-options", "{"])
+    with pytest.raises(SystemExit, match="--t-h"):
+        mod.main([*args[:-1], "0"])
