@@ -37,6 +37,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from _cli import json_object  # benchmarks/ is on sys.path when run as a script
 
 PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 BASELINES = ("hungarian", "racer", "aep-dvc")
@@ -243,7 +244,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None, help="write every episode row as JSON")
     ap.add_argument(
         "--backend-options",
-        default="{}",
+        type=json_object,
+        default={},
         help="offline reasoner options for every comres run, as a JSON object",
     )
     ap.add_argument(
@@ -278,12 +280,7 @@ def main(argv: list[str] | None = None) -> int:
     if missing:
         print(f"# planners not present (skipped): {', '.join(missing)}")
     scales = args.scales.split(",")
-    try:
-        bopts = json.loads(args.backend_options)
-    except json.JSONDecodeError as exc:
-        raise SystemExit(f"--backend-options is not JSON: {exc}") from None
-    if not isinstance(bopts, dict):
-        raise SystemExit("--backend-options must be a JSON object")
+    bopts = args.backend_options
     jobs: list[dict[str, Any]] = []
     for scale in scales:
         for m in range(args.first_map, args.first_map + args.maps):

@@ -17,11 +17,12 @@ loading time is printed per map (median of 3 loads).
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import time
 from pathlib import Path
+
+from _cli import json_object  # benchmarks/ is on sys.path when run as a script
 
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
@@ -60,17 +61,15 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--t-h", type=int, default=50, help="steps between coordination calls")
     ap.add_argument(
-        "--backend-options", default="{}", help="offline reasoner options for comres (JSON)"
+        "--backend-options",
+        type=json_object,
+        default={},
+        help="offline reasoner options for comres, as a JSON object",
     )
     args = ap.parse_args(argv)
     if args.t_h < 1:
         raise SystemExit(f"--t-h must be at least 1 step, got {args.t_h}")
-    try:
-        bopts = json.loads(args.backend_options)
-    except json.JSONDecodeError as exc:
-        raise SystemExit(f"--backend-options is not JSON: {exc}") from None
-    if not isinstance(bopts, dict):
-        raise SystemExit("--backend-options must be a JSON object")
+    bopts = args.backend_options
     files = map_files(args.maps)
     if args.only:
         wanted = [w for w in args.only.split(",") if w]

@@ -25,7 +25,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -33,6 +32,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from _cli import json_object  # benchmarks/ is on sys.path when run as a script
 from scipy import ndimage
 
 _WORLDS: dict[str, Any] = {}
@@ -55,13 +55,6 @@ def region_as_prior(config: Any, region: np.ndarray) -> Any:
     heat = ndimage.binary_dilation(region).astype(np.float32)
     task = replace(config.task, prior=None, prior_regions=({"name": "region", "heatmap": heat},))
     return replace(config, task=task)
-
-
-def _options(text: str) -> dict[str, Any]:
-    value = json.loads(text)
-    if not isinstance(value, dict):
-        raise argparse.ArgumentTypeError(f"must be a JSON object, got {text!r}")
-    return value
 
 
 def _run(job: Any) -> tuple[str, str, int, int, int]:
@@ -102,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N scenarios per scale only")
     ap.add_argument(
         "--backend-options",
-        type=_options,
+        type=json_object,
         default={},
         help="offline reasoner options for every comres row, as a JSON object",
     )

@@ -11,6 +11,8 @@ from types import ModuleType
 import pytest
 
 BENCH = Path(__file__).resolve().parents[2] / "benchmarks"
+if str(BENCH) not in sys.path:  # the scripts import their shared helpers (_cli, _machine)
+    sys.path.insert(0, str(BENCH))
 
 
 def _load(name: str) -> ModuleType:
@@ -94,10 +96,16 @@ def test_bench_offline_runs_a_held_out_map_set(tmp_path: Path) -> None:
         mod.main([*args, "--first-map", "-1"])
 
 
-def test_bench_offline_rejects_bad_backend_options() -> None:
-    mod = _load("bench_offline")
-    with pytest.raises(SystemExit, match="JSON"):
-        mod.main(["--scales", "small", "--maps", "1", "--starts", "1", "--backend-options", "{"])
+@pytest.mark.parametrize("script", ["bench_offline", "bench_real_maps", "bench_search_bounds"])
+@pytest.mark.parametrize(("text", "why"), [("{", "not JSON"), ("[1]", "must be a JSON object")])
+def test_the_scripts_reject_bad_backend_options(
+    script: str, text: str, why: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    mod = _load(script)
+    with pytest.raises(SystemExit):
+        mod.main(["--backend-options", text])
+    err = capsys.readouterr().err
+    assert "--backend-options" in err and why in err, err
 
 
 def test_bench_search_bounds_prints_both_references(capsys: pytest.CaptureFixture[str]) -> None:
@@ -252,7 +260,5 @@ def test_bench_real_maps_takes_a_period_and_reasoner_options(
         assert mod.main([*args, "--backend-options", opts]) == 0
         lines = [ln for ln in capsys.readouterr().out.splitlines() if "aws_small_house" in ln]
         assert len(lines) == 2 and "steps [" in lines[1]  # the load line and one result line
-    with pytest.raises(SystemExit, match="JSON"):
-        mod.main([*args, "--backend-options", "{"])
     with pytest.raises(SystemExit, match="--t-h"):
         mod.main([*args[:-1], "0"])
