@@ -51,14 +51,32 @@ KNOWN_MAP = "known-map"
 SEARCH_ROWS = ("comres+prior", "comres-noprior", KNOWN_MAP, KNOWN)
 
 
-def _scenario(scale: str, map_seed: int, start_seed: int) -> tuple[Any, list[tuple[int, int]]]:
+def scenario(
+    scale: str, map_seed: int, start_seed: int, n_robots: int | None = None
+) -> tuple[Any, list[tuple[int, int]]]:
+    """The generated building and the entrance starts of one run (the scale's team size
+    unless ``n_robots`` is given)."""
     from comres.world.generator import SCALE_ROBOTS, generate_building
     from comres.world.sampling import sample_starts
 
     world = generate_building(scale, map_seed)
     rng = np.random.default_rng([map_seed, start_seed, 7])
-    starts = sample_starts(world, SCALE_ROBOTS[scale], rng, mode="entrance")
+    starts = sample_starts(world, n_robots or SCALE_ROBOTS[scale], rng, mode="entrance")
     return world, starts
+
+
+def search_target(
+    world: Any, starts: list[tuple[int, int]], map_seed: int, start_seed: int
+) -> tuple[tuple[int, int], np.ndarray]:
+    """The search's target and the region it is drawn from: the cells where the paper's prior,
+    grounded on the ground truth with the known corridor band, has weight >= 0.5."""
+    from comres.reasoning.prior import ground_prior
+    from comres.world.sampling import sample_target
+
+    g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
+    region = g.weights >= 0.5
+    rng = np.random.default_rng([map_seed, start_seed, 11])
+    return sample_target(world, rng, region=region, starts=starts), region
 
 
 def _run(job: dict[str, Any]) -> dict[str, Any]:
@@ -68,13 +86,11 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
     from comres.perception.view import ViewSwitches
     from comres.planners.base import RobotSpec, TaskSpec
     from comres.planners.registry import make_planner
-    from comres.reasoning.prior import ground_prior
     from comres.simulation.config import DEFAULT_MAX_STEPS
     from comres.simulation.episode import EpisodeConfig, run_episode
-    from comres.world.sampling import sample_target
 
     scale, m, s, name = job["scale"], job["map"], job["start"], job["planner"]
-    world, starts = _scenario(scale, m, s)
+    world, starts = scenario(scale, m, s)
     seed = 1000 * m + s
     max_steps = DEFAULT_MAX_STEPS[scale]
     if job["task"] == "explore":
@@ -88,10 +104,7 @@ def _run(job: dict[str, Any]) -> dict[str, Any]:
             planner = make_planner(name)
     else:
         task = TaskSpec(kind="search", prior=PAPER_PRIOR)
-        g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
-        rng = np.random.default_rng([m, s, 11])
-        region = g.weights >= 0.5
-        target = sample_target(world, rng, region=region, starts=starts)
+        target, region = search_target(world, starts, m, s)
         spec = RobotSpec() if job["fov"] is None else RobotSpec(fov=job["fov"])
         if name == KNOWN:
             planner = KnownTargetPlanner(world, target, sensor_range=spec.sensor_range)

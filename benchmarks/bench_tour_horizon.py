@@ -29,8 +29,8 @@ from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
+from bench_offline import PAPER_PRIOR, scenario, search_target  # benchmarks/ is on sys.path
 
-PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 DEFAULT_CASES = (
     "medium:4:explore:10,large:6:explore:10,small:2:explore:10,"
     "small:3:explore:10,small:4:explore:10,medium:3:explore:10,medium:2:explore:10,"
@@ -66,23 +66,17 @@ def _run(job: tuple[str, int, str, int, float, int, int]) -> dict[str, Any]:
     from comres.perception.view import ViewSwitches
     from comres.planners.base import TaskSpec
     from comres.planners.registry import make_planner
-    from comres.reasoning.prior import ground_prior
     from comres.simulation.config import DEFAULT_MAX_STEPS
     from comres.simulation.episode import EpisodeConfig, run_episode
-    from comres.world.generator import generate_building
-    from comres.world.sampling import sample_starts, sample_target
 
     scale, n, task, t_h, horizon, m, s = job
-    world = generate_building(scale, m)
-    starts = sample_starts(world, n, np.random.default_rng([m, s, 7]), mode="entrance")
+    world, starts = scenario(scale, m, s, n_robots=n)
     target = None
     view: Any = "full"
     spec = TaskSpec(kind="explore")
     if task == "search":  # bench_offline.py's search, the reasoner without the prior
         spec = TaskSpec(kind="search", prior=PAPER_PRIOR)
-        g = ground_prior(PAPER_PRIOR, world.ground_truth, starts, corridor_hint=world.corridor_rows)
-        rng = np.random.default_rng([m, s, 11])
-        target = sample_target(world, rng, region=g.weights >= 0.5, starts=starts)
+        target, _ = search_target(world, starts, m, s)
         view = ViewSwitches(vision=True, skeleton=True, prior=False, frontiers=False)
     planner = make_planner(
         "comres", backend="offline", view=view, backend_options={"tour_horizon": horizon}
