@@ -15,6 +15,7 @@ from comres.world.cells import OCCUPIED, UNKNOWN, Position
 __all__ = [
     "AUTO_TOUR_HORIZON",
     "JOINT_METHODS",
+    "PAPER_PERIOD",
     "VIA_LANES",
     "WAYPOINT_ORDERS",
     "Candidate",
@@ -42,6 +43,8 @@ WAYPOINT_ORDERS = ("chain", "distance")
 #: The tours' horizon (moves) of ``tour_horizon="auto"`` at the paper's period T_H = 50 and
 #: above, and for exploration teams of one or two robots at every period.
 AUTO_TOUR_HORIZON = 60.0
+#: The paper's coordination period T_H (steps): from it on, "auto" is AUTO_TOUR_HORIZON.
+PAPER_PERIOD = 50
 
 
 @dataclass(frozen=True)
@@ -99,7 +102,7 @@ class StructuralConfig:
         period T_H*)."""
         if not isinstance(self.tour_horizon, str):
             return float(self.tour_horizon)
-        if t_h >= 50 or (explore and n_robots < 3):
+        if t_h >= PAPER_PERIOD or (explore and n_robots < 3):
             return AUTO_TOUR_HORIZON
         return float(min(AUTO_TOUR_HORIZON, max(20, t_h + 10)))
 

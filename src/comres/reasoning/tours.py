@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-from comres.reasoning.structural_config import pairwise_geodesic, point_distances
+from comres.reasoning.structural_config import PAPER_PERIOD, pairwise_geodesic, point_distances
 
 if TYPE_CHECKING:
     from comres.reasoning.structural_config import Candidate, StructuralConfig
@@ -145,7 +145,7 @@ def plan_tours(
     # horizon must stay finite)
     # "auto" is resolved by the caller that knows the period (OfflineReasoner); called
     # directly, the horizon of the paper's period
-    horizon = cfg.horizon_for(50, len(robots)) or None
+    horizon = cfg.horizon_for(PAPER_PERIOD, len(robots)) or None
     limit = None if horizon is None else (round(horizon * _SCALE) + 0.5) / _SCALE
     d_rc = point_distances(grid, robots, cells, unknown_cost=cfg.unknown_cost, limit=limit)
     cc = pairwise_geodesic(grid, cells, unknown_cost=cfg.unknown_cost, limit=limit)
