@@ -147,11 +147,7 @@ def test_the_region_row_gives_the_reasoner_the_region_and_no_text() -> None:
 
 
 def test_bench_baselines_options_take_literals_and_bare_strings() -> None:
-    sys.path.insert(0, str(BENCH))  # the scripts import the shared _machine helper
-    try:
-        mod = _load("bench_baselines")
-    finally:
-        sys.path.remove(str(BENCH))
+    mod = _load("bench_baselines")
     got = mod._options(["aep-dvc:gain=area", "hungarian:costs='geodesic'", "aep-dvc:k=3"])
     assert got == {"aep-dvc": {"gain": "area", "k": 3}, "hungarian": {"costs": "geodesic"}}
     assert mod._options(["x:y={[1]: 2}"]) == {"x": {"y": "{[1]: 2}"}}  # no literal: a string
