@@ -39,7 +39,8 @@ from typing import Any
 import numpy as np
 from _cli import json_object  # benchmarks/ is on sys.path when run as a script
 
-PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+from comres.benchmark.protocols import PAPER_PRIOR
+
 BASELINES = ("hungarian", "racer", "aep-dvc")
 
 

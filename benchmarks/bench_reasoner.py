@@ -19,6 +19,7 @@ from typing import Any
 
 from _machine import machine_line  # benchmarks/ is on sys.path when run as a script
 
+from comres.benchmark.protocols import PAPER_PRIOR
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
 from comres.simulation.episode import EpisodeConfig, run_episode
@@ -27,7 +28,6 @@ from comres.world.mapfiles import load_map
 from comres.world.sampling import sample_starts
 
 MAPS = Path(__file__).resolve().parents[2] / "shared" / "maps"
-PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 
 #: name -> (map: scale name or map file under ../shared/maps, cell size, robots, task)
 CASES: dict[str, tuple[str, float, int, str]] = {
@@ -56,7 +56,7 @@ def _episode_inputs(case: str, max_steps: int) -> tuple[list[Any], str]:
     else:
         world = load_map(MAPS / where, cell_size=cell)
         starts = tuple(sample_starts(world, n, 0))
-    spec = TaskSpec(kind=task, prior=PRIOR if task == "search" else None)
+    spec = TaskSpec(kind=task, prior=PAPER_PRIOR if task == "search" else None)
     cfg = EpisodeConfig(task=spec, n_robots=n, seed=0, starts=starts, max_steps=max_steps)
     keep = _Keep()
     res = run_episode(world, make_planner("comres"), cfg, observer=keep)

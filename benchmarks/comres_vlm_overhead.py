@@ -11,6 +11,7 @@ import functools
 import statistics
 import time
 
+from comres.benchmark.protocols import PAPER_PRIOR
 from comres.planners.base import TaskSpec
 from comres.planners.comres_vlm import ComresPlanner
 from comres.planners.greedy import GreedyPlanner
@@ -19,8 +20,6 @@ from comres.reasoning.schema import format_answer
 from comres.reasoning.validate import validate_plan
 from comres.simulation.episode import EpisodeConfig, run_episode
 from comres.world.generator import generate_building
-
-PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 
 
 class _Grab:
@@ -46,7 +45,7 @@ def main() -> None:
     for scale in ("small", "medium", "large"):
         world = generate_building(scale, 0)
         grab = _Grab(50)
-        task = TaskSpec("explore", prior=PRIOR)
+        task = TaskSpec("explore", prior=PAPER_PRIOR)
         cfg = EpisodeConfig(task=task, seed=0, max_steps=51)
         run_episode(world, GreedyPlanner(), cfg, observer=grab)
         inp = grab.inp

@@ -20,6 +20,7 @@ import statistics
 import numpy as np
 
 from comres.benchmark.oracle import geodesic_steps
+from comres.benchmark.protocols import PAPER_PRIOR
 from comres.benchmark.scenarios import prior_region_mask
 from comres.planners.base import TaskSpec
 from comres.planners.registry import make_planner
@@ -38,9 +39,6 @@ PAPER = {  # Table I, RACER row: mean ± std steps
 }
 
 
-PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
-
-
 def prior_target(world: World, n_robots: int, seed: int, deep: float = 0.5) -> tuple[int, int]:
     """A target cell drawn uniformly from the region the paper's search prior names.
 
@@ -50,7 +48,7 @@ def prior_target(world: World, n_robots: int, seed: int, deep: float = 0.5) -> t
     itself keeps the far half; the reference's interested points all lie near the far end).
     """
     starts = default_starts(world, n_robots, min_gap=2.0)
-    region = prior_region_mask(world, PRIOR, starts)
+    region = prior_region_mask(world, PAPER_PRIOR, starts)
     depth = geodesic_steps(world.reachable, list(starts)).astype(np.float64)
     depth[~world.reachable] = np.nan
     deep_mask = np.nan_to_num(depth, nan=-1.0) >= deep * np.nanmax(depth)

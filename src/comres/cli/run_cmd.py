@@ -10,6 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from comres.benchmark.protocols import PAPER_PRIOR
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.cli.prior_check import prior_messages, target_in_prior, team, team_starts
@@ -25,7 +26,6 @@ from comres.world.world import World
 __all__ = ["load_world", "parse_cell", "register"]
 
 DEFAULT_PLANNER = "comres"
-DEFAULT_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 
 
 def parse_cell(text: str) -> tuple[int, int]:
@@ -130,7 +130,7 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--prior",
         default=None,
-        help=f"natural-language prior (Key Initial Information); 'paper' uses {DEFAULT_PRIOR!r}",
+        help=f"natural-language prior (Key Initial Information); 'paper' uses {PAPER_PRIOR!r}",
     )
     add_prior_file_arguments(p)
     p.add_argument("--seed", type=int, default=0)
@@ -301,7 +301,7 @@ def run(args: argparse.Namespace) -> int:
     if args.planner not in names:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
-    prior = DEFAULT_PRIOR if args.prior == "paper" else args.prior
+    prior = PAPER_PRIOR if args.prior == "paper" else args.prior
     regions = prior_regions_from_args(args)
     n: int = args.robots if args.robots is not None else (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:
