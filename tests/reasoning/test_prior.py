@@ -567,3 +567,50 @@ def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str]) -> None
         assert g.source == ("none" if not text.strip() else "rejected")
         assert g.warnings or not text.strip()
     assert ground_prior(text, GT, STARTS).weights.tobytes() == g.weights.tobytes()
+
+
+def test_a_corridor_near_rooms_is_the_stretch_of_corridor_alongside_them():
+    """ "The corridor near the X rooms" names the corridor; the rooms only say which part."""
+    w = grounded("in the corridor near the top rooms").weights
+    assert mean_in(w, slice(*CORR), slice(2, 74)) == 1.0  # top rooms line the whole corridor
+    assert mean_in(w, slice(17, 26), slice(2, 74)) == 0.0  # the rooms themselves are not it
+    far = grounded("the corridor beside the far rooms").weights
+    assert mean_in(far, slice(*CORR), slice(60, 80)) == 1.0
+    assert mean_in(far, slice(*CORR), slice(0, 20)) == 0.0  # the stretch near the start
+    assert mean_in(far, slice(34, 43), slice(62, 71)) == 0.0  # not the far rooms either
+    # a corridor that frames a depth is still no locator: the paper's prior is unchanged
+    assert (
+        mean_in(
+            grounded("deep in the corridor near the bottom rooms").weights,
+            slice(*CORR),
+            slice(60, 80),
+        )
+        == 0.0
+    )
+
+
+def test_nowhere_near_the_entrance_is_the_farther_half():
+    w = grounded("nowhere near the entrance").weights
+    assert np.array_equal(w, grounded("deep").weights)
+    # other things nowhere near are a plain "not near"
+    assert np.array_equal(
+        grounded("nowhere near the corridor").weights, grounded("not near the corridor").weights
+    )
+
+
+@pytest.mark.parametrize(
+    "text", ["deep in the corridor, close to the start", "at the far end, near the entrance"]
+)
+def test_a_comma_that_refines_a_depth_into_nothing_is_rejected(text: str) -> None:
+    g = grounded(text)
+    assert g.source == "rejected" and not g.informative
+    assert "do not overlap" in g.warnings[0] and "'or'" in g.warnings[0]
+
+
+def test_commas_of_a_list_and_overlapping_refinements_still_ground():
+    listed = grounded("near the entrance, in the middle or at the far end")
+    assert listed.source == "text"
+    refined = grounded("deep in the corridor, at the far end")  # far lies inside deep
+    assert refined.source == "text"
+    assert mean_in(refined.weights, slice(*CORR), slice(70, 80)) == 1.0
+    assert grounded("the top, the bottom and the left rooms").source == "text"

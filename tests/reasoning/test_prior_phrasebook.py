@@ -341,13 +341,12 @@ _MAPS = list(maps())
 
 #: phrasings the grammar reads otherwise on purpose (or cannot read), with the reason
 LIMITS = {
-    "nowhere near the entrance": "a fuzzy ramp: rooms at a third of the depth keep some weight",
     "the last room on the left of the corridor at the far end": (
         "the left of a horizontal corridor is its near end: empty, so rejected with a warning"
     ),
-    "in the corridor near the top rooms": "types list alternatives: the top rooms come too",
-    "near the entrance and at the far end of the corridor": "depths list alternatives",
-    "deep in the corridor, close to the start": "depths list alternatives",
+    "near the entrance and at the far end of the corridor": (
+        "'and' lists both ends, as 'the top and bottom rooms' lists both sides"
+    ),
     "in the last room": "read as the rooms at the far end",
 }
 

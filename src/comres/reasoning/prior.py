@@ -36,7 +36,10 @@ corridor). A corridor named only as the frame of a depth or relative phrase ("de
 corridor", "rooms along the corridor") does not restrict the region when the group names another
 type: "deep in the corridor and within the bottom rooms" is the bottom rooms far from the starts.
 Two items of one group that each name a type are alternatives ("the corridor and the bottom
-rooms"). A ruling-out verb, and a "not" that opens the prior before an "or", rule out every item
+rooms"). "The corridor near the top rooms" is the stretch of corridor alongside those rooms. An
+item after a comma that no "and" / "or" follows refines the ones before it: a depth there that
+leaves nothing of theirs ("deep in the corridor, close to the start") rejects the prior. A
+ruling-out verb, and a "not" that opens the prior before an "or", rule out every item
 they list; a trailing "but not ..." after an "or" list is every alternative's
 (docs/offline-reasoner.md, *Prior grounding*, has the whole list).
 
@@ -56,7 +59,7 @@ from typing import Any, Literal, cast
 import numpy as np
 
 from comres.reasoning.prior_files import check_region_entry, heatmap_field, heatmap_weights
-from comres.reasoning.prior_grammar import parse_groups, resolve_item
+from comres.reasoning.prior_grammar import Item, parse_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, type_field
 from comres.world.cells import Position
 
@@ -124,6 +127,11 @@ class GroundedPrior:
 
 def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
     """Fuzzy field of one pooled set of terms (see the module docstring)."""
+    where = [t[1:] for t in terms if t.startswith("@")]
+    if where:  # a corridor's locator: the stretch of the corridor alongside those rooms
+        own = _pool_field([t for t in terms if not t.startswith("@")], lay)
+        beside = lay.along[_pool_field(where, lay) >= 0.5]
+        return own * np.isin(lay.along, beside).astype(np.float32)
     base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
     quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
     sides = {t[2:] for t in terms if t.startswith("S:")}
@@ -198,6 +206,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             names.append(("not " if item.negated else "") + _describe(terms))
         if not pos_items and not negs:
             continue
+        clash = _depth_clash(group, lay)
+        if clash:
+            return None, [], [f"prior not understood: {clash}; using uniform weights"]
         f = _positive_field(pos_items, lay)
         for nt in negs:
             out = _pool_field(nt, lay)
@@ -219,6 +230,28 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         if name not in excluded and float(left_out.max()) >= 0.5:
             excluded[name] = _region(name, left_out, excluded=True)
     return weights, regions + list(excluded.values()), warnings
+
+
+def _depth_clash(group: list[Item], lay: Layout) -> str:
+    """Why a group's depths contradict each other ("" when they do not): an item that refines
+    the ones before it ("deep in the corridor, close to the start") names a depth that leaves
+    nothing of theirs."""
+    before: np.ndarray | None = None
+    words: list[str] = []
+    for item in group:
+        terms, problems = resolve_item(item)
+        depths = sorted({t[2:] for t in terms if t.startswith("D:")})
+        if item.negated or problems or not depths:
+            continue
+        mine = np.maximum.reduce([lay.depth_field(d) for d in depths])
+        if before is not None and item.refines and float((before * mine).max()) < 0.5:
+            return (
+                f"{' / '.join(words)!r} and, after a comma, {_describe(terms)!r} name depths "
+                "that do not overlap (say 'or' for either)"
+            )
+        before = mine if before is None else np.maximum(before, mine)
+        words.append(_describe(terms))
+    return ""
 
 
 def _positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
@@ -246,8 +279,11 @@ def _describe(terms: list[str]) -> str:
         "F:rel": "(by the corridor)",
         "D:near": "near the entrance",
         "D:far": "far end",
+        "F:alongside": "beside",
     }
-    return " ".join(words.get(t, t[2:].replace("deadends", "dead ends")) for t in terms)
+    return " ".join(
+        words.get(t.lstrip("@"), t.lstrip("@")[2:].replace("deadends", "dead ends")) for t in terms
+    )
 
 
 def _ground_structured(

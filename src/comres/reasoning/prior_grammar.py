@@ -71,6 +71,17 @@ _add(
     "where we came in|where they started|where the team started|where the team starts|"
     "front door|main entrance|lobby",
 )
+# "nowhere near the entrance" says more than "not near" it (a ramp that leaves the rooms at a
+# third of the depth half likely): the farther half
+_add(
+    ("D:deep",),
+    "|".join(
+        f"{lead} {the}{place}".replace("  ", " ")
+        for lead in ("nowhere near", "nowhere close to", "nowhere near to")
+        for the in ("", "the ")
+        for place in [" ".join(k) for k, v in _PHRASES.items() if v == ("L:entrance",)]
+    ),
+)
 _add(
     ("T:corridor",),
     "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
@@ -184,12 +195,15 @@ def _strip_subject(words: list[str]) -> list[str]:
 @dataclass
 class Item:
     """One "and" item: its symbols, whether it is negated and its words; ``exception`` marks
-    a negated item brought in by "except" or "but not"."""
+    a negated item brought in by "except" or "but not", ``refines`` one after a comma that
+    no "and" / "or" follows ("deep in the corridor, close to the start": a second description
+    of the same place, not a list)."""
 
     negated: bool
     symbols: list[str]
     text: str
     exception: bool = False
+    refines: bool = False
 
 
 _NEG = ("N:not", "N:bare")
@@ -223,10 +237,11 @@ def _split(symbols: list[str]) -> list[list[Item]]:
     neg_next = False  # the next item is negated (after "except", inside a scope)
     exception = False  # ... and is an exception, shared by every alternative
     after_but = False
+    refines = False  # the next item follows a comma that no "and" / "or" follows
     scope = ""  # "avoid" (a ruling-out verb) or "neither" (a leading plain "not" before "or")
 
     def flush() -> None:
-        nonlocal cur, neg_next, exception, after_but
+        nonlocal cur, neg_next, exception, after_but, refines
         if cur:
             neg = neg_next
             syms = []
@@ -236,9 +251,9 @@ def _split(symbols: list[str]) -> list[list[Item]]:
                 else:
                     syms.append(sym)
             exc = neg and (exception or (after_but and cur[0] in _NEG))
-            groups[-1].append(Item(neg, syms, " ".join(cur), exc))
+            groups[-1].append(Item(neg, syms, " ".join(cur), exc, refines))
         cur = []
-        neg_next = exception = after_but = False
+        neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
         opens_neither = not groups[0] and len(groups) == 1 and cur[:1] == ["N:bare"]
@@ -257,6 +272,7 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
             scope = ""
+            refines = s == "C:andc" and not goes_on[k]
         elif s == "C:but":
             flush()
             scope = ""
@@ -292,11 +308,35 @@ def _split(symbols: list[str]) -> list[list[Item]]:
     return [head + g + tail for g in groups]
 
 
+def _locator(syms: list[str]) -> int | None:
+    """Where a corridor's locator starts: "the corridor near / beside the top rooms" names the
+    corridor, and the rooms after "near" only say which part of it (the index of that
+    "near"; None when the item has no such phrase)."""
+    first = next((k for k, s in enumerate(syms) if s.startswith("T:")), None)
+    if first is None or syms[first] != "T:corridor":
+        return None
+    if first and syms[first - 1].startswith(("D:", "L:", "P:")):
+        return None  # "deep in the corridor", "rooms along the corridor": the corridor frames
+    for k in range(first + 1, len(syms) - 1):
+        if syms[k] in ("P:near", "P:beside"):
+            rest = syms[k + 1 :]
+            head = [x for x in rest if not x.startswith(("S:", "D:"))]
+            return k if head[:1] == ["T:rooms"] else None
+    return None
+
+
 def resolve_item(item: Item) -> tuple[list[str], list[str]]:
-    """Turn an item's symbols into terms; return (terms, problems)."""
-    terms: list[str] = []
+    """Turn an item's symbols into terms; return (terms, problems). A corridor's locator
+    ("the corridor near the top rooms") comes last, as ``F:alongside`` and its own terms
+    prefixed with ``@``."""
     problems = [s[1:] for s in item.symbols if s.startswith("?")]
     syms = [s for s in item.symbols if not s.startswith("?")]
+    cut = _locator(syms)
+    if cut is not None:
+        own, _ = resolve_item(Item(item.negated, syms[:cut], item.text))
+        where, _ = resolve_item(Item(False, syms[cut + 1 :], item.text))
+        return own + ["F:alongside"] + ["@" + t for t in where], problems
+    terms: list[str] = []
     for k, s in enumerate(syms):
         prev = syms[k - 1] if k else ""
         nxt = syms[k + 1] if k + 1 < len(syms) else ""
