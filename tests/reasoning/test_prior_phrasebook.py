@@ -168,6 +168,7 @@ CORR = ("corr",)
 ANY = None
 DEEP = dict(dmin=0.62)  # ramp 0.4..0.6
 NEAR = dict(dmax=0.15)  # 1 - ramp 0.2..0.4
+FRONT = dict(dmax=0.38)  # 1 - ramp 0.4..0.6: the nearer half
 FAR = dict(dmin=0.85)  # ramp 0.7..0.85 (rooms straddle it; judged loosely)
 MID_LO, MID_HI = 0.38, 0.62
 LEFT = dict(amax=0.42)
@@ -233,6 +234,18 @@ CASES = [
     ("not far from the start", E(ANY, **NEAR), "same"),
     ("in the rooms near the lobby", E(ROOMS, **NEAR), "same"),
     ("far from the entrance", E(ANY, dmin=0.45), "same"),
+    # one side of the middle, "between" two depths, a count of rooms from the entrance
+    ("beyond the middle of the corridor", E(CORR, **DEEP), "same"),
+    ("past the halfway point", E(ANY, **DEEP), "same"),
+    ("more than halfway down the hall", E(CORR, **DEEP), "same"),
+    ("in the northern offices past the middle", E(ROOMS, "A", **DEEP), None),
+    ("between the middle and the end of the corridor", E(CORR, **DEEP), "same"),
+    ("before the middle", E(ANY, **FRONT), "same"),
+    ("in the rooms before the middle of the corridor", E(ROOMS, **FRONT), "same"),
+    ("between the entrance and the middle", E(ANY, **FRONT), "same"),
+    ("the bottom rooms up to the middle", E(ROOMS, "B", **FRONT), None),
+    ("in the first few rooms", E(ROOMS, **NEAR), "same"),
+    ("the far rooms on either side", E(ROOMS, **DEEP), "same"),
     ("nowhere near the entrance", E(ANY, **DEEP), "same"),
     ("right at the far end of the corridor", E(CORR, **FAR), "same"),
     ("the bottom rooms deep along the corridor", E(ROOMS, "B", **DEEP), None),
@@ -297,6 +310,7 @@ MUST_REJECT = [
     "in the top rooms but not in the top rooms",
     "near the entrance and at the far end of the corridor",
     "deep in the corridor, close to the start",
+    "before the middle, near the far end",
     "I have no idea",
     "on the robots' left",
     "in the last room",

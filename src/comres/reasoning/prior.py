@@ -279,6 +279,7 @@ def _describe(terms: list[str]) -> str:
         "F:rel": "(by the corridor)",
         "D:near": "near the entrance",
         "D:far": "far end",
+        "D:front": "nearer half",
         "F:alongside": "beside",
     }
     return " ".join(

@@ -49,6 +49,8 @@ _add(
 )
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
+# "the far rooms on either side": no side; "either side of the corridor" is P:beside (above)
+_add((), "either side|both sides|each side|either sides")
 _add(
     ("D:deep",),
     "deep|deeper|deepest|deep inside|far|farther|further|back|rear|"
@@ -61,7 +63,44 @@ _add(
 )
 _add(("D:far", "D:near"), "either end|both ends|each end|either ends")
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
-_add(("D:near",), "first half|front half")
+_add(("D:near",), "first half|front half|first few|first couple of|first couple")
+
+
+def _add_around_middle(symbols: tuple[str, ...], leads: str) -> None:
+    """ "past the middle", "before the halfway point", ...: one side of the middle."""
+    middles = "middle|center|centre|halfway point|half way point|midpoint|halfway mark"
+    _add(
+        symbols,
+        "|".join(
+            f"{lead} {the}{m}"
+            for lead in leads.split("|")
+            for the in ("", "the ")
+            for m in middles.split("|")
+        ),
+    )
+
+
+# the farther and the nearer half: "beyond the middle of the corridor", "before the middle"
+_add_around_middle(("D:deep",), "past|beyond|after|further than|farther than|deeper than")
+_add(("D:deep",), "past halfway|beyond halfway|more than halfway|over halfway")
+_add_around_middle(("D:front",), "before|short of|not as far as|nearer than|closer than|up to")
+_add(("D:front",), "nearer half|near half|closer half|less than halfway|not halfway")
+_add(
+    ("D:front",),
+    "|".join(
+        f"between the {a} and the {m}"
+        for a in ("entrance", "start", "entry", "beginning", "lobby")
+        for m in ("middle", "center", "centre", "halfway point", "midpoint")
+    ),
+)
+_add(
+    ("D:deep",),
+    "|".join(
+        f"between the {m} and the {e}"
+        for m in ("middle", "center", "centre", "halfway point", "midpoint")
+        for e in ("end", "far end", "back", "other end")
+    ),
+)
 _add(
     ("L:entrance",),
     "entrance|entry|entryway|start|starting point|start point|starting position|"

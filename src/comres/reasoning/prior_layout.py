@@ -96,10 +96,13 @@ class Layout:
         return out
 
     def depth_field(self, word: str) -> np.ndarray:
-        """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance)."""
+        """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance),
+        front (the nearer half, "before the middle")."""
         d = self.depth
         if word == "deep":  # the farther half: membership 0.5 at half the depth
             return ramp(d, 0.4, 0.6)
+        if word == "front":
+            return 1.0 - ramp(d, 0.4, 0.6)
         if word == "far":
             return ramp(d, 0.7, 0.85)
         if word == "mid":
