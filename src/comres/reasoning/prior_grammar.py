@@ -45,7 +45,7 @@ _add(
 _add(
     ("P:near",),
     "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|"
-    "right near|right beside",
+    "right near|right beside|against|up against",
 )
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
@@ -63,7 +63,8 @@ _add(
 )
 _add(("D:far", "D:near"), "either end|both ends|each end|either ends")
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
-_add(("D:near",), "first half|front half|first few|first couple of|first couple")
+_add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
+_add(("D:far",), "last few|last couple of|last couple|last ones")
 
 
 def _add_around_middle(symbols: tuple[str, ...], leads: str) -> None:
@@ -154,7 +155,7 @@ _add(("C:then",), "then|and then|then again|after that|afterwards|next")
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
-_add(("?ordinal",), "first room|first door|first office|first rooms|first doors")
+_add(("?ordinal",), "first room|first door|first office|first rooms|first doors|first one")
 _add(
     ("?egocentric",),
     "robots left|robot left|your left|my left|our left|their left|robots right|robot right|"
@@ -170,7 +171,7 @@ _FILLER_TEXT = (
     "those these search look check explore go for first please should could can may might "
     "will would we you i think believe expect guess building map environment space place "
     "spot location wing wings all any whole entire either some among robots robot let us "
-    "start from anywhere everywhere quadrant quadrants"
+    "start from anywhere everywhere quadrant quadrants wall walls"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
