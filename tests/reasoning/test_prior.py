@@ -614,3 +614,26 @@ def test_commas_of_a_list_and_overlapping_refinements_still_ground():
     assert refined.source == "text"
     assert mean_in(refined.weights, slice(*CORR), slice(70, 80)) == 1.0
     assert grounded("the top, the bottom and the left rooms").source == "text"
+
+
+def test_the_left_of_a_left_right_corridor_is_on_the_walkers_left():
+    """Walking down the corridor from the starts: east from the west end (left = top), west
+    from the east end (left = bottom); from the middle no hand is defined."""
+    top, bottom = slice(17, 26), slice(34, 43)
+    w = grounded("the rooms on the left of the corridor").weights
+    assert mean_in(w, top, slice(2, 74)) == 1.0 and mean_in(w, bottom, slice(2, 74)) == 0.0
+    east_end = ground_prior("the rooms on the left of the corridor", GT, [(29, 77), (31, 77)])
+    assert mean_in(east_end.weights, bottom, slice(2, 74)) == 1.0
+    assert mean_in(east_end.weights, top, slice(2, 74)) == 0.0
+    middle = ground_prior("the rooms on the left of the corridor", GT, [(29, 40), (31, 40)])
+    assert middle.source == "rejected" and "empty region" in middle.warnings[0]
+    # compass words stay compass words, and across a vertical corridor a hand is a side
+    assert mean_in(grounded("west of the corridor").weights, top, slice(40, 74)) == 0.0
+    vertical = ground_prior(
+        "the rooms on the right of the corridor", GT.T.copy(), [(2, 29), (2, 31)]
+    )
+    assert mean_in(vertical.weights, slice(2, 74), bottom) == 1.0  # east of the vertical band
+    lay = grounded("left of the corridor").layout
+    assert lay is not None
+    with pytest.raises(ValueError, match="hand"):
+        lay.hand_side("up")

@@ -262,7 +262,10 @@ CASES = [
     ),
     ("deep in the corridor, in one of the lower rooms", E(ROOMS, "B", **DEEP), None),
     ("in the far south-east", E(ROOMS, "B", **RIGHT), None),
-    ("the last room on the left of the corridor at the far end", E(ROOMS, "A", dmin=0.75), None),
+    # a hand: walking down a left-right corridor from the starts, its left is the top; across
+    # the transposed (vertical) corridor, left is the west, side A as well
+    ("the last room on the left of the corridor at the far end", E(ROOMS, "A", dmin=0.75), "same"),
+    ("the rooms on the right side of the hallway", E(ROOMS, "B"), "same"),
     ("upper rooms near the far end", E(ROOMS, "A", dmin=0.75), None),
     ("near the end of the corridor, on the south side", E(ANY, "B", **FAR), None),
     # --- negation / exception
@@ -362,9 +365,6 @@ _MAPS = list(maps())
 
 #: phrasings the grammar reads otherwise on purpose (or cannot read), with the reason
 LIMITS = {
-    "the last room on the left of the corridor at the far end": (
-        "the left of a horizontal corridor is its near end: empty, so rejected with a warning"
-    ),
     "near the entrance and at the far end of the corridor": (
         "'and' lists both ends, as 'the top and bottom rooms' lists both sides"
     ),

@@ -15,7 +15,9 @@ width) or, while the map is still unknown, from geometry (the corridor runs towa
 grid border). *Depth* is the distance along that axis from the starts, scaled to ``[0, 1]`` by
 the farthest grid border (both directions count, so starts in the middle make both ends deep).
 Rooms are everything off the band; sides across the axis mean "beyond the band on that side"
-(half of the band for the corridor itself), sides along the axis mean that half of the grid.
+(half of the band for the corridor itself), sides along the axis mean that half of the grid;
+"left" and "right" *of the corridor* are the walker's hands going down it from the starts
+where the corridor runs left-right (``Layout.hand_side``).
 
 Grammar (case-insensitive, punctuation ignored; a leading subject such as "the red mug is" is
 skipped)::
@@ -132,6 +134,12 @@ def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
         own = _pool_field([t for t in terms if not t.startswith("@")], lay)
         beside = lay.along[_pool_field(where, lay) >= 0.5]
         return own * np.isin(lay.along, beside).astype(np.float32)
+    hands = [t for t in terms if t.startswith("H:")]
+    if hands:  # "on the left of the corridor": the side on that hand, walking down it
+        on_hand = [lay.hand_side(t[2:]) for t in hands]
+        if None in on_hand:
+            return np.zeros(lay.shape, np.float32)
+        terms = [t for t in terms if not t.startswith("H:")] + [f"S:{x}" for x in on_hand]
     base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
     quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
     sides = {t[2:] for t in terms if t.startswith("S:")}

@@ -33,8 +33,11 @@ _add(("S:bottom", "S:right"), "southeast|south east|southeastern")
 _add(("S:bottom", "S:left"), "southwest|south west|southwestern")
 _add(("S:top", "P:rel"), "above|over|north of")
 _add(("S:bottom", "P:rel"), "below|beneath|under|underneath|south of")
-_add(("S:left", "P:rel"), "west of|left of")
-_add(("S:right", "P:rel"), "east of|right of")
+_add(("S:left", "P:rel"), "west of")
+_add(("S:right", "P:rel"), "east of")
+# a hand, not a compass side: "on the left of the corridor" (see resolve_item)
+_add(("S:left", "P:hand"), "left of|left side of|left hand side of|lefthand side of")
+_add(("S:right", "P:hand"), "right of|right side of|right hand side of|righthand side of")
 _add(("P:rel",), "along|alongside|opposite")
 # next to something: of the corridor, the rooms by it (not the corridor); otherwise near it
 _add(
@@ -391,6 +394,10 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
             terms += ["F:rel", "T:rooms"]  # beside the corridor: the rooms by it
         elif s == "T:corridor" and prev.startswith("P:"):
             terms.append("F:rel")
+        elif (
+            s in ("S:left", "S:right") and nxt == "P:hand" and syms[k + 2 : k + 3] == ["T:corridor"]
+        ):
+            terms.append("H:" + s[2:])  # the corridor's left: the layout says which side that is
         elif s.startswith(("S:", "D:", "T:")):
             terms.append(s)
     if not any(t.startswith(("S:", "D:", "T:", "F:")) for t in terms) and not problems:

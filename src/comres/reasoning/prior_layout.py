@@ -111,6 +111,26 @@ class Layout:
             return 1.0 - ramp(d, 0.2, 0.4)
         raise ValueError(f"unknown depth word {word!r}")
 
+    def hand_side(self, hand: str) -> str | None:
+        """The side (top, bottom, left, right) on the ``hand`` ("left" / "right") of someone
+        walking down the corridor from the starts. Across a vertical corridor left and right
+        are sides already; along a horizontal one the walker faces the far end, and with the
+        starts in the middle third of the corridor, where both ends are deep, there is no
+        answer (None)."""
+        if hand not in ("left", "right"):
+            raise ValueError(f"unknown hand {hand!r}")
+        if self.axis == "vertical":
+            return hand
+        near_end = min(self.origin, self.length - 1 - self.origin)
+        if near_end > self.length / 3:
+            return None
+        east = self.origin < (self.length - 1) / 2  # walking towards higher columns
+        return (
+            ("top" if hand == "left" else "bottom")
+            if east
+            else ("bottom" if hand == "left" else "top")
+        )
+
     def side_field(self, side: str, *, in_corridor: bool = False) -> np.ndarray:
         """Membership of a side; across the axis: beyond the band (its half when
         ``in_corridor``); along the axis: that half of the grid."""
