@@ -289,6 +289,8 @@ def _describe(terms: list[str]) -> str:
         "D:far": "far end",
         "D:front": "nearer half",
         "F:alongside": "beside",
+        "H:left": "on the left walking down the corridor",
+        "H:right": "on the right walking down the corridor",
     }
     return " ".join(
         words.get(t.lstrip("@"), t.lstrip("@")[2:].replace("deadends", "dead ends")) for t in terms
