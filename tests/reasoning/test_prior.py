@@ -626,7 +626,8 @@ def test_the_left_of_a_left_right_corridor_is_on_the_walkers_left():
     assert mean_in(east_end.weights, bottom, slice(2, 74)) == 1.0
     assert mean_in(east_end.weights, top, slice(2, 74)) == 0.0
     middle = ground_prior("the rooms on the left of the corridor", GT, [(29, 40), (31, 40)])
-    assert middle.source == "rejected" and "empty region" in middle.warnings[0]
+    assert middle.source == "rejected" and "middle third" in middle.warnings[0]
+    assert "top or bottom" in middle.warnings[0]
     # compass words stay compass words, and across a vertical corridor a hand is a side
     assert mean_in(grounded("west of the corridor").weights, top, slice(40, 74)) == 0.0
     vertical = ground_prior(

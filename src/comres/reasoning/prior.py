@@ -207,6 +207,18 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                     )
                 warnings.append(f"cannot ground {what!r}; that part is ignored (wider region)")
                 continue
+            hands = [t[2:] for t in terms if t.startswith("H:")]
+            if any(lay.hand_side(h) is None for h in hands):
+                return (
+                    None,
+                    [],
+                    [
+                        f"prior not understood: the {hands[0]} of the corridor is not defined "
+                        "with the robots starting in its middle third (either way is 'down "
+                        f"the corridor'); name a side ({' or '.join(lay.perpendicular_sides)}) "
+                        "instead; using uniform weights"
+                    ],
+                )
             if item.negated:
                 negs.append(terms)
             else:
