@@ -258,3 +258,23 @@ def test_bench_real_maps_takes_a_period_and_reasoner_options(
         assert len(lines) == 2 and "steps [" in lines[1]  # the load line and one result line
     with pytest.raises(SystemExit, match="--t-h"):
         mod.main([*args[:-1], "0"])
+
+
+def test_bench_prior_phrasings_pairs_every_wording_with_the_papers(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    mod = _load("bench_prior_phrasings")
+    out = tmp_path / "rows.json"
+    args = ["--scales", "small", "--maps", "1", "--starts", "1", "--out", str(out)]
+    assert mod.main([*args, "--priors", "reordered|the object is red|no prior"]) == 0
+    text = capsys.readouterr().out
+    rows = json.loads(out.read_text())
+    # the paper's wording is always run: it is what the others are paired with
+    assert [r["prior"] for r in rows] == ["paper", "reordered", "the object is red", "no prior"]
+    assert "covers 100% of the region, 100% of it inside" in text  # the paper's own region
+    assert "[rejected]" in text and "[no prior]" in text
+    paper = next(r for r in rows if r["prior"] == "paper")
+    assert paper["ok"] and paper["grounding"] == [1.0, 1.0]
+    assert next(r for r in rows if r["prior"] == "no prior")["text"] == ""
+    with pytest.raises(SystemExit, match="--scales"):
+        mod.main(["--scales", "tiny"])
