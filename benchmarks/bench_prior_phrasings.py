@@ -10,7 +10,7 @@ wrong one. The reasoner without a prior is the reference a prior must beat.
 Printed per scale and prior: the mean ± std steps until the target is seen, the paired
 difference per episode to the paper's wording (mean ± standard error), and how the prior
 grounds on the ground truth with the known corridor band (the mean share of the target region
-it covers and of its own region that lies in the target region, or "rejected"). The reasoner
+it covers and of its own free cells that lie in the target region, or "rejected"). The reasoner
 grounds the prior on its own map at every call, so the search can differ where these shares
 agree.
 
@@ -50,10 +50,11 @@ PRIORS: dict[str, str] = {
 
 def grounding(
     text: str, world: Any, starts: list[tuple[int, int]], region: np.ndarray
-) -> tuple[float, float] | None:
+) -> tuple[float, float | None] | None:
     """How ``text`` grounds on the ground truth (with the known corridor band) against the
     target region: the share of the region's cells it covers and the share of its own free
-    cells that lie in the region (weights >= 0.5); None when it is rejected (uniform)."""
+    cells that lie in the region (weights >= 0.5; None when it names no free cell); None when
+    it is rejected (uniform)."""
     from comres.reasoning.prior import ground_prior
 
     g = ground_prior(text, world.ground_truth, starts, corridor_hint=world.corridor_rows)
@@ -62,7 +63,8 @@ def grounding(
     free = world.ground_truth == 0
     mine = (g.weights >= 0.5) & free
     inside = int((region & mine).sum())
-    return inside / max(1, int((region & free).sum())), inside / max(1, int(mine.sum()))
+    own = int(mine.sum())  # 0 where the words name no free cell of this building
+    return inside / max(1, int((region & free).sum())), inside / own if own else None
 
 
 def _run(job: tuple[str, str, int, int]) -> dict[str, Any]:
@@ -153,8 +155,13 @@ def main(argv: list[str] | None = None) -> int:
             elif not g:
                 how = "rejected"
             else:
-                cover, inside = np.mean(g, axis=0)
-                how = f"covers {100 * cover:.0f}% of the region, {100 * inside:.0f}% of it inside"
+                cover = np.mean([c for c, _ in g])
+                own = [x for _, x in g if x is not None]
+                how = f"covers {100 * cover:.0f}% of the region"
+                if own:
+                    how += f", {100 * np.mean(own):.0f}% of it inside"
+                if len(own) < len(g):
+                    how += f"; names no free cell in {len(g) - len(own)} runs"
                 if len(g) < len(mine):
                     how += f"; rejected in {len(mine) - len(g)} runs"
             print(
