@@ -17,7 +17,8 @@ agree.
 Usage::
 
     python benchmarks/bench_prior_phrasings.py [--scales small,medium,large] [--maps 10]
-        [--starts 3] [--first-map 0] [--jobs 2] [--priors "text|text|..."] [--out rows.json]
+        [--starts 3] [--first-map 0] [--jobs 2] [--priors "text|text|..."]
+        [--backend-options JSON] [--out rows.json]
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
-from bench_offline import PAPER_PRIOR, scenario, search_target  # benchmarks/ is on sys.path
+from _cli import json_object  # benchmarks/ is on sys.path when run as a script
+from bench_offline import PAPER_PRIOR, scenario, search_target
 
 #: Name -> prior; "" is the reasoner without a prior (view ``vision+skeleton``).
 PRIORS: dict[str, str] = {
@@ -67,19 +69,19 @@ def grounding(
     return inside / max(1, int((region & free).sum())), inside / own if own else None
 
 
-def _run(job: tuple[str, str, int, int]) -> dict[str, Any]:
+def _run(job: tuple[str, str, int, int, dict[str, Any]]) -> dict[str, Any]:
     from comres.perception.view import ViewSwitches
     from comres.planners.base import TaskSpec
     from comres.planners.registry import make_planner
     from comres.simulation.config import DEFAULT_MAX_STEPS
     from comres.simulation.episode import EpisodeConfig, run_episode
 
-    scale, name, m, s = job
+    scale, name, m, s, bopts = job
     text = PRIORS.get(name, name)
     world, starts = scenario(scale, m, s)
     target, region = search_target(world, starts, m, s)
     view = ViewSwitches(vision=True, skeleton=True, prior=bool(text), frontiers=False)
-    planner = make_planner("comres", backend="offline", view=view)
+    planner = make_planner("comres", backend="offline", view=view, backend_options=bopts)
     cfg = EpisodeConfig(
         task=TaskSpec(kind="search", prior=text or None),
         starts=tuple(starts),
@@ -112,6 +114,12 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="'|'-separated names of the built-in priors or texts (default: all built-in)",
     )
+    ap.add_argument(
+        "--backend-options",
+        type=json_object,
+        default={},
+        help="JSON object of offline-reasoner options for every row",
+    )
     ap.add_argument("--out", default=None, help="write every episode row as JSON")
     args = ap.parse_args(argv)
     if args.first_map < 0 or args.maps < 1 or args.starts < 1:
@@ -134,7 +142,7 @@ def main(argv: list[str] | None = None) -> int:
     rows: list[dict[str, Any]] = []
     print(f"# maps {runs[0][0]}..{runs[-1][0]} x {args.starts} starts, {len(runs)} runs per row")
     for scale in scales:
-        jobs = [(scale, n, m, s) for n in names for m, s in runs]
+        jobs = [(scale, n, m, s, args.backend_options) for n in names for m, s in runs]
         if args.jobs > 1:
             with ProcessPoolExecutor(args.jobs) as pool:
                 got = list(pool.map(_run, jobs, chunksize=2))

@@ -96,7 +96,9 @@ def test_bench_offline_runs_a_held_out_map_set(tmp_path: Path) -> None:
         mod.main([*args, "--first-map", "-1"])
 
 
-@pytest.mark.parametrize("script", ["bench_offline", "bench_real_maps", "bench_search_bounds"])
+@pytest.mark.parametrize(
+    "script", ["bench_offline", "bench_real_maps", "bench_search_bounds", "bench_prior_phrasings"]
+)
 @pytest.mark.parametrize(("text", "why"), [("{", "not JSON"), ("[1]", "must be a JSON object")])
 def test_the_scripts_reject_bad_backend_options(
     script: str, text: str, why: str, capsys: pytest.CaptureFixture[str]
