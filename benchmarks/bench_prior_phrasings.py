@@ -24,13 +24,11 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import time
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
-from _cli import json_object  # benchmarks/ is on sys.path when run as a script
+from _cli import finish, json_object, paired_se, run_jobs  # benchmarks/ is on sys.path
 from bench_offline import PAPER_PRIOR, scenario, search_target
 
 #: Name -> prior; "" is the reasoner without a prior (view ``vision+skeleton``).
@@ -143,11 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"# maps {runs[0][0]}..{runs[-1][0]} x {args.starts} starts, {len(runs)} runs per row")
     for scale in scales:
         jobs = [(scale, n, m, s, args.backend_options) for n in names for m, s in runs]
-        if args.jobs > 1:
-            with ProcessPoolExecutor(args.jobs) as pool:
-                got = list(pool.map(_run, jobs, chunksize=2))
-        else:
-            got = [_run(j) for j in jobs]
+        got = run_jobs(_run, jobs, args.jobs)
         rows += got
         steps = {(r["prior"], r["map"], r["start"]): r["steps"] for r in got}
         ref = np.array([steps[("paper", m, s)] for m, s in runs], float)
@@ -156,7 +150,7 @@ def main(argv: list[str] | None = None) -> int:
             mine = [r for r in got if r["prior"] == n]
             a = np.array([steps[(n, m, s)] for m, s in runs], float)
             d = a - ref
-            se = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else float("nan")
+            se = paired_se(d)
             g = [r["grounding"] for r in mine if r["grounding"] is not None]
             if not PRIORS.get(n, n):
                 how = "no prior"
@@ -177,11 +171,7 @@ def main(argv: list[str] | None = None) -> int:
                 f"  censored {sum(not r['ok'] for r in mine)}  [{how}]",
                 flush=True,
             )
-    print(f"# {len(rows)} episodes, {time.perf_counter() - t0:.0f} s")
-    if args.out:
-        with open(args.out, "w") as fh:
-            json.dump(rows, fh)
-    return 0
+    return finish(rows, t0, args.out)
 
 
 if __name__ == "__main__":

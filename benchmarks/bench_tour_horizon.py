@@ -23,13 +23,12 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import time
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
-from bench_offline import PAPER_PRIOR, scenario, search_target  # benchmarks/ is on sys.path
+from _cli import finish, paired_se, run_jobs  # benchmarks/ is on sys.path
+from bench_offline import PAPER_PRIOR, scenario, search_target
 
 DEFAULT_CASES = (
     "medium:4:explore:10,large:6:explore:10,small:2:explore:10,"
@@ -123,17 +122,13 @@ def main(argv: list[str] | None = None) -> int:
     for scale, n, task, t_h in cases:
         short = short_horizon(t_h)
         jobs = [(scale, n, task, t_h, h, m, s) for m, s in scenarios for h in (LONG, short)]
-        if args.jobs > 1:
-            with ProcessPoolExecutor(args.jobs) as pool:
-                got = list(pool.map(_run, jobs, chunksize=2))
-        else:
-            got = [_run(j) for j in jobs]
+        got = run_jobs(_run, jobs, args.jobs)
         rows += got
         steps = {(r["horizon"], r["map"], r["start"]): r["steps"] for r in got}
         a = np.array([steps[(LONG, m, s)] for m, s in scenarios], float)
         b = np.array([steps[(short, m, s)] for m, s in scenarios], float)
         d = b - a
-        se = d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else float("nan")
+        se = paired_se(d)
         auto = StructuralConfig().horizon_for(t_h, n, explore=task == "explore")
         print(
             f"{scale:6s} {n} robots {task:7s} T_H {t_h:3d}: horizon 60 {a.mean():6.1f}, "
@@ -142,11 +137,7 @@ def main(argv: list[str] | None = None) -> int:
             f"; auto picks {auto:g}",
             flush=True,
         )
-    print(f"# {len(rows)} episodes, {time.perf_counter() - t0:.0f} s")
-    if args.out:
-        with open(args.out, "w") as fh:
-            json.dump(rows, fh)
-    return 0
+    return finish(rows, t0, args.out)
 
 
 if __name__ == "__main__":
