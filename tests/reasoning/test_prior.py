@@ -553,12 +553,22 @@ _WORDS = sorted(
 )
 
 
+#: The building as given, transposed (a vertical corridor) and with the team in the middle of
+#: the corridor (both ends deep, no hand defined).
+_FRAMES = {
+    "given": (GT, STARTS),
+    "transposed": (GT.T.copy(), [(c, r) for r, c in STARTS]),
+    "middle": (GT, [(29, 40), (31, 40)]),
+}
+
+
 @settings(max_examples=300, deadline=None)
-@given(st.lists(st.sampled_from(_WORDS), min_size=0, max_size=12))
-def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str]) -> None:
+@given(st.lists(st.sampled_from(_WORDS), min_size=0, max_size=12), st.sampled_from(sorted(_FRAMES)))
+def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str], frame: str) -> None:
     text = " ".join(words)
-    g = ground_prior(text, GT, STARTS)
-    assert g.weights.shape == (H, W) and g.weights.dtype == np.float32
+    grid, starts = _FRAMES[frame]
+    g = ground_prior(text, grid, starts)
+    assert g.weights.shape == grid.shape and g.weights.dtype == np.float32
     assert float(g.weights.min()) >= 0.0 and float(g.weights.max()) <= 1.0
     if g.informative:
         assert float(g.weights.max()) >= 0.5 and g.regions  # a real region, named
@@ -566,7 +576,7 @@ def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str]) -> None
     elif g.source != "text":  # "text" here: understood, and it covers everything
         assert g.source == ("none" if not text.strip() else "rejected")
         assert g.warnings or not text.strip()
-    assert ground_prior(text, GT, STARTS).weights.tobytes() == g.weights.tobytes()
+    assert ground_prior(text, grid, starts).weights.tobytes() == g.weights.tobytes()
 
 
 def test_a_corridor_near_rooms_is_the_stretch_of_corridor_alongside_them():
