@@ -588,6 +588,14 @@ def test_a_corridor_near_rooms_is_the_stretch_of_corridor_alongside_them():
     assert mean_in(far, slice(*CORR), slice(60, 80)) == 1.0
     assert mean_in(far, slice(*CORR), slice(0, 20)) == 0.0  # the stretch near the start
     assert mean_in(far, slice(34, 43), slice(62, 71)) == 0.0  # not the far rooms either
+    # the locator is its corridor's, whichever way round the alternatives come
+    for text in (
+        "the bottom rooms and the corridor near the far rooms",
+        "the corridor near the far rooms and the bottom rooms",
+    ):
+        both = grounded(text).weights
+        assert mean_in(both, slice(34, 43), slice(2, 11)) == 1.0, text  # every bottom room
+        assert mean_in(both, slice(*CORR), slice(0, 20)) == 0.0, text  # not the near corridor
     # a corridor that frames a depth is still no locator: the paper's prior is unchanged
     assert (
         mean_in(

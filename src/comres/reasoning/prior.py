@@ -287,7 +287,9 @@ def _positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
     # what follows the last type word qualifies the whole list: "rooms and corners at the
     # bottom", "the corridor and the rooms near the far end"
     last = typed[-1]
-    cut = max(k for k, x in enumerate(last) if x.startswith("T:")) + 1
+    # (a corridor's locator, "@" terms, belongs to its corridor: "the bottom rooms and the
+    # corridor near the far rooms" is all the bottom rooms)
+    cut = max(k for k, x in enumerate(last) if x.startswith(("T:", "@"))) + 1
     shared += last[cut:]
     typed[-1] = last[:cut]
     return np.maximum.reduce([_pool_field(t + shared, lay) for t in typed])
