@@ -134,12 +134,6 @@ def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
         own = _pool_field([t for t in terms if not t.startswith("@")], lay)
         beside = lay.along[_pool_field(where, lay) >= 0.5]
         return own * np.isin(lay.along, beside).astype(np.float32)
-    hands = [t for t in terms if t.startswith("H:")]
-    if hands:  # "on the left of the corridor": the side on that hand, walking down it
-        on_hand = [lay.hand_side(t[2:]) for t in hands]
-        if None in on_hand:
-            return np.zeros(lay.shape, np.float32)
-        terms = [t for t in terms if not t.startswith("H:")] + [f"S:{x}" for x in on_hand]
     base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
     quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
     sides = {t[2:] for t in terms if t.startswith("S:")}
@@ -190,8 +184,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     ruled_out: list[tuple[str, np.ndarray]] = []
     for group in groups:
         pos_items: list[list[str]] = []
-        negs: list[list[str]] = []
+        negs: list[tuple[list[str], str]] = []  # terms, and the words the prior used
         names: list[str] = []
+        resolved: list[tuple[Item, list[str]]] = []  # the items understood, with their terms
         for item in group:
             terms, problems = resolve_item(item)
             if problems:
@@ -207,33 +202,37 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                     )
                 warnings.append(f"cannot ground {what!r}; that part is ignored (wider region)")
                 continue
-            hands = [t[2:] for t in terms if t.startswith("H:")]
-            if any(lay.hand_side(h) is None for h in hands):
+            described = _describe(terms)
+            names.append(("not " if item.negated else "") + described)
+            # "on the left of the corridor": the side on that hand, walking down it
+            hands = {t: lay.hand_side(t[2:]) for t in terms if t.startswith("H:")}
+            if None in hands.values():
                 return (
                     None,
                     [],
                     [
-                        f"prior not understood: the {hands[0]} of the corridor is not defined "
-                        "with the robots starting in its middle third (either way is 'down "
-                        f"the corridor'); name a side ({' or '.join(lay.perpendicular_sides)}) "
-                        "instead; using uniform weights"
+                        f"prior not understood: the {next(iter(hands))[2:]} of the corridor is "
+                        "not defined with the robots starting in its middle third (either way "
+                        "is 'down the corridor'); name a side "
+                        f"({' or '.join(lay.perpendicular_sides)}) instead; using uniform weights"
                     ],
                 )
+            terms = [f"S:{hands[t]}" if t in hands else t for t in terms]
             if item.negated:
-                negs.append(terms)
+                negs.append((terms, described))
             else:
                 pos_items.append(terms)
-            names.append(("not " if item.negated else "") + _describe(terms))
+            resolved.append((item, terms))
         if not pos_items and not negs:
             continue
-        clash = _depth_clash(group, lay)
+        clash = _depth_clash(resolved, lay)
         if clash:
             return None, [], [f"prior not understood: {clash}; using uniform weights"]
         f = _positive_field(pos_items, lay)
-        for nt in negs:
+        for nt, described in negs:
             out = _pool_field(nt, lay)
             f = f * (1.0 - out)
-            ruled_out.append((_describe(nt), out))
+            ruled_out.append((described, out))
         fields.append(f)
         regions.append(_region(" and ".join(names), f))
     if not fields:
@@ -252,16 +251,15 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     return weights, regions + list(excluded.values()), warnings
 
 
-def _depth_clash(group: list[Item], lay: Layout) -> str:
+def _depth_clash(resolved: list[tuple[Item, list[str]]], lay: Layout) -> str:
     """Why a group's depths contradict each other ("" when they do not): an item that refines
     the ones before it ("deep in the corridor, close to the start") names a depth that leaves
-    nothing of theirs."""
+    nothing of theirs. ``resolved``: the group's understood items with their terms."""
     before: np.ndarray | None = None
     words: list[str] = []
-    for item in group:
-        terms, problems = resolve_item(item)
+    for item, terms in resolved:
         depths = sorted({t[2:] for t in terms if t.startswith("D:")})
-        if item.negated or problems or not depths:
+        if item.negated or not depths:
             continue
         mine = np.maximum.reduce([lay.depth_field(d) for d in depths])
         if before is not None and item.refines and float((before * mine).max()) < 0.5:

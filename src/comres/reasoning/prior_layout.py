@@ -125,11 +125,8 @@ class Layout:
         if near_end > self.length / 3:
             return None
         east = self.origin < (self.length - 1) / 2  # walking towards higher columns
-        return (
-            ("top" if hand == "left" else "bottom")
-            if east
-            else ("bottom" if hand == "left" else "top")
-        )
+        left, right = ("top", "bottom") if east else ("bottom", "top")
+        return left if hand == "left" else right
 
     def side_field(self, side: str, *, in_corridor: bool = False) -> np.ndarray:
         """Membership of a side; across the axis: beyond the band (its half when
