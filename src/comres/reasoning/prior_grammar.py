@@ -21,6 +21,15 @@ def _add(symbols: tuple[str, ...], phrases: str) -> None:
         _PHRASES[tuple(p.split())] = symbols
 
 
+def _combos(*parts: str) -> str:
+    """Every phrase made of one ``|``-separated choice per part, in order (an empty choice
+    leaves the part out): ``_combos("past|before", "|the", "middle")``."""
+    out = [""]
+    for part in parts:
+        out = [f"{a} {b}" for a in out for b in part.split("|")]
+    return "|".join(" ".join(p.split()) for p in out)
+
+
 _add(("S:top",), "top|upper|uppermost|topmost|north|northern|northward")
 _add(("S:bottom",), "bottom|lower|lowest|bottommost|south|southern|southward")
 _add(("S:left",), "left|leftmost|west|western|westward|left hand|far left|far west|very left")
@@ -70,41 +79,24 @@ _add(("D:near",), "first half|front half|first few|first couple of|first couple|
 _add(("D:far",), "last few|last couple of|last couple|last ones")
 
 
-def _add_around_middle(symbols: tuple[str, ...], leads: str) -> None:
-    """ "past the middle", "before the halfway point", ...: one side of the middle."""
-    middles = "middle|center|centre|halfway point|half way point|midpoint|halfway mark"
-    _add(
-        symbols,
-        "|".join(
-            f"{lead} {the}{m}"
-            for lead in leads.split("|")
-            for the in ("", "the ")
-            for m in middles.split("|")
-        ),
-    )
-
-
 # the farther and the nearer half: "beyond the middle of the corridor", "before the middle"
-_add_around_middle(("D:deep",), "past|beyond|after|further than|farther than|deeper than")
+_MIDDLES = "middle|center|centre|halfway point|half way point|midpoint|halfway mark"
+_BETWEEN = "middle|center|centre|halfway point|midpoint"
+_add(
+    ("D:deep",),
+    _combos("past|beyond|after|further than|farther than|deeper than", "|the", _MIDDLES),
+)
 _add(("D:deep",), "past halfway|beyond halfway|more than halfway|over halfway")
-_add_around_middle(("D:front",), "before|short of|not as far as|nearer than|closer than|up to")
+_add(
+    ("D:front",),
+    _combos("before|short of|not as far as|nearer than|closer than|up to", "|the", _MIDDLES),
+)
 _add(("D:front",), "nearer half|near half|closer half|less than halfway|not halfway")
 _add(
     ("D:front",),
-    "|".join(
-        f"between the {a} and the {m}"
-        for a in ("entrance", "start", "entry", "beginning", "lobby")
-        for m in ("middle", "center", "centre", "halfway point", "midpoint")
-    ),
+    _combos("between the", "entrance|start|entry|beginning|lobby", "and the", _BETWEEN),
 )
-_add(
-    ("D:deep",),
-    "|".join(
-        f"between the {m} and the {e}"
-        for m in ("middle", "center", "centre", "halfway point", "midpoint")
-        for e in ("end", "far end", "back", "other end")
-    ),
-)
+_add(("D:deep",), _combos("between the", _BETWEEN, "and the", "end|far end|back|other end"))
 _add(
     ("L:entrance",),
     "entrance|entry|entryway|start|starting point|start point|starting position|"
@@ -118,11 +110,10 @@ _add(
 # third of the depth half likely): the farther half
 _add(
     ("D:deep",),
-    "|".join(
-        f"{lead} {the}{place}".replace("  ", " ")
-        for lead in ("nowhere near", "nowhere close to", "nowhere near to")
-        for the in ("", "the ")
-        for place in [" ".join(k) for k, v in _PHRASES.items() if v == ("L:entrance",)]
+    _combos(
+        "nowhere near|nowhere close to|nowhere near to",
+        "|the",
+        "|".join(" ".join(k) for k, v in _PHRASES.items() if v == ("L:entrance",)),
     ),
 )
 _add(
