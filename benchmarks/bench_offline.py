@@ -32,12 +32,11 @@ import json
 import sys
 import time
 from collections import defaultdict
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from typing import Any
 
 import numpy as np
-from _cli import json_object  # benchmarks/ is on sys.path when run as a script
+from _cli import json_object, run_jobs  # benchmarks/ is on sys.path when run as a script
 
 from comres.benchmark.protocols import PAPER_PRIOR
 
@@ -313,11 +312,7 @@ def main(argv: list[str] | None = None) -> int:
                 if not args.no_search:
                     jobs += [{**base, "task": "search", "planner": p} for p in SEARCH_ROWS]
     t0 = time.perf_counter()
-    if args.jobs > 1:
-        with ProcessPoolExecutor(args.jobs) as pool:
-            rows = list(pool.map(_run, jobs, chunksize=2))
-    else:
-        rows = [_run(j) for j in jobs]
+    rows = run_jobs(_run, jobs, args.jobs)
     n = args.maps * args.starts
     cell: dict[tuple[str, str, str], list[dict[str, Any]]] = defaultdict(list)
     for r in rows:  # the rows of one table cell: (scale, task, planner)
