@@ -656,3 +656,110 @@ def test_the_left_of_a_left_right_corridor_is_on_the_walkers_left():
     assert lay is not None
     with pytest.raises(ValueError, match="hand"):
         lay.hand_side("up")
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "it can't be in the corridor",
+        "the mug isn't located in the hallway",
+        "the target cannot be in the corridor",
+        "it won\u2019t be in the corridor",  # a typographic apostrophe
+        "the target wasn't found in the corridor",
+    ],
+)
+def test_a_contracted_not_negates(text: str) -> None:
+    g = grounded(text)
+    assert g.source == "text" and not g.warnings
+    assert np.array_equal(g.weights, grounded("not in the corridor").weights)
+
+
+def test_far_from_inside_an_item_rules_out_only_its_depth():
+    """ "The rooms far from the entrance" are rooms, not everything but the near rooms."""
+    for text, comma in (
+        ("the rooms far from the entrance", "the rooms, far from the entrance"),
+        ("the bottom rooms that are far from where we came in", "the bottom rooms, far from it"),
+        ("the corridor away from the lobby", "the corridor, away from the lobby"),
+    ):
+        g, ref = grounded(text), grounded(comma.replace("it", "where we came in"))
+        assert g.source == "text" and not g.warnings, text
+        assert np.array_equal(g.weights, ref.weights), text
+    w = grounded("the rooms far from the entrance").weights
+    assert mean_in(w, slice(*CORR), slice(0, 80)) == 0.0
+    assert mean_in(w, slice(34, 43), slice(62, 71)) == 1.0
+    # "the top rooms are unlikely": a trailing negation is still the whole item's
+    assert mean_in(grounded("the top rooms are unlikely").weights, slice(17, 26), slice(2, 70)) == 0
+
+
+def test_farthest_from_the_entrance_measures_from_it_and_near_rooms_are_the_entrances():
+    assert np.array_equal(
+        grounded("the rooms furthest from the entrance").weights,
+        grounded("the farthest rooms").weights,
+    )
+    near = grounded("the rooms near the entrance").weights
+    for text in ("in the near rooms", "the nearby rooms", "the front rooms"):
+        assert np.array_equal(grounded(text).weights, near), text
+    assert np.array_equal(
+        grounded("the nearer half of the corridor").weights,
+        grounded("the corridor before the middle").weights,
+    )
+    both = grounded("at one of the ends of the corridor").weights
+    assert np.array_equal(both, grounded("at either end of the corridor").weights)
+
+
+def test_the_end_on_a_side_is_the_entrances_or_the_far_one():
+    corr = slice(*CORR)
+    west = grounded("the west end of the hallway").weights
+    assert mean_in(west, corr, slice(0, 8)) == 1.0 and mean_in(west, corr, slice(34, 80)) == 0.0
+    east = grounded("the east end of the corridor").weights
+    assert mean_in(east, corr, slice(72, 80)) == 1.0 and mean_in(east, corr, slice(0, 50)) == 0.0
+    middle = ground_prior("the left end of the corridor", GT, [(29, 40), (31, 40)]).weights
+    assert mean_in(middle, corr, slice(0, 4)) == 1.0 and mean_in(middle, corr, slice(60, 80)) == 0
+    lay = grounded("the west end").layout
+    assert lay is not None and lay.end_terms("top") == ("S:top",)  # across the corridor: a side
+
+
+def test_a_locator_after_a_comma_is_its_corridors():
+    assert np.array_equal(
+        grounded("in the corridor, near the bottom rooms").weights,
+        grounded("in the corridor near the bottom rooms").weights,
+    )
+
+
+def _short_rooms(grid: np.ndarray) -> np.ndarray:
+    """The building with rock instead of rooms from col 50 on (the corridor still runs on)."""
+    g = grid.copy()
+    g[0:27, 50:] = OCCUPIED
+    g[33:, 50:] = OCCUPIED
+    return g
+
+
+def test_the_far_end_of_the_rooms_is_where_they_stop():
+    short = _short_rooms(GT)  # last rooms at cols 38-46
+    w = ground_prior("in the rooms at the far end", short, STARTS).weights
+    assert mean_in(w, slice(17, 26), slice(38, 47)) > 0.5
+    assert mean_in(w, slice(34, 43), slice(38, 47)) > 0.5
+    assert mean_in(w, slice(17, 26), slice(2, 35)) < 0.05
+    # "not the last one" of the bottom rooms, not of the grid
+    w = ground_prior("the bottom rooms but not the last one", short, STARTS).weights
+    assert mean_in(w, slice(34, 43), slice(38, 47)) < 0.15
+    assert mean_in(w, slice(34, 43), slice(2, 23)) == 1.0
+    # on a belief map the rock's unknown inside counts only while it can still be reached
+    sealed = short.copy()
+    sealed[0:26, 50:] = UNKNOWN  # the corridor's wall (row 26) is known: sealed off
+    w = ground_prior("in the rooms at the far end", sealed, STARTS).weights
+    assert mean_in(w, slice(17, 26), slice(38, 47)) > 0.5
+    open_ = sealed.copy()
+    open_[26, 60:62] = UNKNOWN  # a gap in the wall: rooms may lie behind it
+    w = ground_prior("in the rooms at the far end", open_, STARTS).weights
+    assert mean_in(w, slice(17, 26), slice(38, 47)) == 0.0
+    assert mean_in(w, slice(0, 26), slice(70, 80)) > 0.5
+
+
+def test_a_dropped_part_says_it_was_ignored_and_a_rejection_names_the_words():
+    g = grounded("in the corridor and the offfices")
+    assert g.warnings == ["cannot ground 'offfices'; that part is ignored"]
+    bad = grounded("xyzzy plugh")
+    assert bad.warnings == [
+        "prior 'xyzzy plugh' not understood (cannot ground 'xyzzy, plugh'); using uniform weights"
+    ]

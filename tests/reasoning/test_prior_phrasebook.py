@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 91 phrasings judged on three maps, 20 that must be rejected.
+"""A phrasebook for the prior grammar: 120 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -234,6 +234,22 @@ CASES = [
     ("not far from the start", E(ANY, **NEAR), "same"),
     ("in the rooms near the lobby", E(ROOMS, **NEAR), "same"),
     ("far from the entrance", E(ANY, dmin=0.45), "same"),
+    # "far from" inside an item rules out only its depth; "farthest from" measures from there
+    ("the rooms far from the entrance", E(ROOMS, dmin=0.45), "same"),
+    ("the bottom rooms that are far from where we came in", E(ROOMS, "B", dmin=0.45), None),
+    ("the rooms furthest from the entrance", E(ROOMS, dmin=0.75), "same"),
+    ("in the near rooms", E(ROOMS, **NEAR), "same"),
+    ("in front of the entrance", E(ANY, **NEAR), "same"),
+    ("the near end of the corridor", E(CORR, **NEAR), "same"),
+    ("at one of the ends of the corridor", OR(E(CORR, **FAR), E(CORR, **NEAR)), "same"),
+    # the end on a side: the starts' end or the far one
+    ("the west end of the hallway", E(CORR, **NEAR), None),
+    ("the east end of the corridor", E(CORR, **FAR), None),
+    ("in the corridor, near the top rooms", E(CORR), None),
+    ("the bottom rooms, but not deep in the corridor", E(ROOMS, "B", dmax=0.35), None),
+    # a contracted "not"
+    ("it can't be in the corridor", E(ROOMS), "same"),
+    ("it shouldn't be in the top rooms", NOT(E(ROOMS, "A")), None),
     # one side of the middle, "between" two depths, a count of rooms from the entrance
     ("beyond the middle of the corridor", E(CORR, **DEEP), "same"),
     ("past the halfway point", E(ANY, **DEEP), "same"),

@@ -127,8 +127,9 @@ class GroundedPrior:
         return bool(self.weights.min() < self.weights.max())
 
 
-def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
-    """Fuzzy field of one pooled set of terms (see the module docstring)."""
+def _pool_field(terms: list[str], lay: Layout, within: np.ndarray | None = None) -> np.ndarray:
+    """Fuzzy field of one pooled set of terms (see the module docstring); a far end is that
+    of the region the terms name, cut to ``within`` ((H, W) bool) when given."""
     where = [t[1:] for t in terms if t.startswith("@")]
     if where:  # a corridor's locator: the stretch of the corridor alongside those rooms
         own = _pool_field([t for t in terms if not t.startswith("@")], lay)
@@ -148,12 +149,15 @@ def _pool_field(terms: list[str], lay: Layout) -> np.ndarray:
     in_corr = base == {"corridor"}
     if perp:
         out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(perp)])
+    # the far end is that of the rooms or corridor named, not of a half of the grid: "the rooms
+    # on the left at the end" starting at the left end names nothing
+    region = out > 0 if within is None else (out > 0) & within
     par = sides - perp
     if par:
         out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(par)])
     depths = sorted({t[2:] for t in terms if t.startswith("D:")})
     if depths:
-        out *= np.maximum.reduce([lay.depth_field(d) for d in depths])
+        out *= np.maximum.reduce([lay.depth_field(d, region) for d in depths])
     return out
 
 
@@ -178,6 +182,7 @@ def _uniform(
 
 def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
     warnings: list[str] = []
+    unknown: list[str] = []  # the words of the items that could not be grounded
     groups = parse_groups(text)
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
@@ -200,7 +205,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                             "'or' alternative, so no region can be trusted"
                         ],
                     )
-                warnings.append(f"cannot ground {what!r}; that part is ignored (wider region)")
+                unknown.append(what)
+                # (no "wider" or "narrower": a dropped "bottm rooms" may have been an alternative)
+                warnings.append(f"cannot ground {what!r}; that part is ignored")
                 continue
             described = _describe(terms)
             names.append(("not " if item.negated else "") + described)
@@ -218,6 +225,8 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                     ],
                 )
             terms = [f"S:{hands[t]}" if t in hands else t for t in terms]
+            # "the west end of the hallway": the entrance's end or the far one
+            terms = [x for t in terms for x in (lay.end_terms(t[2:]) if t[:2] == "E:" else (t,))]
             if item.negated:
                 negs.append((terms, described))
             else:
@@ -229,14 +238,19 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         if clash:
             return None, [], [f"prior not understood: {clash}; using uniform weights"]
         f = _positive_field(pos_items, lay)
+        typed = any(t.startswith("T:") for terms in pos_items for t in terms)
         for nt, described in negs:
-            out = _pool_field(nt, lay)
+            # "the bottom rooms but not the last one", "..., but not deep in the corridor": a
+            # depth of the region named (its corridor, if any, only the frame of the depth)
+            depths = [t for t in nt if t != "F:depth" or not typed]
+            depth_only = all(t.startswith("D:") for t in depths)
+            out = _pool_field(depths, lay, f > 0) if depth_only else _pool_field(nt, lay)
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)
         regions.append(_region(" and ".join(names), f))
     if not fields:
-        why = "; ".join(warnings) or "no spatial term"
+        why = f"cannot ground {', '.join(map(repr, unknown))}" if unknown else "no spatial term"
         return None, [], [f"prior {text!r} not understood ({why}); using uniform weights"]
     weights = np.maximum.reduce(fields).astype(np.float32)
     if float(weights.max()) < 0.5:
@@ -304,9 +318,14 @@ def _describe(terms: list[str]) -> str:
         "H:left": "on the left walking down the corridor",
         "H:right": "on the right walking down the corridor",
     }
-    return " ".join(
-        words.get(t.lstrip("@"), t.lstrip("@")[2:].replace("deadends", "dead ends")) for t in terms
-    )
+
+    def word(t: str) -> str:
+        t = t.lstrip("@")
+        if t.startswith("E:"):
+            return f"{t[2:]} end"
+        return words.get(t, t[2:].replace("deadends", "dead ends"))
+
+    return " ".join(word(t) for t in terms)
 
 
 def _ground_structured(

@@ -56,7 +56,7 @@ _add(
 )
 _add(
     ("P:near",),
-    "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|"
+    "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|in front of|"
     "right near|right beside|against|up against",
 )
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
@@ -73,7 +73,21 @@ _add(
     "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus|"
     "end|ends|farthest|furthest|last",
 )
-_add(("D:far", "D:near"), "either end|both ends|each end|either ends")
+_add(
+    ("D:far", "D:near"),
+    "either end|both ends|each end|either ends|one end|one of the ends|one of the two ends",
+)
+# "the near rooms", "the near end": the entrance's side ("near the rooms" stays a preposition)
+_add(
+    ("D:near",),
+    "the near|the nearby|the nearest|the closest|the nearer|the closer|entrance end|front",
+)
+_add(("D:near",), _combos("the|", "near|nearer|nearest|closer|closest|front|entrance", "end"))
+# "the west end of the hallway": the end on that side, the entrance's or the far one
+_add(("E:left",), "left end|left hand end|west end|western end")
+_add(("E:right",), "right end|right hand end|east end|eastern end")
+_add(("E:top",), "top end|upper end|north end|northern end")
+_add(("E:bottom",), "bottom end|lower end|south end|southern end")
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
 _add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
@@ -156,6 +170,11 @@ _add(
     "your right|my right|our right|their right",
 )
 
+# "the near rooms" is the entrance's rooms, "the nearer half" still the nearer half
+for _key, _syms in list(_PHRASES.items()):
+    if _key[0] in ("near", "nearer", "nearest", "closer", "closest", "nearby") and len(_key) > 1:
+        _PHRASES.setdefault(("the", *_key), _syms)
+
 _FILLER_TEXT = (
     "the a an object target item thing it its is are was be been being likely most very "
     "probably possibly perhaps maybe definitely certainly surely presumably located placed "
@@ -176,14 +195,22 @@ _PREPOSITIONS = frozenset(
 )
 
 
+_NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "shan't"
+
+
 def _tokens(text: str) -> list[str]:
     out = []
-    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text.lower())
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text)
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
         w = raw.strip("'")
         if w.endswith("'s"):
             w = w[:-2]
-        if w:
+        if w.endswith("n't") and len(w) > 3:  # "isn't", "can't": the verb and a "not"
+            out += [_NT_STEMS.get(w[:-3], w[:-3]), "not"]
+        elif w == "cannot":
+            out += ["can", "not"]
+        elif w:
             out.append(w)
     return out
 
@@ -216,12 +243,13 @@ def _strip_subject(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         if w in _ANCHORS:
             head = _lex(words[:i])
-            if all(s.startswith("?") for s in head):
+            if all(s.startswith("?") or s in _NEG for s in head):
                 rest = words[i + 1 :]
                 # "... was left near the door": the verb, not the side
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
-                return rest
+                # "the mug can't be in the corridor": the subject goes, its "not" stays
+                return [x for x in words[:i] if _PHRASES.get((x,)) == ("N:bare",)] + rest
             break
     return words
 
@@ -241,7 +269,13 @@ class Item:
 
 
 _NEG = ("N:not", "N:bare")
+_LOCATES = ("P:near", "P:beside")
 _SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "N:avoid")
+
+
+def _spatial(symbols: list[str]) -> bool:
+    """Whether ``symbols`` name a place of their own (a side, depth, type or the entrance)."""
+    return any(x.startswith(("S:", "D:", "T:", "L:")) for x in symbols)
 
 
 def _split(symbols: list[str]) -> list[list[Item]]:
@@ -276,16 +310,36 @@ def _split(symbols: list[str]) -> list[list[Item]]:
 
     def flush() -> None:
         nonlocal cur, neg_next, exception, after_but, refines
-        if cur:
-            neg = neg_next
+        # "the rooms far from the entrance": a "not" after the item's own terms rules out only
+        # what follows it (the rooms, not near the entrance), unless the item is already ruled
+        # out as a whole ("avoid the rooms far from ...")
+        cut = next(
+            (k for k, x in enumerate(cur) if x in _NEG and _spatial(cur[:k]) and _spatial(cur[k:])),
+            None,
+        )
+        parts = [cur] if cut is None or neg_next else [cur[:cut], cur[cut:]]
+        for n, part in enumerate(p for p in parts if p):
+            neg = neg_next and not n
             syms = []
-            for sym in cur:
+            for sym in part:
                 if sym in _NEG:
                     neg = not neg
                 else:
                     syms.append(sym)
-            exc = neg and (exception or (after_but and cur[0] in _NEG))
-            groups[-1].append(Item(neg, syms, " ".join(cur), exc, refines))
+            exc = not n and neg and (exception or (after_but and part[0] in _NEG))
+            last = groups[-1][-1] if groups[-1] else None
+            if (  # "in the corridor, near the bottom rooms": which stretch of it
+                refines
+                and not neg
+                and last
+                and not last.negated
+                and part[0] in _LOCATES
+                and _locator(last.symbols + syms) is not None
+            ):
+                last.symbols += syms
+                last.text += " , " + " ".join(part)
+                continue
+            groups[-1].append(Item(neg, syms, " ".join(part), exc, refines and not n))
         cur = []
         neg_next = exception = after_but = refines = False
 
@@ -352,11 +406,14 @@ def _locator(syms: list[str]) -> int | None:
     if first and syms[first - 1].startswith(("D:", "L:", "P:")):
         return None  # "deep in the corridor", "rooms along the corridor": the corridor frames
     for k in range(first + 1, len(syms) - 1):
-        if syms[k] in ("P:near", "P:beside"):
+        if syms[k] in _LOCATES:
             rest = syms[k + 1 :]
             head = [x for x in rest if not x.startswith(("S:", "D:"))]
             return k if head[:1] == ["T:rooms"] else None
     return None
+
+
+_FAR = ("D:far", "D:deep")
 
 
 def resolve_item(item: Item) -> tuple[list[str], list[str]]:
@@ -374,6 +431,8 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
     for k, s in enumerate(syms):
         prev = syms[k - 1] if k else ""
         nxt = syms[k + 1] if k + 1 < len(syms) else ""
+        if s == "L:entrance" and prev != "P:near" and any(x in _FAR for x in syms[:k]):
+            continue  # "the rooms farthest from the entrance": where "far" is measured from
         if s == "L:entrance":
             terms.append("D:near")
         elif s in ("P:near", "P:beside") and nxt != "T:corridor":
@@ -389,9 +448,9 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
             s in ("S:left", "S:right") and nxt == "P:hand" and syms[k + 2 : k + 3] == ["T:corridor"]
         ):
             terms.append("H:" + s[2:])  # the corridor's left: the layout says which side that is
-        elif s.startswith(("S:", "D:", "T:")):
+        elif s.startswith(("S:", "D:", "T:", "E:")):
             terms.append(s)
-    if not any(t.startswith(("S:", "D:", "T:", "F:")) for t in terms) and not problems:
+    if not any(t.startswith(("S:", "D:", "T:", "F:", "E:")) for t in terms) and not problems:
         problems.append("no spatial term")
     return terms, problems
 

@@ -95,10 +95,36 @@ class Layout:
         out: np.ndarray = (self.cross >= lo) & (self.cross < hi)
         return out
 
-    def depth_field(self, word: str) -> np.ndarray:
+    @cached_property
+    def possible(self) -> np.ndarray:
+        """``(H, W)`` bool: cells a target can still be on: the known free cells and the unknown
+        ones connected to them (unknown space sealed off by known walls is out of reach)."""
+        free = self.grid == FREE
+        unknown = self.grid == UNKNOWN
+        labels, _ = ndimage.label(unknown)
+        touching = np.unique(labels[ndimage.binary_dilation(free) & unknown])
+        out: np.ndarray = free | np.isin(labels, touching[touching > 0])
+        return out if out.any() else self.grid != OCCUPIED
+
+    @cached_property
+    def room_span(self) -> tuple[float, float]:
+        """Along-axis extent of the possible cells off the corridor (where rooms can be)."""
+        along = self.along[self.possible & ~self.corridor]
+        if along.size == 0:
+            return 0.0, float(self.length - 1)
+        return float(along.min()), float(along.max())
+
+    def depth_field(self, word: str, within: np.ndarray | None = None) -> np.ndarray:
         """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance),
-        front (the nearer half, "before the middle")."""
+        front (the nearer half, "before the middle"). The far end is that of the possible
+        cells of ``within`` (``(H, W)`` bool, the region the word qualifies) when given: "the
+        last rooms" are the last ones wherever the rooms stop."""
         d = self.depth
+        if word == "far" and within is not None:
+            support = within & self.possible
+            top = float(d[support].max()) if support.any() else 0.0
+            if top > 0.0:
+                d = np.clip(d / top, 0.0, 1.0).astype(np.float32)
         if word == "deep":  # the farther half: membership 0.5 at half the depth
             return ramp(d, 0.4, 0.6)
         if word == "front":
@@ -127,6 +153,22 @@ class Layout:
         east = self.origin < (self.length - 1) / 2  # walking towards higher columns
         left, right = ("top", "bottom") if east else ("bottom", "top")
         return left if hand == "left" else right
+
+    def end_terms(self, side: str) -> tuple[str, ...]:
+        """The prior terms of the corridor's end on ``side`` ("the west end of the hallway"):
+        ``("D:near",)`` for the starts' own end, the far depth on that side for the other
+        (the side picks one end when the starts are in the middle); a side across the
+        corridor is that side."""
+        if side not in ("top", "bottom", "left", "right"):
+            raise ValueError(f"unknown side {side!r}")
+        if side in self.perpendicular_sides:
+            return (f"S:{side}",)
+        end = 0.0 if side in ("left", "top") else float(self.length - 1)
+        reach = max(self.origin, self.length - 1 - self.origin, 1.0)
+        share = abs(end - self.origin) / reach
+        if share < 0.5:
+            return ("D:near",)
+        return ("D:far" if share >= 0.85 else "D:deep", f"S:{side}")
 
     def side_field(self, side: str, *, in_corridor: bool = False) -> np.ndarray:
         """Membership of a side; across the axis: beyond the band (its half when
@@ -350,8 +392,9 @@ def type_field(name: str, lay: Layout) -> np.ndarray:
         return lay.corridor.astype(np.float32)
     if name == "rooms":
         return (~lay.corridor).astype(np.float32)
-    if name == "corners":
-        a = lay.along / max(lay.length - 1, 1)
+    if name == "corners":  # the ends of where rooms can be, not of the grid
+        lo, hi = lay.room_span
+        a = (lay.along - lo) / max(hi - lo, 1.0)
         ends = np.maximum(1.0 - ramp(a, 0.15, 0.25), ramp(a, 0.75, 0.85))
         return (ends * (~lay.corridor)).astype(np.float32)
     if name == "deadends":
