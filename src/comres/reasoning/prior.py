@@ -13,7 +13,8 @@ Layout. The corridor is the long free band through the robots' starts: its axis 
 known map (the free run across the start that is closed by walls on both sides is the corridor's
 width) or, while the map is still unknown, from geometry (the corridor runs towards the farther
 grid border). *Depth* is the distance along that axis from the starts, scaled to ``[0, 1]`` by
-the farthest grid border (both directions count, so starts in the middle make both ends deep).
+the farthest grid border (both directions count, so starts in the middle make both ends deep);
+a *far end* is that of the region named, where a target can still be (``Layout.possible``).
 Rooms are everything off the band; sides across the axis mean "beyond the band on that side"
 (half of the band for the corridor itself), sides along the axis mean that half of the grid;
 "left" and "right" *of the corridor* are the walker's hands going down it from the starts
