@@ -759,6 +759,9 @@ def test_the_far_end_of_the_rooms_is_where_they_stop():
 def test_a_dropped_part_says_it_was_ignored_and_a_rejection_names_the_words():
     g = grounded("in the corridor and the offfices")
     assert g.warnings == ["cannot ground 'offfices'; that part is ignored"]
+    assert grounded("either the top rooms or not").warnings == [
+        "a part names no place; that part is ignored"
+    ]
     bad = grounded("xyzzy plugh")
     assert bad.warnings == [
         "prior 'xyzzy plugh' not understood (cannot ground 'xyzzy, plugh'); using uniform weights"

@@ -197,18 +197,25 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             terms, problems = resolve_item(item)
             if problems:
                 what = ", ".join(dict.fromkeys(problems))
+                # "or maybe not": a "not" of nothing
+                cannot = (
+                    "a part names no place"
+                    if problems == ["no spatial term"]
+                    else f"cannot ground {what!r}"
+                )
                 if len(groups) > 1:
                     return (
                         None,
                         [],
                         [
-                            f"prior not understood: cannot ground {what!r} in an "
-                            "'or' alternative, so no region can be trusted"
+                            f"prior not understood: {cannot} in an 'or' alternative, so no "
+                            "region can be trusted"
                         ],
                     )
-                unknown.append(what)
+                if problems != ["no spatial term"]:
+                    unknown.append(what)
                 # (no "wider" or "narrower": a dropped "bottm rooms" may have been an alternative)
-                warnings.append(f"cannot ground {what!r}; that part is ignored")
+                warnings.append(f"{cannot}; that part is ignored")
                 continue
             described = _describe(terms)
             names.append(("not " if item.negated else "") + described)

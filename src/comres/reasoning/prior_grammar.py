@@ -160,6 +160,11 @@ _add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops 
 _add(("C:but",), "but|while|however|yet")
 _add(("C:or",), "or|nor|alternatively|otherwise|and or")
 _add(("C:then",), "then|and then|then again|after that|afterwards|next")
+# "check the bottom rooms. if not there, try the top rooms": a second place to look
+_add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found there|in there"))
+_add(("C:then",), "failing that|if that fails|if that does not work")
+# a hedged second place: "the bottom rooms, though it might be in the corridor"
+_add(("C:or",), "though|although|or possibly|or perhaps")
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -184,7 +189,8 @@ _FILLER_TEXT = (
     "those these search look check explore go for first please should could can may might "
     "will would we you i think believe expect guess building map environment space place "
     "spot location wing wings all any whole entire either some among robots robot let us "
-    "start from anywhere everywhere quadrant quadrants wall walls"
+    "start from anywhere everywhere quadrant quadrants wall walls try trying mostly mainly "
+    "especially particularly primarily chiefly"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
