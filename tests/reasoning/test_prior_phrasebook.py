@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 124 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 125 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -247,6 +247,7 @@ CASES = [
     ("the east end of the corridor", E(CORR, **FAR), None),
     ("in the corridor, near the top rooms", E(CORR), None),
     ("the bottom rooms, but not deep in the corridor", E(ROOMS, "B", dmax=0.35), None),
+    ("in the middle or toward the end of the corridor", E(CORR, dmin=MID_LO), "same"),
     # a second place to look, a hedge, emphasis
     ("check the bottom rooms. if not there, try the top rooms", E(ROOMS), None),
     ("the bottom rooms, though it might be in the corridor", OR(E(ROOMS, "B"), E(CORR)), None),

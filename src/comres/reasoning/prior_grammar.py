@@ -399,7 +399,23 @@ def _split(symbols: list[str]) -> list[list[Item]]:
     if positive and len(positive) < len(groups):
         head += [it for g in groups if g not in positive for it in g]
         groups = positive
+    _share_frame(groups)
     return [head + g + tail for g in groups]
+
+
+def _share_frame(groups: list[list[Item]]) -> None:
+    """ "In the middle or toward the end of the corridor": a corridor that frames the last
+    alternative's depth frames the bare depths listed before it too (in place)."""
+    last = groups[-1][-1].symbols
+    framed = any(
+        s == "T:corridor" and k and last[k - 1].startswith(("D:", "L:")) for k, s in enumerate(last)
+    )
+    if not framed:
+        return
+    for g in groups[:-1]:
+        # ("near the entrance or deep in the corridor": the entrance is a place of its own)
+        if len(g) == 1 and g[0].symbols and all(s.startswith("D:") for s in g[0].symbols):
+            g[0].symbols = [*g[0].symbols, "T:corridor"]
 
 
 def _locator(syms: list[str]) -> int | None:
