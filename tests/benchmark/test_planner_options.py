@@ -33,6 +33,16 @@ def test_bad_options_name_the_entry_before_any_episode(options: dict, message: s
         check_planner_options(cfg, entries)
 
 
+def test_a_recording_cassette_does_not_hide_a_bad_option(tmp_path: Path) -> None:
+    cfg = parse_experiment(
+        _experiment({"backend": "offline", "retires": 2, "cassette": str(tmp_path / "c.jsonl")})
+    )
+    entries, _ = resolve_planners(cfg)
+    with pytest.raises(ValueError, match="planner 'c' \\(explore\\).*retires"):
+        check_planner_options(cfg, entries)
+    assert not (tmp_path / "c.jsonl").exists()  # the check records nothing
+
+
 def test_bench_with_bad_options_exits_2_and_writes_nothing(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

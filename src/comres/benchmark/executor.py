@@ -269,8 +269,9 @@ def check_planner_options(cfg: ExperimentConfig, entries: Sequence[PlannerEntry]
     ValueError
         Naming the planner entry and task whose options the planner refuses (an unknown
         option, a bad view, a missing API key), so a typo is a user error and not a failure
-        of every episode. Entries with a cassette are checked when their episodes run (each
-        episode has its own cassette file).
+        of every episode. A recording cassette is left out of the check (each episode records
+        its own file); entries that replay one are checked when their episodes run (each
+        replays its own file, which need not exist yet).
     """
     from comres.planners.registry import make_planner
 
@@ -278,7 +279,12 @@ def check_planner_options(cfg: ExperimentConfig, entries: Sequence[PlannerEntry]
         for task in cfg.tasks:
             options = entry.options_for(task.kind)
             if options.get("cassette"):
-                continue
+                replays = options.get("cassette_mode") == "replay" or (
+                    options.get("backend") == "replay" and options.get("cassette_mode") is None
+                )
+                if replays:
+                    continue
+                options = {k: v for k, v in options.items() if k != "cassette"}
             try:
                 make_planner(entry.registry_name, **options)
             except (TypeError, ValueError) as exc:
