@@ -38,7 +38,7 @@ def test_a_recording_cassette_does_not_hide_a_bad_option(tmp_path: Path) -> None
         _experiment({"backend": "offline", "retires": 2, "cassette": str(tmp_path / "c.jsonl")})
     )
     entries, _ = resolve_planners(cfg)
-    with pytest.raises(ValueError, match="planner 'c' \\(explore\\).*retires"):
+    with pytest.raises(ValueError, match=r"planner 'c' \(explore\).*retires"):
         check_planner_options(cfg, entries)
     assert not (tmp_path / "c.jsonl").exists()  # the check records nothing
 

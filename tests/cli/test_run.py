@@ -91,6 +91,14 @@ def test_map_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
             "never be observed",
         ),
         (["run", "--planner", "greedy", "--t-h", "0"], "t_h"),
+        (["run", "--seed", "-5"], "--seed must be >= 0"),
+        (["render", "--seed", "-1"], "--seed must be >= 0"),
+        (["render", "--long-side", "100000"], "--long-side must be 16 to 8192"),
+        (["run", "--planner", "racer", "--planner-opt", 'k_cells="x"'], "k_cells='x' must be"),
+        (["run", "--planner-opt", "retries=1.5"], "retries=1.5 must be an integer"),
+        (["run", "--planner-opt", "temperature=true"], "must be a number"),
+        (["run", "--planner-opt", "frontier_ids=x"], "must be true or false"),
+        (["run", "--planner-opt", "backend_options=notjson"], "must be a mapping"),
     ],
 )
 def test_bad_input_is_one_line(

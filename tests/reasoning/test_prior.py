@@ -438,10 +438,17 @@ def test_heat_map_is_resized_and_normalised():
     assert ground_prior(rgb, GT, STARTS).weights.max() == pytest.approx(1.0)
 
 
-@pytest.mark.parametrize("heat", [np.zeros((H, W)), np.full((H, W), np.nan), np.zeros(5)])
+@pytest.mark.parametrize(
+    "heat", [np.zeros((H, W)), np.full((H, W), np.nan), np.zeros(5), np.ones((2, H, W))]
+)
 def test_bad_heat_maps_are_rejected(heat):
     g = ground_prior(heat, GT, STARTS)
     assert g.source == "rejected" and g.warnings and (g.weights == 1).all()
+    if heat.ndim == 3:  # channels first: said so, not read as a 2 x H map
+        assert g.warnings == [
+            "a heat-map prior must be a 2-D array, or (h, w, c) with 1 to 4 channels last (an "
+            f"image), got shape {heat.shape}"
+        ]
 
 
 def test_task_prior_uses_regions_and_text():

@@ -180,6 +180,13 @@ class TaskEntry(_Strict):
     target_region: Literal["prior", "anywhere"] = "anywhere"
     coverage: Literal["paper", "reference"] = "paper"
 
+    @field_validator("prior")
+    @classmethod
+    def _paper_names_the_papers_prior(cls, v: str | None) -> str | None:
+        from comres.reasoning.prior import prior_alias
+
+        return prior_alias(v)
+
     @field_validator("prior_regions")
     @classmethod
     def _regions_are_well_formed(cls, v: list[dict[str, Any]]) -> list[dict[str, Any]]:

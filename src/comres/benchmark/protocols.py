@@ -22,11 +22,11 @@ from __future__ import annotations
 from typing import Any
 
 from comres.benchmark.config import ExperimentConfig, parse_experiment
+from comres.reasoning.prior import (
+    PAPER_PRIOR,  # the paper's search prior (Sec. "Exploration and Search")
+)
 
 __all__ = ["PAPER_PRIOR", "PROTOCOLS", "builtin_protocol", "protocol_dict"]
-
-#: The paper's search prior (Sec. "Exploration and Search").
-PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
 
 #: Planners that run without a network, in the order of the tables.
 OFFLINE_PLANNERS = ("comres", "racer", "aep-dvc", "hungarian", "burgard", "greedy")

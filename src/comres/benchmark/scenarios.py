@@ -220,19 +220,29 @@ _SIDE_WORDS = {
 
 
 def _check_prior_regions(cfg: ExperimentConfig, maps: Sequence[MapInstance]) -> None:
-    """Every explicit structured-prior entry must weight some cell of every map: in a
-    benchmark a box off the grid or a blank heat map is an error, not a prior silently lost."""
-    from comres.reasoning.prior import ground_prior
+    """Every explicit structured-prior entry must weight some cell of every map, and every
+    text prior must be understood: in a benchmark a box off the grid, a blank heat map or a
+    sentence the grammar cannot read is an error, not a prior silently lost."""
+    from comres.reasoning.prior import GroundedPrior, ground_prior
+
+    def why(g: GroundedPrior) -> str:
+        notes = g.layout.notes if g.layout is not None else ()
+        return "; ".join(w for w in g.warnings if w not in notes)  # not "no start positions"
 
     for k, task in enumerate(cfg.tasks):
+        texts = [(f"tasks.{k}.prior", task.prior)] if task.prior else []
         for j, e in enumerate(task.prior_regions):
             if "text" in e:
+                texts.append((f"tasks.{k}.prior_regions.{j}", str(e["text"])))
                 continue
             for m in maps:
                 g = ground_prior([e], m.world.ground_truth, [])
                 if g.source == "rejected":
-                    why = "; ".join(g.warnings)
-                    raise ValueError(f"tasks.{k}.prior_regions.{j} on map {m.map_id}: {why}")
+                    raise ValueError(f"tasks.{k}.prior_regions.{j} on map {m.map_id}: {why(g)}")
+        for where, text in texts if maps else []:  # the grammar reads words, not maps
+            g = ground_prior(text, maps[0].world.ground_truth, [])
+            if g.source == "rejected" and "not understood" in why(g):
+                raise ValueError(f"{where} on map {maps[0].map_id}: {why(g)}")
 
 
 def task_region_mask(world: World, task: TaskEntry, starts: Sequence[Position]) -> np.ndarray:

@@ -26,8 +26,10 @@ from comres.cli.scenario import (
     starts_and_target,
     team_specs,
 )
+from comres.perception.render import MAX_LONG_SIDE, MIN_LONG_SIDE
 from comres.perception.view import ABLATIONS
 from comres.planners.base import CoordinationInput, Plan, RobotSpec, TaskSpec
+from comres.reasoning.prior import prior_alias
 from comres.world.cells import Position
 from comres.world.world import World
 
@@ -235,13 +237,17 @@ def _model_view(
 def _run(args: argparse.Namespace) -> int:
     from comres.perception.render import compute_layout, estimate_image_tokens
 
-    if args.long_side < 16:
-        raise ValueError(f"--long-side must be >= 16 pixels, got {args.long_side}")
+    if not MIN_LONG_SIDE <= args.long_side <= MAX_LONG_SIDE:
+        raise ValueError(
+            f"--long-side must be {MIN_LONG_SIDE} to {MAX_LONG_SIDE} pixels, got {args.long_side}"
+        )
+    check_min("--seed", args.seed, 0)
     check_min("--robots", args.robots, 1)
     check_positive("--cell-size", args.cell_size)
     check_output_dir("--out", args.out)
     world = load_world(args.scale, args.map, args.seed, args.preset, args.cell_size)
-    task = TaskSpec(kind=args.task, prior=args.prior, prior_regions=prior_regions_from_args(args))
+    prior = prior_alias(args.prior)
+    task = TaskSpec(kind=args.task, prior=prior, prior_regions=prior_regions_from_args(args))
     meta_n = world.meta.get("robots", 2)
     n = args.robots if args.robots is not None else int(meta_n)  # type: ignore[call-overload]
     if args.spec and len(args.spec) > 1 and args.robots is None:

@@ -10,13 +10,13 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from comres.benchmark.protocols import PAPER_PRIOR
 from comres.cli.checks import check_min, check_output_dir, check_positive
 from comres.cli.prior_args import add_prior_file_arguments, prior_regions_from_args
 from comres.cli.prior_check import prior_messages, target_in_prior, team, team_starts
 from comres.cli.scenario import load_map_world, robot_spec, starts_and_target, team_specs
 from comres.planners.base import TaskSpec
 from comres.planners.registry import available_planners, make_planner
+from comres.reasoning.prior import PAPER_PRIOR, prior_alias
 from comres.reasoning.redact import redact
 from comres.simulation.config import DEFAULT_MAX_STEPS, EpisodeConfig, EpisodeResult
 from comres.world.cells import Position
@@ -292,6 +292,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     for flag, value in (("--robots", args.robots), ("--max-steps", args.max_steps)):
         check_min(flag, value, 1)
+    check_min("--seed", args.seed, 0)
+    check_min("--map-seed", args.map_seed, 0)
     check_positive("--cell-size", args.cell_size)
     check_positive("--step-seconds", args.step_seconds)
     check_output_dir("--out", args.out)
@@ -301,7 +303,7 @@ def run(args: argparse.Namespace) -> int:
     if args.planner not in names:
         raise ValueError(f"unknown planner {args.planner!r}; available: {', '.join(names)}")
     planner = make_planner(args.planner, **_planner_options(args))  # options are re-listed below
-    prior = PAPER_PRIOR if args.prior == "paper" else args.prior
+    prior = prior_alias(args.prior)
     regions = prior_regions_from_args(args)
     n: int = args.robots if args.robots is not None else (len(args.start) if args.start else 0)
     if args.spec and len(args.spec) > 1:

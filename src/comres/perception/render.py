@@ -39,6 +39,8 @@ from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
 __all__ = [
     "CONVENTION",
+    "MAX_LONG_SIDE",
+    "MIN_LONG_SIDE",
     "PALETTES",
     "MapLayout",
     "compute_layout",
@@ -51,6 +53,9 @@ CONVENTION = (
     "row 0 at the top, rows increase downward, columns increase to the right; "
     "positions are (row, col)"
 )
+
+#: Bounds of the map area's long side in pixels (8192 px is a 64-megapixel image).
+MIN_LONG_SIDE, MAX_LONG_SIDE = 16, 8192
 
 # Palette indices (P-mode image).
 _I_UNKNOWN, _I_FREE, _I_OCC, _I_SKEL, _I_FRONT, _I_INK, _I_BG, _I_HALO, _I_FRAME = range(9)
@@ -188,8 +193,8 @@ def compute_layout(shape: tuple[int, int], long_side_px: int = 768) -> MapLayout
     h, w = int(shape[0]), int(shape[1])
     if h < 1 or w < 1:
         raise ValueError(f"grid shape must be positive, got {shape}")
-    if long_side_px < 1:
-        raise ValueError(f"long_side_px must be >= 1, got {long_side_px}")
+    if not 1 <= long_side_px <= MAX_LONG_SIDE:
+        raise ValueError(f"long_side_px must be 1 to {MAX_LONG_SIDE}, got {long_side_px}")
     s = max(1, long_side_px // max(h, w))
     label_w = _text_size(str(max(h, w) - 1))[0]
     # Tick spacing: 5 cells on small maps, else 10, widened until column labels cannot touch.

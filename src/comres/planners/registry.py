@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import re
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -87,4 +88,32 @@ def make_planner(name: str, **options: Any) -> Coordinator:
         raise ValueError(
             f"planner {name!r}: {exc}; its options are: {', '.join(params) or 'none'}"
         ) from None
+    accepted = inspect.signature(factory).parameters
+    for key, value in options.items():
+        param = accepted.get(key)  # (None: taken by a **kwargs)
+        why = _wrong_type(param.annotation, value) if param is not None else ""
+        if why:
+            raise ValueError(f"planner {name!r}: option {key}={value!r} must be {why}")
     return factory(**options)
+
+
+def _wrong_type(annotation: Any, value: Any) -> str:
+    """What ``value`` must be for a plainly annotated option ("" when it fits or the
+    annotation says too little): a number, an integer, true / false, text or a mapping."""
+    words = set(re.findall(r"\w+", annotation if isinstance(annotation, str) else ""))
+    if value is None and "None" in words:
+        return ""
+    kinds = words - {"None"}
+    if kinds == {"int"} and not (isinstance(value, int) and not isinstance(value, bool)):
+        return "an integer"
+    if kinds in ({"float"}, {"int", "float"}) and (
+        isinstance(value, bool) or not isinstance(value, int | float)
+    ):
+        return "a number"
+    if kinds == {"bool"} and not isinstance(value, bool):
+        return "true or false"
+    if kinds == {"str"} and not isinstance(value, str):
+        return "text"
+    if "dict" in kinds and kinds <= {"dict", "str", "Any"} and not isinstance(value, dict):
+        return "a mapping"
+    return ""

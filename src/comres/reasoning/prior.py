@@ -66,7 +66,25 @@ from comres.reasoning.prior_grammar import Item, parse_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, type_field
 from comres.world.cells import Position
 
-__all__ = ["GroundedPrior", "Layout", "PriorRegion", "ground_prior", "ground_task_prior"]
+__all__ = [
+    "PAPER_PRIOR",
+    "GroundedPrior",
+    "Layout",
+    "PriorRegion",
+    "ground_prior",
+    "ground_task_prior",
+    "prior_alias",
+]
+
+#: The paper's example prior (Key Initial Information); ``"paper"`` names it on the command
+#: line and in experiment files.
+PAPER_PRIOR = "the object is likely located deep in the corridor and within the bottom rooms"
+
+
+def prior_alias(text: str | None) -> str | None:
+    """``text``, or the paper's sentence when ``text`` is the alias ``"paper"``."""
+    return PAPER_PRIOR if text is not None and text.strip().lower() == "paper" else text
+
 
 CONVENTION = (
     "(row, col) with row 0 at the top; north = top = low rows, south = bottom = high rows, "

@@ -185,7 +185,7 @@ def heatmap_weights(arr: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray
     """
     a = np.asarray(arr, dtype=np.float64)
     warnings: list[str] = []
-    if a.ndim == 3 and a.shape[2] >= 1:
+    if a.ndim == 3 and a.shape[2] in (1, 2, 3, 4):  # channels last, as images are
         alpha = a[..., -1] if a.shape[2] in (2, 4) else None
         colour = a[..., :-1] if alpha is not None else a[..., :3]
         if colour.shape[2] >= 3 and np.isfinite(colour).all():
@@ -199,7 +199,10 @@ def heatmap_weights(arr: np.ndarray, shape: tuple[int, int]) -> tuple[np.ndarray
         if alpha is not None and np.isfinite(alpha).all() and alpha.max() > alpha.min():
             a = a * (alpha / alpha.max())
     if a.ndim != 2 or a.size == 0:
-        return None, [f"a heat-map prior must be a 2-D array (or an image), got shape {arr.shape}"]
+        return None, [
+            f"a heat-map prior must be a 2-D array, or (h, w, c) with 1 to 4 channels last "
+            f"(an image), got shape {np.shape(arr)}"
+        ]
     if not np.isfinite(a).all():
         return None, ["heat-map prior contains NaN or infinite values; using uniform weights"]
     if (a < 0).any():
