@@ -201,7 +201,7 @@ def test_run_says_how_a_prior_was_understood(capsys: pytest.CaptureFixture[str])
     captured = capsys.readouterr()
     json.loads(captured.out)  # stdout stays one JSON object
     assert (
-        "comres run: prior understood as: likely 'bottom rooms and not near the entrance'; "
+        "comres run: prior understood as: likely 'bottom rooms, not near the entrance'; "
         "unlikely 'near the entrance'" in captured.err
     )
     assert main([*common, "--prior", "in the kitchen"]) == 0

@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 125 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 139 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -253,6 +253,29 @@ CASES = [
     ("the bottom rooms, though it might be in the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
     ("not in the bottom rooms, try the top ones", E(ROOMS, "A"), None),
     ("mainly the bottom rooms", E(ROOMS, "B"), None),
+    # ruling out a list, a negation in the subject, ordering words, "ones", the verb "left"
+    ("anywhere except the top rooms and the corridor", E(ROOMS, "B"), None),
+    ("everywhere but the corridor and the bottom rooms", E(ROOMS, "A"), None),
+    ("unlikely to be in the top rooms", NOT(E(ROOMS, "A")), None),
+    ("I doubt it is in the corridor", E(ROOMS), "same"),
+    ("neither end of the corridor", E(CORR, dmin=MID_LO, dmax=MID_HI), "same"),
+    ("in the top or bottom rooms near the entrance", E(ROOMS, **NEAR), None),
+    ("start in the bottom rooms, then the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
+    ("check the top rooms last", E(ROOMS, "A"), None),
+    ("the far rooms first, then the near ones", OR(E(ROOMS, **DEEP), E(ROOMS, **NEAR)), "same"),
+    ("We left the target in the bottom rooms.", E(ROOMS, "B"), "We left it in the right rooms."),
+    ("the western end of the corridor, in the bottom rooms", E(ROOMS, "B", **NEAR), None),
+    ("near the west end of the hall", E(CORR, **NEAR), None),
+    (
+        "likely the far end, possibly the middle",
+        OR(E(ANY, **FAR), E(ANY, dmin=MID_LO, dmax=MID_HI)),
+        "same",
+    ),
+    (
+        "stay out of the top rooms; the mug is somewhere near the far end",
+        AND(E(ANY, **FAR), NOT(E(ROOMS, "A"))),
+        None,
+    ),
     # a contracted "not"
     ("it can't be in the corridor", E(ROOMS), "same"),
     ("it shouldn't be in the top rooms", NOT(E(ROOMS, "A")), None),

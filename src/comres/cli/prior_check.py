@@ -109,6 +109,11 @@ def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray)
             f"comres run: prior understood as: {_regions(full)} (on the whole map; the "
             "planner uses it once its map shows such a region)"
         )
+    if not full.informative and not blank.informative and full.regions:
+        out.append(  # understood, but every cell is as likely as any other
+            f"comres run: prior understood as: {_regions(full)}; that is every cell alike, so "
+            "it does not guide the team"
+        )
     if not full.informative:
         if blank.informative:
             why = "; ".join(full.warnings) or "uniform weights"

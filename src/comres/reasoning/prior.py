@@ -210,6 +210,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         pos_items: list[list[str]] = []
         negs: list[tuple[list[str], str]] = []  # terms, and the words the prior used
         names: list[str] = []
+        ruled: list[str] = []  # the names of the group's negated items
         resolved: list[tuple[Item, list[str]]] = []  # the items understood, with their terms
         for item in group:
             terms, problems = resolve_item(item)
@@ -236,7 +237,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 warnings.append(f"{cannot}; that part is ignored")
                 continue
             described = _describe(terms)
-            names.append(("not " if item.negated else "") + described)
+            (ruled if item.negated else names).append(described)
             # "on the left of the corridor": the side on that hand, walking down it
             hands = {t: lay.hand_side(t[2:]) for t in terms if t.startswith("H:")}
             if None in hands.values():
@@ -274,7 +275,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)
-        regions.append(_region(" and ".join(names), f))
+        regions.append(_region(_group_name(names, ruled), f))
     if not fields:
         why = f"cannot ground {', '.join(map(repr, unknown))}" if unknown else "no spatial term"
         return None, [], [f"prior {text!r} not understood ({why}); using uniform weights"]
@@ -289,6 +290,16 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         if name not in excluded and float(left_out.max()) >= 0.5:
             excluded[name] = _region(name, left_out, excluded=True)
     return weights, regions + list(excluded.values()), warnings
+
+
+def _group_name(likely: list[str], ruled: list[str]) -> str:
+    """A group's region name that shows where each "not" stops: "rooms, not near the
+    entrance", "neither top rooms nor corridor"."""
+    if not ruled:
+        return " and ".join(likely)
+    if not likely:
+        return f"not {ruled[0]}" if len(ruled) == 1 else "neither " + " nor ".join(ruled)
+    return f"{' and '.join(likely)}, not {' nor '.join(ruled)}"
 
 
 def _depth_clash(resolved: list[tuple[Item, list[str]]], lay: Layout) -> str:

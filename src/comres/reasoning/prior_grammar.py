@@ -84,11 +84,15 @@ _add(
 )
 _add(("D:near",), _combos("the|", "near|nearer|nearest|closer|closest|front|entrance", "end"))
 # "the west end of the hallway": the end on that side, the entrance's or the far one
-_add(("E:left",), "left end|left hand end|west end|western end")
-_add(("E:right",), "right end|right hand end|east end|eastern end")
-_add(("E:top",), "top end|upper end|north end|northern end")
-_add(("E:bottom",), "bottom end|lower end|south end|southern end")
+for _side, _words in (
+    ("left", "left|left hand|west|western"),
+    ("right", "right|right hand|east|eastern"),
+    ("top", "top|upper|north|northern"),
+    ("bottom", "bottom|lower|south|southern"),
+):
+    _add((f"E:{_side}",), _combos("|far|very|extreme", _words, "end"))
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
+_add(("D:mid",), "neither end|neither of the ends|at neither end|not at either end")
 _add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
 
@@ -137,18 +141,19 @@ _add(
 )
 _add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
 _add(("T:corners",), "corner|corners")
+_add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
 _add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a whole "or" list
-_add(
-    ("N:not",),
-    "outside|outside of|anywhere but|nowhere in|unlikely|not likely|hardly|"
-    "everywhere but|everything but|anything but|all but|everywhere except|anything except",
-)
+_add(("N:not",), "outside|outside of|nowhere in|unlikely|not likely|hardly|doubt|doubtful")
+_add(("N:bare",), "nobody|noone")
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
     ("N:avoid",),
-    "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither",
+    "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
+    "not bother with|no need to check|no need to search",
 )
+# "everywhere but the corridor and the top rooms": the whole list is ruled out
+_add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
 _add(("N:avoid", "P:near"), "stay away from|keep away from")
 _add(
     ("N:not", "P:near"),
@@ -165,8 +170,10 @@ _add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found ther
 _add(("C:then",), "failing that|if that fails|if that does not work")
 # a hedged second place: "the bottom rooms, though it might be in the corridor"
 _add(("C:or",), "though|although|or possibly|or perhaps")
+_add(("C:or",), _combos(",", "possibly|maybe|perhaps|less likely|alternatively|or maybe"))
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
+_add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
 _add(("?ordinal",), "first room|first door|first office|first rooms|first doors|first one")
 _add(
@@ -185,12 +192,13 @@ _FILLER_TEXT = (
     "probably possibly perhaps maybe definitely certainly surely presumably located placed "
     "hidden stored kept lies lie sits sitting found find somewhere in inside into within at "
     "on of to toward towards down up through part parts side sides area areas region regions "
-    "section sections portion portions zone zones half halves one ones there that which this "
+    "section sections portion portions zone zones half halves one there that which this "
     "those these search look check explore go for first please should could can may might "
     "will would we you i think believe expect guess building map environment space place "
     "spot location wing wings all any whole entire either some among robots robot let us "
     "start from anywhere everywhere quadrant quadrants wall walls try trying mostly mainly "
-    "especially particularly primarily chiefly"
+    "especially particularly primarily chiefly now more less rather instead still again "
+    "actually just really do does did thinks believes expects says said reckon suspect"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
@@ -255,7 +263,7 @@ def _strip_subject(words: list[str]) -> list[str]:
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
                 # "the mug can't be in the corridor": the subject goes, its "not" stays
-                return [x for x in words[:i] if _PHRASES.get((x,)) == ("N:bare",)] + rest
+                return [x for x in words[:i] if _PHRASES.get((x,), ("",))[0] in _NEG] + rest
             break
     return words
 
@@ -404,18 +412,38 @@ def _split(symbols: list[str]) -> list[list[Item]]:
 
 
 def _share_frame(groups: list[list[Item]]) -> None:
-    """ "In the middle or toward the end of the corridor": a corridor that frames the last
-    alternative's depth frames the bare depths listed before it too (in place)."""
+    """What the last alternative says after its own side or depth is every bare one's before
+    it (in place): "in the middle or toward the end of the corridor" (its corridor frames the
+    middle too), "in the top or bottom rooms near the entrance" (the top rooms near it)."""
+    if groups[-1][-1].negated:
+        return
     last = groups[-1][-1].symbols
     framed = any(
         s == "T:corridor" and k and last[k - 1].startswith(("D:", "L:")) for k, s in enumerate(last)
     )
-    if not framed:
-        return
+    rest = [s for s in last if not s.startswith(("S:", "?"))]
     for g in groups[:-1]:
+        if len(g) != 1 or not g[0].symbols or g[0].negated:
+            continue
+        syms = g[0].symbols
         # ("near the entrance or deep in the corridor": the entrance is a place of its own)
-        if len(g) == 1 and g[0].symbols and all(s.startswith("D:") for s in g[0].symbols):
-            g[0].symbols = [*g[0].symbols, "T:corridor"]
+        if framed and all(s.startswith("D:") for s in syms):
+            g[0].symbols = [*syms, "T:corridor"]
+        elif all(s.startswith("S:") for s in syms) and any(s.startswith("T:") for s in rest):
+            g[0].symbols = [*syms, *rest]
+
+
+def _resolve_ones(groups: list[list[Item]]) -> None:
+    """ "The far rooms first, then the near ones": "ones" is the type (and side, unless it
+    names its own) of the last item before it that names one; without one it says nothing."""
+    antecedent: list[str] = []
+    for item in (it for g in groups for it in g):
+        if "T:ones" in item.symbols:
+            own = [x for x in item.symbols if x != "T:ones"]
+            sided = any(x.startswith("S:") for x in own)
+            item.symbols = own + [x for x in antecedent if not (sided and x.startswith("S:"))]
+        if any(x.startswith("T:") for x in item.symbols):
+            antecedent = [x for x in item.symbols if x.startswith(("T:", "S:"))]
 
 
 def _locator(syms: list[str]) -> int | None:
@@ -425,7 +453,7 @@ def _locator(syms: list[str]) -> int | None:
     first = next((k for k, s in enumerate(syms) if s.startswith("T:")), None)
     if first is None or syms[first] != "T:corridor":
         return None
-    if first and syms[first - 1].startswith(("D:", "L:", "P:")):
+    if first and syms[first - 1].startswith(("D:", "L:", "P:", "E:")):
         return None  # "deep in the corridor", "rooms along the corridor": the corridor frames
     for k in range(first + 1, len(syms) - 1):
         if syms[k] in _LOCATES:
@@ -458,9 +486,9 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
         if s == "L:entrance":
             terms.append("D:near")
         elif s in ("P:near", "P:beside") and nxt != "T:corridor":
-            if not nxt.startswith(("L:", "T:", "S:", "D:")):
+            if not nxt.startswith(("L:", "T:", "S:", "D:", "E:")):
                 problems.append("near (what?)")
-        elif s == "T:corridor" and prev.startswith(("D:", "L:")):
+        elif s == "T:corridor" and prev.startswith(("D:", "L:", "E:")):
             terms.append("F:depth")
         elif s == "T:corridor" and prev == "P:beside":
             terms += ["F:rel", "T:rooms"]  # beside the corridor: the rooms by it
@@ -477,7 +505,45 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
     return terms, problems
 
 
+_TYPE_WORDS = frozenset(
+    {"corridor", "corridors", "hallway", "hallways", "hall", "halls", "passage", "rooms", "room"}
+    | {"offices", "office", "ones", "chambers", "corners"}
+)
+_CLAUSE_ENDS = frozenset([".", ";", ",", "then", "and", "but"])
+_STARTED = frozenset(["in", "at", "with", "from", "by", "inside", "looking", "searching"])
+
+
+def _drop_order_words(words: list[str]) -> list[str]:
+    """Words that order the search rather than place the target: a leading "start" / "begin"
+    ("start in the bottom rooms"), a closing "last" ("check the corridor last")."""
+    out = []
+    for k, w in enumerate(words):
+        prev = words[k - 1] if k else "."
+        nxt = words[k + 1] if k + 1 < len(words) else "."
+        if (
+            w in ("start", "begin")
+            and prev in {*_CLAUSE_ENDS, "first", "please"}
+            and nxt in _STARTED
+        ):
+            continue
+        if w == "last" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
+            continue
+        out.append(w)
+    return out
+
+
 def parse_groups(text: str) -> list[list[Item]]:
-    """``text`` as "or" groups of "and" items (a leading subject without a spatial term is
-    skipped; unknown words stay in the items as ``?word`` symbols)."""
-    return _split(_lex(_strip_subject(_tokens(text))))
+    """``text`` as "or" groups of "and" items (a subject without a spatial term that opens a
+    sentence is skipped; unknown words stay in the items as ``?word`` symbols)."""
+    words: list[str] = []
+    sentence: list[str] = []
+    for w in [*_drop_order_words(_tokens(text)), "."]:
+        if w in (".", ";"):
+            words += [*_strip_subject(sentence), w]
+            sentence = []
+        else:
+            sentence.append(w)
+    groups = _split(_lex(words[:-1]))
+    if groups:
+        _resolve_ones(groups)
+    return groups
