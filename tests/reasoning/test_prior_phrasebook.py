@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 139 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 141 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -261,7 +261,13 @@ CASES = [
     ("neither end of the corridor", E(CORR, dmin=MID_LO, dmax=MID_HI), "same"),
     ("in the top or bottom rooms near the entrance", E(ROOMS, **NEAR), None),
     ("start in the bottom rooms, then the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
-    ("check the top rooms last", E(ROOMS, "A"), None),
+    ("check the top rooms last", NOT(E(ROOMS, "A")), None),
+    ("we already checked the corridor", E(ROOMS), "same"),
+    (
+        "maybe near the entrance, but more likely deep in the bottom rooms",
+        OR(E(ANY, **NEAR), E(ROOMS, "B", **DEEP)),
+        None,
+    ),
     ("the far rooms first, then the near ones", OR(E(ROOMS, **DEEP), E(ROOMS, **NEAR)), "same"),
     ("We left the target in the bottom rooms.", E(ROOMS, "B"), "We left it in the right rooms."),
     ("the western end of the corridor, in the bottom rooms", E(ROOMS, "B", **NEAR), None),

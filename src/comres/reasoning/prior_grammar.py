@@ -146,6 +146,15 @@ _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
 _add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a whole "or" list
 _add(("N:not",), "outside|outside of|nowhere in|unlikely|not likely|hardly|doubt|doubtful")
 _add(("N:bare",), "nobody|noone")
+# a place already searched is ruled out: "we already checked the corridor", "the top rooms are
+# empty"; "check the corridor last" says the same (_drop_order_words)
+_add(
+    ("N:not",),
+    "searched|checked|explored|visited|cleared|already searched|already checked|"
+    "already covered|already explored|already visited|already looked in|already looked at|"
+    "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
+    "has been searched|have been searched|been searched|been checked|least likely",
+)
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
     ("N:avoid",),
@@ -170,6 +179,7 @@ _add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found ther
 _add(("C:then",), "failing that|if that fails|if that does not work")
 # a hedged second place: "the bottom rooms, though it might be in the corridor"
 _add(("C:or",), "though|although|or possibly|or perhaps")
+_add(("C:or",), _combos("but", "more likely|most likely|probably|likelier|maybe|possibly"))
 _add(("C:or",), _combos(",", "possibly|maybe|perhaps|less likely|alternatively|or maybe"))
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
@@ -263,7 +273,7 @@ def _strip_subject(words: list[str]) -> list[str]:
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
                 # "the mug can't be in the corridor": the subject goes, its "not" stays
-                return [x for x in words[:i] if _PHRASES.get((x,), ("",))[0] in _NEG] + rest
+                return [x for x in words[:i] if (_PHRASES.get((x,)) or ("",))[0] in _NEG] + rest
             break
     return words
 
@@ -515,7 +525,8 @@ _STARTED = frozenset(["in", "at", "with", "from", "by", "inside", "looking", "se
 
 def _drop_order_words(words: list[str]) -> list[str]:
     """Words that order the search rather than place the target: a leading "start" / "begin"
-    ("start in the bottom rooms"), a closing "last" ("check the corridor last")."""
+    ("start in the bottom rooms") is skipped, a closing "last" ("check the corridor last")
+    rules its place out (the least likely)."""
     out = []
     for k, w in enumerate(words):
         prev = words[k - 1] if k else "."
@@ -527,6 +538,7 @@ def _drop_order_words(words: list[str]) -> list[str]:
         ):
             continue
         if w == "last" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
+            out += ["least", "likely"]  # "check the corridor last": it is the least likely
             continue
         out.append(w)
     return out
