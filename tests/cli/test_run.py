@@ -92,6 +92,7 @@ def test_map_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
         ),
         (["run", "--planner", "greedy", "--t-h", "0"], "t_h"),
         (["run", "--seed", "-5"], "--seed must be >= 0"),
+        (["run", "--map", "/"], "is a folder: give a map file"),
         (["render", "--seed", "-1"], "--seed must be >= 0"),
         (["render", "--long-side", "100000"], "--long-side must be 16 to 8192"),
         (["run", "--planner", "racer", "--planner-opt", 'k_cells="x"'], "k_cells='x' must be"),

@@ -773,3 +773,8 @@ def test_a_dropped_part_says_it_was_ignored_and_a_rejection_names_the_words():
     assert bad.warnings == [
         "prior 'xyzzy plugh' not understood (cannot ground 'xyzzy, plugh'); using uniform weights"
     ]
+
+
+def test_a_zero_weight_region_says_so():
+    g = ground_prior([{"box": [0, 0, 10, 10], "weight": 0}], GT, STARTS)
+    assert g.source == "rejected" and g.warnings[0] == "prior region 'region 0' has weight 0"

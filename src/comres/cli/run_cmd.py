@@ -447,7 +447,8 @@ def run(args: argparse.Namespace) -> int:
         else:
             what = _explored(result, args.coverage)
         print(
-            f"{args.planner} on {label} with {result.n_robots} robots, seed {args.seed}: "
+            f"{args.planner} on {label} with {result.n_robots} robot"
+            f"{'' if result.n_robots == 1 else 's'}, seed {args.seed}: "
             f"{state} in {result.steps} steps, {what}; {_coordination_text(result)}, "
             f"{result.fallbacks} backup-controller waypoints"
         )

@@ -48,13 +48,22 @@ def load_map_world(path: Path, cell_size: float = DEFAULT_CELL_SIZE) -> World:
     """
     if not path.exists():
         raise ValueError(f"map file {path} does not exist")
-    if path.suffix.lower() == ".npy" and cell_size == DEFAULT_CELL_SIZE:
-        return World.from_npy(path)
-    from comres.world.mapfiles import load_map
+    if path.is_dir():
+        raise ValueError(
+            f"map {path} is a folder: give a map file (.yaml, .png, .pgm, .json, .npy)"
+        )
+    try:
+        if path.suffix.lower() == ".npy" and cell_size == DEFAULT_CELL_SIZE:
+            return World.from_npy(path)
+        from comres.world.mapfiles import load_map
 
-    world = load_map(path, cell_size=cell_size)
+        world = load_map(path, cell_size=cell_size)
+    except ValueError as exc:
+        if str(path) in str(exc) or path.name in str(exc):
+            raise
+        raise ValueError(f"map file {path}: {exc}") from None
     meta = world.meta
-    if meta.get("dropped_free_cells"):
+    if "dropped_free_cells" in meta:
         print(
             f"map {path.name}: {world.shape[0]}x{world.shape[1]} cells at "
             f"{cell_size} m; kept the largest free region, dropped "

@@ -409,7 +409,8 @@ def _ground_structured(
             warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
             continue
         if not f.any():
-            warnings.append(f"prior region {name!r} lies outside the {h}x{w} grid or is empty")
+            why = "has weight 0" if weight == 0 else f"lies outside the {h}x{w} grid or is empty"
+            warnings.append(f"prior region {name!r} {why}")
             continue
         fields.append(f)
         regions.append(_region(name, f))
