@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 141 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 142 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -262,6 +262,7 @@ CASES = [
     ("in the top or bottom rooms near the entrance", E(ROOMS, **NEAR), None),
     ("start in the bottom rooms, then the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
     ("check the top rooms last", NOT(E(ROOMS, "A")), None),
+    ("search from the entrance to the far end of the corridor", E(CORR), "same"),
     ("we already checked the corridor", E(ROOMS), "same"),
     (
         "maybe near the entrance, but more likely deep in the bottom rooms",

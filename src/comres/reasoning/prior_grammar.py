@@ -93,6 +93,17 @@ for _side, _words in (
     _add((f"E:{_side}",), _combos("|far|very|extreme", _words, "end"))
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
 _add(("D:mid",), "neither end|neither of the ends|at neither end|not at either end")
+# "from the entrance to the far end": every depth, so no depth term
+_add(
+    (),
+    _combos(
+        "from the",
+        "entrance|start|beginning|near end|front",
+        "to the",
+        "far end|end|other end|back",
+    ),
+)
+_add((), "from one end to the other|end to end|from end to end")
 _add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
 
