@@ -117,6 +117,23 @@ def test_appending_keeps_images_unique(tmp_path):
     assert sum(x["type"] == "image" for x in lines) == 1
 
 
+def test_a_cut_off_last_line_is_skipped_with_a_note_and_mended_before_appending(tmp_path):
+    path = tmp_path / "c.jsonl"
+    ok = ModelResponse("{}")
+    RecordingBackend(Scripted([ok, ok]), path).complete(req())
+    whole = path.read_text()
+    path.write_text(whole + '{"type": "exchange", "key": "ab')  # killed while writing
+    rep = ReplayBackend(path)
+    assert rep.remaining() == 1 and "cut off" in rep.take_notes()[0] and not rep.take_notes()
+    again = RecordingBackend(Scripted([ok]), path)
+    assert "cut off" in again.take_notes()[0]
+    again.complete(req(attempt=2))
+    assert ReplayBackend(path).remaining() == 2  # the half line is gone, the new one whole
+    path.write_text(whole.replace("\n", "\nnot json\n", 1))  # broken inside: still an error
+    with pytest.raises(ValueError, match="line 2 is not JSON"):
+        ReplayBackend(path)
+
+
 def test_bad_cassettes(tmp_path):
     p = tmp_path / "x.jsonl"
     p.write_text('{"type": "exchange"}\n')

@@ -148,7 +148,13 @@ class RecordingBackend(Backend):
         self._images: set[str] = set()
         self._notes: list[str] = []
         if not new:
-            for rec in _read_lines(self.path):
+            records, cut = _read_lines(self.path)
+            if cut:  # a killed recording's half line: appending after it would break the file
+                with self.path.open("r+b") as fh:
+                    data = fh.read()
+                    fh.truncate(data.rfind(b"\n") + 1)
+                self._notes.append(cut)
+            for rec in records:
                 if rec.get("type") == "image":
                     self._images.add(str(rec.get("sha256")))
         if new:
@@ -240,20 +246,26 @@ class RecordingBackend(Backend):
         self.inner.close()
 
 
-def _read_lines(path: Path) -> list[dict[str, Any]]:
-    out = []
-    with path.open(encoding="utf-8") as fh:
-        for n, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            try:
-                rec = json.loads(line)
-            except json.JSONDecodeError as exc:
-                raise ValueError(f"cassette {path} line {n} is not JSON: {exc.msg}") from None
-            if not isinstance(rec, dict):
-                raise ValueError(f"cassette {path} line {n} is not a JSON object")
-            out.append(rec)
-    return out
+def _read_lines(path: Path) -> tuple[list[dict[str, Any]], str]:
+    """The cassette's records, and a note ("" if none) when its last line was cut off (a
+    killed recording): that line is skipped, the good part kept. A broken line elsewhere is
+    an error."""
+    text = path.read_text(encoding="utf-8")
+    lines = text.split("\n")
+    out: list[dict[str, Any]] = []
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError as exc:
+            if n == len(lines):  # the final line has no newline: it was being written
+                return out, f"cassette {path}: its last line was cut off and is skipped"
+            raise ValueError(f"cassette {path} line {n} is not JSON: {exc.msg}") from None
+        if not isinstance(rec, dict):
+            raise ValueError(f"cassette {path} line {n} is not a JSON object")
+        out.append(rec)
+    return out, ""
 
 
 @register_backend("replay")
@@ -272,7 +284,8 @@ class ReplayBackend(Backend):
         self.path = Path(cassette)
         if not self.path.is_file():
             raise FileNotFoundError(f"cassette not found: {self.path}")
-        records = _read_lines(self.path)
+        records, cut = _read_lines(self.path)
+        self._notes = [cut] if cut else []
         if not records or records[0].get("format") != _FORMAT:
             raise ValueError(f"{self.path} is not a comres cassette (no header line)")
         if int(records[0].get("version", 0)) != CASSETTE_VERSION:
@@ -298,6 +311,11 @@ class ReplayBackend(Backend):
         d["cassette"] = str(self.path)
         d["recorded_backend"] = self.header.get("backend")
         return d
+
+    def take_notes(self) -> list[str]:
+        """A note that the cassette's last line was cut off, once."""
+        notes, self._notes = self._notes, []
+        return notes
 
     def remaining(self) -> int:
         """Exchanges not replayed yet."""
