@@ -60,6 +60,13 @@ def test_missing_key_is_one_clear_line():
         OpenAIBackend(api_key_env="not a name")
 
 
+@pytest.mark.parametrize("url", ["notaurl", "ftp://host/v1", "http://", "http://u:sk-x@/v1"])
+def test_a_base_url_that_is_no_http_url_is_named(url: str) -> None:
+    with pytest.raises(ValueError, match="is not an http:// or https:// URL") as ei:
+        OpenAIBackend(base_url=url, api_key_env="NO_SUCH_KEY_VAR")
+    assert "sk-x" not in str(ei.value)  # a key in the URL is not repeated
+
+
 def test_loopback_servers_need_no_key(server, inp):
     server.push(completion("{}"))
     b = backend(server)

@@ -214,6 +214,11 @@ class OpenAIBackend(Backend):
             raise ValueError(f"api_key_env must name an environment variable, got {api_key_env!r}")
         self.model = model
         self.base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
+        if self.base_url:
+            parts = urlsplit(self.base_url)
+            if parts.scheme not in ("http", "https") or not parts.hostname:
+                shown = strip_userinfo(self.base_url)
+                raise ValueError(f"base_url {shown!r} is not an http:// or https:// URL")
         self.server = server or detect_server(self.base_url)
         if self.server not in SERVER_PROFILES:
             raise ValueError(
