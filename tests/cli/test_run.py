@@ -93,6 +93,7 @@ def test_map_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
         (["run", "--planner", "greedy", "--t-h", "0"], "t_h"),
         (["run", "--seed", "-5"], "--seed must be >= 0"),
         (["run", "--map", "/"], "is a folder: give a map file"),
+        (["run", "--target", "30,30"], "--target applies to --task search only"),
         (["render", "--seed", "-1"], "--seed must be >= 0"),
         (["render", "--long-side", "100000"], "--long-side must be 16 to 8192"),
         (["run", "--planner", "racer", "--planner-opt", 'k_cells="x"'], "k_cells='x' must be"),
@@ -208,3 +209,11 @@ def test_run_says_how_a_prior_was_understood(capsys: pytest.CaptureFixture[str])
     assert main([*common, "--prior", "in the kitchen"]) == 0
     err = capsys.readouterr().err
     assert "not understood" in err and "understood as" not in err
+
+
+def test_options_the_offline_backend_does_not_read_are_noted(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["run", "--model", "gpt-4o", "--image-detail", "low", "--max-steps", "5"]) in (0, 1)
+    err = capsys.readouterr().err
+    assert "note: --model, --image-detail not used by the offline backend" in err

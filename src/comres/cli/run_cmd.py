@@ -341,6 +341,13 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.target_in_prior:
         _check_target_in_prior(args, prior, regions)
+    if args.target is not None and args.task != "search":
+        raise ValueError("--target applies to --task search only")
+    if args.backend in (None, "offline", "replay"):  # these read no model, URL or detail
+        unused = [f for f in ("model", "base_url", "image_detail") if getattr(args, f) is not None]
+        if unused:
+            flags = ", ".join("--" + f.replace("_", "-") for f in unused)
+            _say(f"comres run: note: {flags} not used by the {args.backend or 'offline'} backend")
     if prior or regions:
         cells = team_starts(world, n, config.specs, config.starts)
         if args.target_in_prior:
