@@ -63,7 +63,7 @@ import numpy as np
 
 from comres.reasoning.prior_files import check_region_entry, heatmap_field, heatmap_weights
 from comres.reasoning.prior_grammar import Item, parse_groups, resolve_item
-from comres.reasoning.prior_layout import Layout, infer_layout, type_field
+from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
 from comres.world.cells import Position
 
 __all__ = [
@@ -144,40 +144,6 @@ class GroundedPrior:
     def informative(self) -> bool:
         """Whether the weights are not uniform."""
         return bool(self.weights.min() < self.weights.max())
-
-
-def _pool_field(terms: list[str], lay: Layout, within: np.ndarray | None = None) -> np.ndarray:
-    """Fuzzy field of one pooled set of terms (see the module docstring); a far end is that
-    of the region the terms name, cut to ``within`` ((H, W) bool) when given."""
-    where = [t[1:] for t in terms if t.startswith("@")]
-    if where:  # a corridor's locator: the stretch of the corridor alongside those rooms
-        own = _pool_field([t for t in terms if not t.startswith("@")], lay)
-        beside = lay.along[_pool_field(where, lay) >= 0.5]
-        return own * np.isin(lay.along, beside).astype(np.float32)
-    base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
-    quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
-    sides = {t[2:] for t in terms if t.startswith("S:")}
-    perp = sides & set(lay.perpendicular_sides)
-    if not base and not quals and ("F:depth" in terms or ("F:rel" in terms and not perp)):
-        base = {"corridor"}
-    out = np.ones(lay.shape, np.float32)
-    if base:
-        out *= np.maximum.reduce([type_field(b, lay) for b in sorted(base)])
-    for q in sorted(quals):
-        out *= type_field(q, lay)
-    in_corr = base == {"corridor"}
-    if perp:
-        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(perp)])
-    # the far end is that of the rooms or corridor named, not of a half of the grid: "the rooms
-    # on the left at the end" starting at the left end names nothing
-    region = out > 0 if within is None else (out > 0) & within
-    par = sides - perp
-    if par:
-        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(par)])
-    depths = sorted({t[2:] for t in terms if t.startswith("D:")})
-    if depths:
-        out *= np.maximum.reduce([lay.depth_field(d, region) for d in depths])
-    return out
 
 
 def _box(mask: np.ndarray) -> tuple[int, int, int, int] | None:
@@ -264,14 +230,14 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         clash = _depth_clash(resolved, lay)
         if clash:
             return None, [], [f"prior not understood: {clash}; using uniform weights"]
-        f = _positive_field(pos_items, lay)
+        f = positive_field(pos_items, lay)
         typed = any(t.startswith("T:") for terms in pos_items for t in terms)
         for nt, described in negs:
             # "the bottom rooms but not the last one", "..., but not deep in the corridor": a
             # depth of the region named (its corridor, if any, only the frame of the depth)
             depths = [t for t in nt if t != "F:depth" or not typed]
             depth_only = all(t.startswith("D:") for t in depths)
-            out = _pool_field(depths, lay, f > 0) if depth_only else _pool_field(nt, lay)
+            out = pool_field(depths, lay, f > 0) if depth_only else pool_field(nt, lay)
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)
@@ -321,27 +287,6 @@ def _depth_clash(resolved: list[tuple[Item, list[str]]], lay: Layout) -> str:
         before = mine if before is None else np.maximum(before, mine)
         words.append(_describe(terms))
     return ""
-
-
-def _positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
-    """The field of a group's positive items (their terms each): one pool of all their terms,
-    except that items naming a region type each ("the corridor and the bottom rooms") are
-    alternatives, every one with the group's other items as shared qualifiers."""
-    if not items:
-        return np.ones(lay.shape, np.float32)
-    typed = [t for t in items if any(x.startswith("T:") for x in t)]
-    if len(typed) < 2:
-        return _pool_field([x for t in items for x in t], lay)
-    shared = [x for t in items if t not in typed for x in t]
-    # what follows the last type word qualifies the whole list: "rooms and corners at the
-    # bottom", "the corridor and the rooms near the far end"
-    last = typed[-1]
-    # (a corridor's locator, "@" terms, belongs to its corridor: "the bottom rooms and the
-    # corridor near the far rooms" is all the bottom rooms)
-    cut = max(k for k, x in enumerate(last) if x.startswith(("T:", "@"))) + 1
-    shared += last[cut:]
-    typed[-1] = last[:cut]
-    return np.maximum.reduce([_pool_field(t + shared, lay) for t in typed])
 
 
 def _describe(terms: list[str]) -> str:

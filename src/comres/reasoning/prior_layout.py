@@ -1,4 +1,5 @@
-"""The building layout a prior is grounded against: corridor band, depth, sides, region types.
+"""The building layout a prior is grounded against (corridor band, depth, sides, region types)
+and the fields of a prior's terms on it.
 
 See :mod:`comres.reasoning.prior` for the conventions. Everything here is derived from the
 (partially known) belief grid and the robots' start cells, never from the ground truth, unless a
@@ -17,7 +18,7 @@ from scipy import ndimage
 
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
-__all__ = ["Layout", "infer_layout", "ramp", "type_field"]
+__all__ = ["Layout", "infer_layout", "pool_field", "positive_field", "ramp", "type_field"]
 
 Axis = Literal["horizontal", "vertical"]
 
@@ -400,3 +401,59 @@ def type_field(name: str, lay: Layout) -> np.ndarray:
     if name == "deadends":
         return _dead_ends(lay)
     raise ValueError(f"unknown region type {name!r}")
+
+
+def pool_field(terms: list[str], lay: Layout, within: np.ndarray | None = None) -> np.ndarray:
+    """``(H, W)`` float32 fuzzy field of one pooled set of terms (the rules are in
+    :mod:`comres.reasoning.prior`); a far end is that of the region the terms name, cut to
+    ``within`` ((H, W) bool) when given."""
+    where = [t[1:] for t in terms if t.startswith("@")]
+    if where:  # a corridor's locator: the stretch of the corridor alongside those rooms
+        own = pool_field([t for t in terms if not t.startswith("@")], lay)
+        beside = lay.along[pool_field(where, lay) >= 0.5]
+        return own * np.isin(lay.along, beside).astype(np.float32)
+    base = {t[2:] for t in terms if t in ("T:corridor", "T:rooms")}
+    quals = {t[2:] for t in terms if t in ("T:corners", "T:deadends")}
+    sides = {t[2:] for t in terms if t.startswith("S:")}
+    perp = sides & set(lay.perpendicular_sides)
+    if not base and not quals and ("F:depth" in terms or ("F:rel" in terms and not perp)):
+        base = {"corridor"}
+    out = np.ones(lay.shape, np.float32)
+    if base:
+        out *= np.maximum.reduce([type_field(b, lay) for b in sorted(base)])
+    for q in sorted(quals):
+        out *= type_field(q, lay)
+    in_corr = base == {"corridor"}
+    if perp:
+        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(perp)])
+    # the far end is that of the rooms or corridor named, not of a half of the grid: "the rooms
+    # on the left at the end" starting at the left end names nothing
+    region = out > 0 if within is None else (out > 0) & within
+    par = sides - perp
+    if par:
+        out *= np.maximum.reduce([lay.side_field(s, in_corridor=in_corr) for s in sorted(par)])
+    depths = sorted({t[2:] for t in terms if t.startswith("D:")})
+    if depths:
+        out *= np.maximum.reduce([lay.depth_field(d, region) for d in depths])
+    return out
+
+
+def positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
+    """The field of a group's positive items (their terms each): one pool of all their terms,
+    except that items naming a region type each ("the corridor and the bottom rooms") are
+    alternatives, every one with the group's other items as shared qualifiers."""
+    if not items:
+        return np.ones(lay.shape, np.float32)
+    typed = [t for t in items if any(x.startswith("T:") for x in t)]
+    if len(typed) < 2:
+        return pool_field([x for t in items for x in t], lay)
+    shared = [x for t in items if t not in typed for x in t]
+    # what follows the last type word qualifies the whole list: "rooms and corners at the
+    # bottom", "the corridor and the rooms near the far end"
+    last = typed[-1]
+    # (a corridor's locator, "@" terms, belongs to its corridor: "the bottom rooms and the
+    # corridor near the far rooms" is all the bottom rooms)
+    cut = max(k for k, x in enumerate(last) if x.startswith(("T:", "@"))) + 1
+    shared += last[cut:]
+    typed[-1] = last[:cut]
+    return np.maximum.reduce([pool_field(t + shared, lay) for t in typed])

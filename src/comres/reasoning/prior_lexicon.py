@@ -1,0 +1,232 @@
+"""The prior grammar's lexicon: phrases (longest match) to symbols, fillers and anchors.
+
+Symbols: ``S:`` sides, ``D:`` depths, ``E:`` a corridor's end on a side, ``L:entrance``,
+``T:`` region types, ``P:`` prepositions, ``N:`` negations, ``C:`` connectives, ``?`` words
+that must be rejected. :mod:`comres.reasoning.prior_grammar` reads them; the grammar is
+documented in :mod:`comres.reasoning.prior`.
+"""
+
+from __future__ import annotations
+
+__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS"]
+
+_PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
+
+
+def _add(symbols: tuple[str, ...], phrases: str) -> None:
+    """Register ``|``-separated phrases as ``symbols``."""
+    for p in phrases.split("|"):
+        _PHRASES[tuple(p.split())] = symbols
+
+
+def _combos(*parts: str) -> str:
+    """Every phrase made of one ``|``-separated choice per part, in order (an empty choice
+    leaves the part out): ``_combos("past|before", "|the", "middle")``."""
+    out = [""]
+    for part in parts:
+        out = [f"{a} {b}" for a in out for b in part.split("|")]
+    return "|".join(" ".join(p.split()) for p in out)
+
+
+_add(("S:top",), "top|upper|uppermost|topmost|north|northern|northward")
+_add(("S:bottom",), "bottom|lower|lowest|bottommost|south|southern|southward")
+_add(("S:left",), "left|leftmost|west|western|westward|left hand|far left|far west|very left")
+_add(("S:right",), "right|rightmost|east|eastern|eastward|right hand|far right|far east|very right")
+_add(("S:top",), "far top|far north|very top")
+_add(("S:bottom",), "far bottom|far south|very bottom")
+_add(("S:top", "S:right"), "northeast|north east|northeastern")
+_add(("S:top", "S:left"), "northwest|north west|northwestern")
+_add(("S:bottom", "S:right"), "southeast|south east|southeastern")
+_add(("S:bottom", "S:left"), "southwest|south west|southwestern")
+_add(("S:top", "P:rel"), "above|over|north of")
+_add(("S:bottom", "P:rel"), "below|beneath|under|underneath|south of")
+_add(("S:left", "P:rel"), "west of")
+_add(("S:right", "P:rel"), "east of")
+# a hand, not a compass side: "on the left of the corridor" (see resolve_item)
+_add(("S:left", "P:hand"), "left of|left side of|left hand side of|lefthand side of")
+_add(("S:right", "P:hand"), "right of|right side of|right hand side of|righthand side of")
+_add(("P:rel",), "along|alongside|opposite")
+# next to something: of the corridor, the rooms by it (not the corridor); otherwise near it
+_add(
+    ("P:beside",),
+    "beside|off|adjacent to|lining|either side of|both sides of|each side of|either side|"
+    "both sides",
+)
+_add(
+    ("P:near",),
+    "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|in front of|"
+    "right near|right beside|against|up against",
+)
+# intensifiers and the like that would otherwise read as a side ("right at", "all over")
+_add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
+# "the far rooms on either side": no side; "either side of the corridor" is P:beside (above)
+_add((), "either side|both sides|each side|either sides")
+_add(
+    ("D:deep",),
+    "deep|deeper|deepest|deep inside|far|farther|further|back|rear|"
+    "remote|distant|far away|far inside|second half|back half|latter half|far half",
+)
+_add(
+    ("D:far",),
+    "far end|far ends|other end|back end|end of|ends of|the end|very end|at the end|terminus|"
+    "end|ends|farthest|furthest|last",
+)
+_add(
+    ("D:far", "D:near"),
+    "either end|both ends|each end|either ends|one end|one of the ends|one of the two ends",
+)
+# "the near rooms", "the near end": the entrance's side ("near the rooms" stays a preposition)
+_add(
+    ("D:near",),
+    "the near|the nearby|the nearest|the closest|the nearer|the closer|entrance end|front",
+)
+_add(("D:near",), _combos("the|", "near|nearer|nearest|closer|closest|front|entrance", "end"))
+# "the west end of the hallway": the end on that side, the entrance's or the far one
+for _side, _words in (
+    ("left", "left|left hand|west|western"),
+    ("right", "right|right hand|east|eastern"),
+    ("top", "top|upper|north|northern"),
+    ("bottom", "bottom|lower|south|southern"),
+):
+    _add((f"E:{_side}",), _combos("|far|very|extreme", _words, "end"))
+_add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
+_add(("D:mid",), "neither end|neither of the ends|at neither end|not at either end")
+# "from the entrance to the far end": every depth, so no depth term
+_add(
+    (),
+    _combos(
+        "from the",
+        "entrance|start|beginning|near end|front",
+        "to the",
+        "far end|end|other end|back",
+    ),
+)
+_add((), "from one end to the other|end to end|from end to end")
+_add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
+_add(("D:far",), "last few|last couple of|last couple|last ones")
+
+
+# the farther and the nearer half: "beyond the middle of the corridor", "before the middle"
+_MIDDLES = "middle|center|centre|halfway point|half way point|midpoint|halfway mark"
+_BETWEEN = "middle|center|centre|halfway point|midpoint"
+_add(
+    ("D:deep",),
+    _combos("past|beyond|after|further than|farther than|deeper than", "|the", _MIDDLES),
+)
+_add(("D:deep",), "past halfway|beyond halfway|more than halfway|over halfway")
+_add(
+    ("D:front",),
+    _combos("before|short of|not as far as|nearer than|closer than|up to", "|the", _MIDDLES),
+)
+_add(("D:front",), "nearer half|near half|closer half|less than halfway|not halfway")
+_add(
+    ("D:front",),
+    _combos("between the", "entrance|start|entry|beginning|lobby", "and the", _BETWEEN),
+)
+_add(("D:deep",), _combos("between the", _BETWEEN, "and the", "end|far end|back|other end"))
+_add(
+    ("L:entrance",),
+    "entrance|entry|entryway|start|starting point|start point|starting position|"
+    "starting positions|start position|start positions|starting area|start area|beginning|"
+    "where the robots start|where the robots started|where robots start|"
+    "where the robots enter|doorway|where we start|where we started|where we entered|"
+    "where we came in|where they started|where the team started|where the team starts|"
+    "front door|main entrance|lobby",
+)
+# "nowhere near the entrance" says more than "not near" it (a ramp that leaves the rooms at a
+# third of the depth half likely): the farther half
+_add(
+    ("D:deep",),
+    _combos(
+        "nowhere near|nowhere close to|nowhere near to",
+        "|the",
+        "|".join(" ".join(k) for k, v in _PHRASES.items() if v == ("L:entrance",)),
+    ),
+)
+_add(
+    ("T:corridor",),
+    "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
+    "main corridor|central corridor|long corridor|main hallway|central hallway|main hall",
+)
+_add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
+_add(("T:corners",), "corner|corners")
+_add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
+_add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
+_add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a whole "or" list
+_add(("N:not",), "outside|outside of|nowhere in|unlikely|not likely|hardly|doubt|doubtful")
+_add(("N:bare",), "nobody|noone")
+# a place already searched is ruled out: "we already checked the corridor", "the top rooms are
+# empty"; "check the corridor last" says the same (_drop_order_words)
+_add(
+    ("N:not",),
+    "searched|checked|explored|visited|cleared|already searched|already checked|"
+    "already covered|already explored|already visited|already looked in|already looked at|"
+    "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
+    "has been searched|have been searched|been searched|been checked|least likely",
+)
+# a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
+_add(
+    ("N:avoid",),
+    "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
+    "not bother with|no need to check|no need to search",
+)
+# "everywhere but the corridor and the top rooms": the whole list is ruled out
+_add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
+_add(("N:avoid", "P:near"), "stay away from|keep away from")
+_add(
+    ("N:not", "P:near"),
+    "away from|far from|far away from|distant from|not near|nowhere near",
+)
+_add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
+_add(("C:and",), "and|also|plus|as well as|and also")
+_add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops here
+_add(("C:but",), "but|while|however|yet")
+_add(("C:or",), "or|nor|alternatively|otherwise|and or")
+_add(("C:then",), "then|and then|then again|after that|afterwards|next")
+# "check the bottom rooms. if not there, try the top rooms": a second place to look
+_add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found there|in there"))
+_add(("C:then",), "failing that|if that fails|if that does not work")
+# a hedged second place: "the bottom rooms, though it might be in the corridor"
+_add(("C:or",), "though|although|or possibly|or perhaps")
+_add(("C:or",), _combos("but", "more likely|most likely|probably|likelier|maybe|possibly"))
+_add(("C:or",), _combos(",", "possibly|maybe|perhaps|less likely|alternatively|or maybe"))
+# report verbs and the like: "last seen in ..." says nothing about where
+_add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
+_add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
+# ordinals and the robots' own left and right cannot be grounded: they must be rejected
+_add(("?ordinal",), "first room|first door|first office|first rooms|first doors|first one")
+_add(
+    ("?egocentric",),
+    "robots left|robot left|your left|my left|our left|their left|robots right|robot right|"
+    "your right|my right|our right|their right",
+)
+
+# "the near rooms" is the entrance's rooms, "the nearer half" still the nearer half
+for _key, _syms in list(_PHRASES.items()):
+    if _key[0] in ("near", "nearer", "nearest", "closer", "closest", "nearby") and len(_key) > 1:
+        _PHRASES.setdefault(("the", *_key), _syms)
+
+_FILLER_TEXT = (
+    "the a an object target item thing it its is are was be been being likely most very "
+    "probably possibly perhaps maybe definitely certainly surely presumably located placed "
+    "hidden stored kept lies lie sits sitting found find somewhere in inside into within at "
+    "on of to toward towards down up through part parts side sides area areas region regions "
+    "section sections portion portions zone zones half halves one there that which this "
+    "those these search look check explore go for first please should could can may might "
+    "will would we you i think believe expect guess building map environment space place "
+    "spot location wing wings all any whole entire either some among robots robot let us "
+    "start from anywhere everywhere quadrant quadrants wall walls try trying mostly mainly "
+    "especially particularly primarily chiefly now more less rather instead still again "
+    "actually just really do does did thinks believes expects says said reckon suspect"
+)
+_FILLERS = frozenset(_FILLER_TEXT.split())
+_ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
+_ANCHORS = frozenset(_ANCHOR_TEXT.split())
+_MAX_PHRASE = max(len(k) for k in _PHRASES)
+_PREPOSITIONS = frozenset(
+    ["in", "inside", "at", "near", "by", "on", "behind", "next", "close", "somewhere", "outside"]
+)
+
+#: Public names for the grammar
+PHRASES, FILLERS, ANCHORS = _PHRASES, _FILLERS, _ANCHORS
+MAX_PHRASE, PREPOSITIONS = _MAX_PHRASE, _PREPOSITIONS
