@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from comres.benchmark.report import ORACLE, build_table, summarize
+from comres.benchmark.report_stats import expected_episodes
 from comres.benchmark.report_tables import detail_table
 
 
@@ -262,6 +263,42 @@ def test_a_cell_with_fewer_episodes_says_so_and_one_with_only_failures_shows() -
     assert [r[3:8] for r in drows if r[0] == "c"] == [
         ["0 of 3† (3 failed)", "— ± —", "—", "—", "—"]
     ]
+
+
+def test_the_experiments_own_count_is_n_and_an_empty_cell_of_a_planner_that_ran_shows() -> None:
+    """A run stopped early: every planner has the same 2 of 4 episodes, one planner none at
+    small; the counts come from the configuration, not from the most any planner has."""
+    cfg = {
+        "tasks": [{"kind": "explore"}],
+        "planners": [{"name": "a"}, {"name": "b", "tasks": ["explore"]}, {"name": "c"}],
+        "scenarios": {"repeats": 2},
+    }
+    scn = _scn(2) + [{**x, "start": x["start"] + 2, "scale": "small"} for x in _scn(1)]
+    expected = expected_episodes(cfg, scn)
+    assert expected[("a", "explore", "medium")] == 4 and expected[("b", "explore", "small")] == 2
+    eps = [_row(p, "explore", i, 100 + i) for p in "ab" for i in range(2)]
+    eps.append(_row("a", "explore", 2, 90, scale="small"))
+    stats = summarize(eps, scn, expected=expected)
+    _, rows, _ = build_table(stats, "table1", ["a", "b", "c"])
+    assert [r[0] for r in rows] == ["a", "b"]  # c never ran: not listed as if it had
+    assert rows[0][1:] == ["90.00 ± —† (n = 1 of 2)", "100.50 ± 0.71† (n = 2 of 4)"]
+    assert rows[1][1] == "—† (n = 0 of 2)"  # b ran elsewhere, nothing at small yet
+
+
+def test_a_censored_mean_is_never_bold_and_small_times_keep_three_digits() -> None:
+    from comres.benchmark.report_tables import _ms, latex_table
+
+    eps = [_row("a", "explore", i, 138) for i in range(2)]
+    eps += [{**_row("b", "explore", i, 140), "success": 0, "censored": 1} for i in range(2)]
+    eps += [{**_row("c", "explore", i, 130), "success": 0, "censored": 1} for i in range(2)]
+    stats = summarize(eps)
+    header, rows, cells = build_table(stats, "table1", ["a", "b", "c"])
+    tex = latex_table(header, rows, cells, "t", None)
+    assert r"\textbf{138" not in tex and r"\textbf{130" not in tex  # c's 130 is a lower bound
+    only_a = [e for e in eps if e["planner"] != "c"]
+    h2, r2, c2 = build_table(summarize(only_a), "table1", ["a", "b"])
+    assert r"\textbf{138.00" in latex_table(h2, r2, c2, "t", None)
+    assert _ms(0.00099969, 0.00042) == "1.00 ± 0.42" and _ms(0.0123456, 0.001) == "12.35 ± 1.00"
 
 
 def test_report_marks_failed_cells_and_counts_each_episode_once(tmp_path: Path) -> None:

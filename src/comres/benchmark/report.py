@@ -39,6 +39,7 @@ from comres.benchmark.report_stats import (
     SCALE_ORDER,
     GroupStats,
     coordination_cycles,
+    expected_episodes,
     summarize,
 )
 from comres.benchmark.report_tables import (
@@ -105,8 +106,14 @@ def write_report(
                     )
                 base = None
             fails = store.failures(name)
+            expected = expected_episodes(cfg, sc)
             stats = summarize(
-                eps, sc, baseline=base, cycles=coordination_cycles(eps), failures=fails
+                eps,
+                sc,
+                baseline=base,
+                cycles=coordination_cycles(eps),
+                failures=fails,
+                expected=expected,
             )
             header, rows, cells = build_table(stats, layout, order)
             caption = {
@@ -165,6 +172,15 @@ def write_report(
                 f"Code: {'; '.join(codes) or 'unknown'}"
                 + (" (more than one version wrote these rows)" if len(codes) > 1 else "."),
             ]
+            ran = {e["planner"] for e in eps} | {f["planner"] for f in fails}
+            planned = sum(n for (p, _, _), n in expected.items() if p in ran)
+            missing = planned - len(eps) - sum(s.n_failed for s in stats)
+            if missing > 0:
+                notes.append(
+                    f"{missing} of the {planned} episodes the experiment defines for these "
+                    f"planners are not stored yet (their cells are marked {MARK}; rerun with "
+                    "--resume)."
+                )
             if base:
                 notes.append(
                     f"Improvements and paired tests against `{base}` over identical "

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections import defaultdict
+from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -22,6 +22,7 @@ __all__ = [
     "SCALE_ORDER",
     "GroupStats",
     "coordination_cycles",
+    "expected_episodes",
     "pool_moments",
     "ratio_interval",
     "ratio_interval_text",
@@ -109,6 +110,7 @@ def summarize(
     baseline: str | None = None,
     cycles: Mapping[tuple[str, str, str], Sequence[float]] | None = None,
     failures: Sequence[dict[str, Any]] = (),
+    expected: Mapping[tuple[str, str, str], int] | None = None,
 ) -> list[GroupStats]:
     """Group statistics of one experiment's episode rows (plus oracle rows for search).
 
@@ -128,6 +130,10 @@ def summarize(
         Episodes that raised (``experiment``, ``planner``, ``task``, ``map``, ``start``,
         ``repeat``; :meth:`~comres.benchmark.store.ResultStore.failures`). Each key counts once
         and not at all when it also has an episode row; the scale comes from the scenarios.
+    expected : mapping, optional
+        Episodes the experiment defines per (planner, task, scale)
+        (:func:`expected_episodes`): a cell's N, and an empty cell of a planner that ran
+        elsewhere in the experiment is reported with n = 0.
     """
     groups: dict[tuple[str, str, str, str], list[dict[str, Any]]] = defaultdict(list)
     for r in episodes:
@@ -194,12 +200,24 @@ def summarize(
         if (exp, planner, task, scale) not in groups:  # every episode of the group raised
             out.append(GroupStats(exp, planner, task, scale, 0, nan, nan, nan, nan, nan, nan, 0))
             out[-1].n_failed = len(keys)
+    if expected:
+        exp = out[0].experiment if out else ""
+        ran = {st.planner for st in out}
+        have = {(st.planner, st.task, st.scale) for st in out}
+        for planner, task, scale in sorted(set(expected) - have):
+            if planner in ran:  # ran elsewhere in the experiment, nothing here yet
+                out.append(
+                    GroupStats(exp, planner, task, scale, 0, nan, nan, nan, nan, nan, nan, 0)
+                )
     most: dict[tuple[str, str, str], int] = defaultdict(int)
     for st in out:
         k = (st.experiment, st.task, st.scale)
         most[k] = max(most[k], st.n + st.n_failed)
     for st in out:
-        st.n_max = most[(st.experiment, st.task, st.scale)]
+        defined = (expected or {}).get((st.planner, st.task, st.scale), 0)
+        st.n_max = (
+            max(defined, st.n + st.n_failed) if defined else most[st.experiment, st.task, st.scale]
+        )
     # Oracle rows for search: one value per scenario.
     by_scale: dict[tuple[str, str], list[int]] = defaultdict(list)
     for s in scenarios:
@@ -229,6 +247,24 @@ def summarize(
             )
         )
     return out
+
+
+def expected_episodes(
+    config: Mapping[str, Any], scenarios: Sequence[Mapping[str, Any]]
+) -> dict[tuple[str, str, str], int]:
+    """Episodes an experiment's stored configuration defines per (planner label, task kind,
+    scale): its scenarios of that scale times the repeats, for every task the planner runs."""
+    repeats = int((config.get("scenarios") or {}).get("repeats", 1))
+    per_scale = Counter(str(s["scale"]) for s in scenarios)
+    out: dict[tuple[str, str, str], int] = defaultdict(int)
+    for task in config.get("tasks") or []:
+        for p in config.get("planners") or []:
+            name = p if isinstance(p, str) else str(p.get("name"))
+            only = None if isinstance(p, str) else p.get("tasks")
+            if only is None or task["kind"] in only:
+                for scale, n in per_scale.items():
+                    out[(name, str(task["kind"]), scale)] += n * repeats
+    return dict(out)
 
 
 def _failed_keys(

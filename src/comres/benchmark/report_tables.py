@@ -33,16 +33,18 @@ def _ms(mean_s: float, std_s: float) -> str:
     if math.isnan(mean_s):
         return "—"
     m = 1000.0 * mean_s
-    digits = 2 if m <= 0 else min(6, max(2, 2 - math.floor(math.log10(m))))
+    shown = float(f"{m:.3g}")  # the decimals of the rounded value: 0.99969 ms is "1.00"
+    digits = 2 if shown <= 0 else min(6, max(2, 2 - math.floor(math.log10(shown))))
     return f"{m:.{digits}f} ± {_num(1000.0 * std_s, digits)}"
 
 
 #: Marks a cell of fewer episodes than others of its task and scale, or with failed episodes.
 MARK = "†"
 FOOTNOTE = (
-    f"{MARK} Incomplete cell: n = k of N, where N is the most episodes (stored plus failed) "
-    "of any planner at this task and scale. The statistics are over the k episodes that ran; "
-    "if the missing or failed ones are the hardest, the mean is too low."
+    f"{MARK} Incomplete cell: n = k of N, where N is the number of episodes the experiment "
+    "defines for the cell (without its configuration: the most, stored plus failed, of any "
+    "planner at this task and scale). The statistics are over the k episodes that ran; if the "
+    "missing or failed ones are the hardest, the mean is too low."
 )
 
 
@@ -170,7 +172,15 @@ def latex_table(
         for j, txt in enumerate(r[1:]):
             c = cells[i][j] if j < len(cells[i]) else None
             t = _latex_escape(txt)
-            if c is not None and r[0] != ORACLE and not c.incomplete and best.get(j) == c.mean:
+            # a censored mean is a lower bound: it is never shown as the best
+            best_here = best.get(j) == c.mean if c is not None else False
+            if (
+                c is not None
+                and r[0] != ORACLE
+                and not c.incomplete
+                and best_here
+                and not c.censored
+            ):
                 t = r"\textbf{" + t + "}"
             out.append(t)
         body.append(" & ".join(out) + r" \\")
