@@ -111,3 +111,12 @@ def test_a_copied_database_is_reported_without_side_files(
     dst.close()
     assert main(["report", str(folder), "--out", str(tmp_path / "r"), "--no-plots"]) == 0
     assert sorted(p.name for p in folder.iterdir()) == ["results.sqlite"]
+
+
+def test_a_refused_report_leaves_no_empty_folder(
+    bench_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "r"
+    assert main(["report", str(bench_dir), "--out", str(out), "--baseline", "nosuch"]) == 2
+    assert "baseline 'nosuch' has no episodes" in capsys.readouterr().err
+    assert not out.exists()

@@ -77,6 +77,7 @@ def write_report(
     written: list[Path] = []
     index = ["# comres benchmark report", ""]
     html_parts: list[tuple[str, str, list[Path]]] = []
+    created = not out.exists()
     try:
         out.mkdir(parents=True, exist_ok=True)
         exps = store.experiments()
@@ -202,6 +203,10 @@ def write_report(
             html_parts.append((f"{name} ({layout})", "\n".join(section[2:]), figs))
             section += [f"![{f.stem}]({f.name})" for f in figs]
             index += [*section, ""]
+    except BaseException:
+        if created and out.is_dir() and not any(out.iterdir()):
+            out.rmdir()  # a report refused (a bad --baseline) leaves no empty folder behind
+        raise
     finally:
         store.close()
     (out / "report.md").write_text("\n".join(index) + "\n", encoding="utf-8")
