@@ -16,6 +16,7 @@ from typing import Any, Literal
 import numpy as np
 from scipy import ndimage
 
+from comres.navigation.astar import passable_components
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN, Position
 
 __all__ = ["Layout", "infer_layout", "pool_field", "positive_field", "ramp", "type_field"]
@@ -100,11 +101,9 @@ class Layout:
     def possible(self) -> np.ndarray:
         """``(H, W)`` bool: cells a target can still be on: the known free cells and the unknown
         ones connected to them (unknown space sealed off by known walls is out of reach)."""
-        free = self.grid == FREE
-        unknown = self.grid == UNKNOWN
-        labels, _ = ndimage.label(unknown)
-        touching = np.unique(labels[ndimage.binary_dilation(free) & unknown])
-        out: np.ndarray = free | np.isin(labels, touching[touching > 0])
+        labels = passable_components(self.grid)  # what the robots' A* can reach, unknown passable
+        ids = np.unique(labels[self.grid == FREE])
+        out: np.ndarray = np.isin(labels, ids[ids > 0])
         return out if out.any() else self.grid != OCCUPIED
 
     @cached_property
