@@ -26,7 +26,7 @@ from comres.cli.scenario import (
     starts_and_target,
     team_specs,
 )
-from comres.perception.render import MAX_LONG_SIDE, MIN_LONG_SIDE
+from comres.perception.render import check_long_side
 from comres.perception.view import ABLATIONS
 from comres.planners.base import CoordinationInput, Plan, RobotSpec, TaskSpec
 from comres.reasoning.prior import prior_alias
@@ -237,10 +237,7 @@ def _model_view(
 def _run(args: argparse.Namespace) -> int:
     from comres.perception.render import compute_layout, estimate_image_tokens
 
-    if not MIN_LONG_SIDE <= args.long_side <= MAX_LONG_SIDE:
-        raise ValueError(
-            f"--long-side must be {MIN_LONG_SIDE} to {MAX_LONG_SIDE} pixels, got {args.long_side}"
-        )
+    check_long_side(args.long_side, "--long-side")
     check_min("--seed", args.seed, 0)
     check_min("--robots", args.robots, 1)
     check_positive("--cell-size", args.cell_size)

@@ -43,6 +43,7 @@ __all__ = [
     "MIN_LONG_SIDE",
     "PALETTES",
     "MapLayout",
+    "check_long_side",
     "compute_layout",
     "estimate_image_tokens",
     "render_map_png",
@@ -186,6 +187,12 @@ class MapLayout:
         s = self.cell_px
         x, y = self.x0 + col * s, self.y0 + row * s
         return (x, y, x + s, y + s)
+
+
+def check_long_side(px: int, name: str) -> None:
+    """Raise ``ValueError`` naming ``name`` unless ``MIN_LONG_SIDE <= px <= MAX_LONG_SIDE``."""
+    if not MIN_LONG_SIDE <= px <= MAX_LONG_SIDE:
+        raise ValueError(f"{name} must be {MIN_LONG_SIDE} to {MAX_LONG_SIDE} pixels, got {px}")
 
 
 def compute_layout(shape: tuple[int, int], long_side_px: int = 768) -> MapLayout:

@@ -157,12 +157,9 @@ class ComresPlanner(Coordinator):
             raise ValueError(f"max_tokens must be >= 1, got {max_tokens}")
         if retries < 0:
             raise ValueError(f"retries must be >= 0, got {retries}")
-        from comres.perception.render import MAX_LONG_SIDE, MIN_LONG_SIDE
+        from comres.perception.render import check_long_side
 
-        if not MIN_LONG_SIDE <= long_side_px <= MAX_LONG_SIDE:
-            raise ValueError(
-                f"long_side_px must be {MIN_LONG_SIDE} to {MAX_LONG_SIDE} px, got {long_side_px}"
-            )
+        check_long_side(long_side_px, "long_side_px")
         if on_config_error not in ("raise", "fallback"):
             raise ValueError(f"on_config_error must be raise or fallback, got {on_config_error!r}")
         if backoff_base < 0 or backoff_cap < 0:
