@@ -105,3 +105,27 @@ def test_a_broken_yaml_file_is_one_line(
     assert main(argv) == 2
     err = _one_line_error(capsys)
     assert "cannot parse" in err and str(bad) in err and "line 2, column 2" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "said"),
+    [
+        (["--target", "-1,5", "--task", "search"], "target (-1, 5) lies outside the 60x60 map"),
+        (["--start", "-3,4"], "start 0 (-3, 4) lies outside the 60x60 map"),
+    ],
+)
+def test_a_negative_cell_is_named_not_taken_for_an_option(
+    argv: list[str], said: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # argparse alone reads "-1,5" as an unknown option: "expected one argument"
+    assert main(["run", "--planner", "greedy", "--max-steps", "2", *argv]) == 2
+    assert said in _one_line_error(capsys)
+
+
+def test_a_prior_text_after_a_double_dash_is_left_alone() -> None:
+    from comres.cli.main import _glue_negative_cells
+
+    argv = ["run", "--prior", "x", "--", "--target", "-1,5"]
+    assert _glue_negative_cells(argv) == argv
+    assert _glue_negative_cells(["run", "--target", "-1,5"]) == ["run", "--target=-1,5"]
+    assert _glue_negative_cells(["run", "--target", "1,5"]) == ["run", "--target", "1,5"]

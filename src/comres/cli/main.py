@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sqlite3
 import sys
 from collections.abc import Sequence
@@ -46,6 +47,32 @@ def _describe(exc: BaseException) -> str:
     return one_line(exc)
 
 
+#: Options whose value is a cell ``ROW,COL``: argparse takes ``-1,5`` for an option and says
+#: only "expected one argument", so such a value is glued on (``--target=-1,5``) and its own
+#: check names the problem.
+_CELL_OPTIONS = ("--start", "--target")
+_NEGATIVE_VALUE = re.compile(r"^-\d")
+
+
+def _glue_negative_cells(argv: Sequence[str]) -> list[str]:
+    out: list[str] = []
+    it = iter(argv)
+    for tok in it:
+        if tok == "--":
+            return [*out, tok, *it]
+        if tok in _CELL_OPTIONS:
+            nxt = next(it, None)
+            if nxt is not None and _NEGATIVE_VALUE.match(nxt):
+                out.append(f"{tok}={nxt}")
+                continue
+            out.append(tok)
+            if nxt is not None:
+                out.append(nxt)
+            continue
+        out.append(tok)
+    return out
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser."""
     parser = argparse.ArgumentParser(
@@ -68,7 +95,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the process exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_glue_negative_cells(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
