@@ -4,21 +4,22 @@ bench_offline.py's search (the paper's prior, a target drawn where that prior, g
 ground truth, has weight >= 0.5; the offline reasoner with the view ``vision+skeleton+prior``)
 is run with other priors in place of the paper's sentence, on the same maps, starts and
 targets: paraphrases of it (the same region in other words, some through the grammar's
-negation, hands and "past the middle"), priors that say less (a side only, a depth only) and a
-wrong one. The reasoner without a prior is the reference a prior must beat.
+negation, hands and "past the middle"), priors that say less (a side only, a depth only), two
+places unranked and ranked ("..., then ...") either way round, and a wrong one. The reasoner
+without a prior is the reference a prior must beat.
 
 Printed per scale and prior: the mean ± std steps until the target is seen, the paired
-difference per episode to the paper's wording (mean ± standard error), and how the prior
-grounds on the ground truth with the known corridor band (the mean share of the target region
-it covers and of its own free cells that lie in the target region, or "rejected"). The reasoner
-grounds the prior on its own map at every call, so the search can differ where these shares
-agree.
+difference per episode to the paper's wording, or to the row ``--versus`` names (mean ±
+standard error), and how the prior grounds on the ground truth with the known corridor band
+(the mean share of the target region it covers and of its own free cells that lie in the
+target region, or "rejected"). The reasoner grounds the prior on its own map at every call,
+so the search can differ where these shares agree.
 
 Usage::
 
     python benchmarks/bench_prior_phrasings.py [--scales small,medium,large] [--maps 10]
         [--starts 3] [--first-map 0] [--jobs 2] [--priors "text|text|..."]
-        [--backend-options JSON] [--out rows.json]
+        [--backend-options JSON] [--versus NAME] [--out rows.json]
 """
 
 from __future__ import annotations
@@ -43,6 +44,10 @@ PRIORS: dict[str, str] = {
     "far end only": "bottom rooms at the far end of the hallway",
     "side only": "in the bottom rooms",
     "depth only": "deep in the corridor",
+    # two places, unranked and ranked either way round (the target in the first one)
+    "either side": "the deep bottom rooms or the deep top rooms",
+    "ranked": "the deep bottom rooms first, then the deep top rooms",
+    "ranked wrong": "the deep top rooms first, then the deep bottom rooms",
     "wrong": "in the top rooms near the entrance",
     "no prior": "",
 }
@@ -118,13 +123,18 @@ def main(argv: list[str] | None = None) -> int:
         default={},
         help="JSON object of offline-reasoner options for every row",
     )
+    ap.add_argument(
+        "--versus",
+        default="paper",
+        help="name of the row the paired differences are taken to (default: paper)",
+    )
     ap.add_argument("--out", default=None, help="write every episode row as JSON")
     args = ap.parse_args(argv)
     if args.first_map < 0 or args.maps < 1 or args.starts < 1:
         raise SystemExit("--first-map must be >= 0, --maps and --starts >= 1")
     names = list(PRIORS) if args.priors is None else [p.strip() for p in args.priors.split("|")]
-    if "paper" not in names:
-        names.insert(0, "paper")  # the reference of the paired differences
+    if args.versus not in names:
+        names.insert(0, args.versus)  # the reference of the paired differences
     scales = [s for s in args.scales.split(",") if s]
     from comres.world.generator import SCALE_ROBOTS
 
@@ -144,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
         got = run_jobs(_run, jobs, args.jobs)
         rows += got
         steps = {(r["prior"], r["map"], r["start"]): r["steps"] for r in got}
-        ref = np.array([steps[("paper", m, s)] for m, s in runs], float)
+        ref = np.array([steps[(args.versus, m, s)] for m, s in runs], float)
         print(f"## {scale} ({SCALE_ROBOTS[scale]} robots)")
         for n in names:
             mine = [r for r in got if r["prior"] == n]
@@ -167,7 +177,8 @@ def main(argv: list[str] | None = None) -> int:
                 if len(g) < len(mine):
                     how += f"; rejected in {len(mine) - len(g)} runs"
             print(
-                f"  {n:16s} {a.mean():6.1f} ± {a.std():5.1f}  vs paper {d.mean():+6.1f} ± {se:4.1f}"
+                f"  {n:16s} {a.mean():6.1f} ± {a.std():5.1f}  vs {args.versus} {d.mean():+6.1f} ± "
+                f"{se:4.1f}"
                 f"  censored {sum(not r['ok'] for r in mine)}  [{how}]",
                 flush=True,
             )

@@ -278,5 +278,10 @@ def test_bench_prior_phrasings_pairs_every_wording_with_the_papers(
     paper = next(r for r in rows if r["prior"] == "paper")
     assert paper["ok"] and paper["grounding"] == [1.0, 1.0]
     assert next(r for r in rows if r["prior"] == "no prior")["text"] == ""
+    # --versus names the row the differences are paired with, run even when not listed
+    assert mod.main([*args, "--priors", "ranked", "--versus", "either side"]) == 0
+    text = capsys.readouterr().out
+    assert [r["prior"] for r in json.loads(out.read_text())] == ["either side", "ranked"]
+    assert "vs either side   +0.0 ±" in text and "vs paper" not in text
     with pytest.raises(SystemExit, match="--scales"):
         mod.main(["--scales", "tiny"])

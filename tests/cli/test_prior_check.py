@@ -39,6 +39,24 @@ def test_the_whole_map_line_counts_the_likely_reachable_cells(small) -> None:  #
     assert not any("warning" in line for line in lines)
 
 
+def test_a_ranked_prior_names_the_less_likely_part_and_counts_the_first(small) -> None:  # type: ignore[no-untyped-def]
+    starts = default_starts(small, 2)
+    text = "the bottom rooms first, then the top rooms; not the corridor"
+    lines = prior_messages(TaskSpec("search", prior=text), small, starts)
+    assert lines[0] == (
+        "comres run: prior understood as: likely 'bottom rooms'; less likely 'top rooms, not "
+        "corridor' (weight 0.50); unlikely 'corridor'"
+    )
+    w = ground_prior(text, small.ground_truth, starts).weights
+    first = int(((w >= 0.75) & small.reachable).sum())
+    total = int(small.reachable.sum())
+    assert 0 < first < int(((w >= 0.5) & small.reachable).sum())
+    assert lines[1].endswith(f", the most likely part {first} ({first / total:.1%})")
+    # one rank: no such part is named
+    plain = prior_messages(TaskSpec("search", prior=PAPER), small, starts)
+    assert not any("most likely part" in line for line in plain)
+
+
 def test_a_region_without_free_cells_and_one_covering_everything_warn(small) -> None:  # type: ignore[no-untyped-def]
     w = small.shape[1]
     starts = default_starts(small, 2)

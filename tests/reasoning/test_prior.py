@@ -320,6 +320,54 @@ def test_phrasings_ground_where_they_say(text, hot, cold):
     assert mean_in(g.weights, *cold) < 0.1
 
 
+TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
+    (slice(17, 26), slice(2, 70)),
+    (slice(34, 43), slice(2, 70)),
+    (slice(28, 32), slice(0, 80)),
+)
+
+
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # (top rooms, bottom rooms, corridor): a place to look next weighs RANK_WEIGHT of the
+        # one before it
+        ("the bottom rooms, then the top rooms", (0.5, 1.0, 0.0)),
+        ("check the top rooms first. If not there, try the bottom rooms", (1.0, 0.5, 0.0)),
+        ("lower rooms, then upper rooms, then the corridor", (0.5, 1.0, 0.25)),
+        ("most likely the bottom rooms, otherwise the corridor", (0.0, 1.0, 0.5)),
+        ("the top rooms or else the bottom rooms", (1.0, 0.5, 0.0)),
+        # a hedge ranks below an unhedged alternative, beside a hedged one
+        ("probably the bottom rooms, maybe the corridor", (0.0, 1.0, 0.5)),
+        ("the bottom rooms, though it might be in the corridor", (0.0, 1.0, 0.5)),
+        ("maybe the top rooms, maybe the bottom rooms", (1.0, 1.0, 0.0)),
+        ("it could be in the lower rooms, then again maybe the upper ones", (1.0, 1.0, 0.0)),
+        ("The mug is in a top room. Maybe the mug is in the corridor.", (1.0, 0.0, 0.5)),
+        # ... and "but more likely" ranks above
+        ("it may be in the corridor, but more likely in the bottom rooms", (0.0, 1.0, 0.5)),
+        # an alternative that names nothing here holds no rank
+        ("the top rooms but not the upper rooms, then the bottom rooms", (0.0, 1.0, 0.0)),
+        # "or" ranks alike
+        ("the bottom rooms or the corridor", (0.0, 1.0, 1.0)),
+    ],
+)
+def test_ranked_alternatives_weigh_less_in_turn(text: str, means: tuple[float, ...]) -> None:
+    g = grounded(text)
+    assert g.source == "text" and not g.warnings, g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
+    likely = [r for r in g.regions if not r.excluded]
+    assert [r.weight for r in likely] == sorted((r.weight for r in likely), reverse=True)
+
+
+def test_a_ranked_prior_says_so_in_the_guidance_text() -> None:
+    g = grounded("the bottom rooms, then the top rooms")
+    assert [(r.name, r.weight) for r in g.regions] == [("bottom rooms", 1.0), ("top rooms", 0.5)]
+    assert "(weight up to 0.50)" in g.guidance_text
+    assert "the highest weight before the lower ones" in g.guidance_text
+    assert "highest weight" not in grounded("the bottom rooms or the top rooms").guidance_text
+
+
 def test_dead_ends_come_from_the_known_map():
     g = grounded("the object is in a dead end")
     w = g.weights

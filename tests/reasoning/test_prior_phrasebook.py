@@ -1,11 +1,13 @@
-"""A phrasebook for the prior grammar: 142 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 147 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
 top <-> left, bottom <-> right); M, a generated medium building. Every map is cut into rooms on
 side A (above / left of the corridor), corridor segments and rooms on side B, ordered by depth
 from the starts. An expectation says, for each part, whether its mean weight must be high
-(> 0.5), low (< 0.15) or is not judged (parts near a ramp's edge). Phrasings the grammar reads
+(> 0.5), low (< 0.15) or is not judged (parts near a ramp's edge); a ranked prior ("the bottom
+rooms, then the top rooms") is judged as the first alternative at 0.75 or more and the next
+one between 0.3 and 0.6 (``THEN``). Phrasings the grammar reads
 differently from a person on purpose are listed with ``xfail(strict=True)`` and the reason,
 so that a change that fixes (or breaks) them is noticed. (From a review of 2026-12-15.)
 """
@@ -24,6 +26,7 @@ from comres.world.generator import SCALE_ROBOTS, generate_building
 from comres.world.sampling import sample_starts
 
 HOT, COLD = 0.5, 0.15
+FIRST, NEXT = 0.75, (0.3, 0.6)  # a ranked prior's top alternative, and the one after it
 
 
 @dataclass
@@ -155,6 +158,21 @@ def _combine(fs, decisive):
     return g
 
 
+def THEN(first, then):
+    """A ranked prior: ``first``'s parts at the top weight (FIRST), ``then``'s one rank below
+    (NEXT), the rest cold."""
+
+    def g(p):
+        a, b = first(p), then(p)
+        if a == 1:
+            return 2
+        if b == 1:
+            return 0.5
+        return None if None in (a, b) else 0
+
+    return g
+
+
 def OR(*fs):
     return _combine(fs, 1)
 
@@ -249,8 +267,12 @@ CASES = [
     ("the bottom rooms, but not deep in the corridor", E(ROOMS, "B", dmax=0.35), None),
     ("in the middle or toward the end of the corridor", E(CORR, dmin=MID_LO), "same"),
     # a second place to look, a hedge, emphasis
-    ("check the bottom rooms. if not there, try the top rooms", E(ROOMS), None),
-    ("the bottom rooms, though it might be in the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
+    (
+        "check the bottom rooms. if not there, try the top rooms",
+        THEN(E(ROOMS, "B"), E(ROOMS)),
+        None,
+    ),
+    ("the bottom rooms, though it might be in the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
     ("not in the bottom rooms, try the top ones", E(ROOMS, "A"), None),
     ("mainly the bottom rooms", E(ROOMS, "B"), None),
     # ruling out a list, a negation in the subject, ordering words, "ones", the verb "left"
@@ -260,22 +282,22 @@ CASES = [
     ("I doubt it is in the corridor", E(ROOMS), "same"),
     ("neither end of the corridor", E(CORR, dmin=MID_LO, dmax=MID_HI), "same"),
     ("in the top or bottom rooms near the entrance", E(ROOMS, **NEAR), None),
-    ("start in the bottom rooms, then the corridor", OR(E(ROOMS, "B"), E(CORR)), None),
+    ("start in the bottom rooms, then the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
     ("check the top rooms last", NOT(E(ROOMS, "A")), None),
     ("search from the entrance to the far end of the corridor", E(CORR), "same"),
     ("we already checked the corridor", E(ROOMS), "same"),
     (
         "maybe near the entrance, but more likely deep in the bottom rooms",
-        OR(E(ANY, **NEAR), E(ROOMS, "B", **DEEP)),
+        THEN(E(ROOMS, "B", **DEEP), E(ANY, **NEAR)),
         None,
     ),
-    ("the far rooms first, then the near ones", OR(E(ROOMS, **DEEP), E(ROOMS, **NEAR)), "same"),
+    ("the far rooms first, then the near ones", THEN(E(ROOMS, **DEEP), E(ROOMS, **NEAR)), "same"),
     ("We left the target in the bottom rooms.", E(ROOMS, "B"), "We left it in the right rooms."),
     ("the western end of the corridor, in the bottom rooms", E(ROOMS, "B", **NEAR), None),
     ("near the west end of the hall", E(CORR, **NEAR), None),
     (
         "likely the far end, possibly the middle",
-        OR(E(ANY, **FAR), E(ANY, dmin=MID_LO, dmax=MID_HI)),
+        THEN(E(ANY, **FAR), E(ANY, dmin=MID_LO, dmax=MID_HI)),
         "same",
     ),
     (
@@ -342,11 +364,25 @@ CASES = [
     # --- or / then / punctuation
     (
         "first the bottom rooms, then the far end of the corridor",
-        OR(E(ROOMS, "B"), E(CORR, **FAR)),
+        THEN(E(ROOMS, "B"), E(CORR, **FAR)),
         None,
     ),
     ("either the top rooms or deep in the corridor", OR(E(ROOMS, "A"), E(CORR, **DEEP)), None),
-    ("Probably a bottom room; maybe a top room.", E(ROOMS), None),
+    ("Probably a bottom room; maybe a top room.", THEN(E(ROOMS, "B"), E(ROOMS)), None),
+    # a ranking: the place to look next weighs less; hedges rank below, "more likely" above
+    ("the top rooms or else the bottom rooms", THEN(E(ROOMS, "A"), E(ROOMS)), None),
+    ("probably the bottom rooms, maybe the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
+    ("maybe the top rooms, maybe the bottom rooms", E(ROOMS), None),
+    (
+        "it may be in the corridor, but more likely in the bottom rooms",
+        THEN(E(ROOMS, "B"), E(CORR)),
+        None,
+    ),
+    (
+        "first the rooms near the entrance, and after that the deep ones",
+        THEN(E(ROOMS, **NEAR), E(ROOMS, **DEEP)),
+        "same",
+    ),
     ("in the corridor near the top rooms", E(CORR), None),
     ("in a dead end", None, "same"),  # judged by eye against the room doors
     # --- verbs / intensifiers that collide with side words
@@ -408,6 +444,10 @@ def judge(g, parts, exp, transposed):
         m = float(w[p.mask].mean())
         if e == 1 and m < HOT:
             bad.append(f"{p.name}={m:.2f}<hot")
+        elif e == 2 and m < FIRST:
+            bad.append(f"{p.name}={m:.2f}<first")
+        elif e == 0.5 and not NEXT[0] <= m <= NEXT[1]:
+            bad.append(f"{p.name}={m:.2f}!=next")
         elif e == 0 and m > COLD:
             bad.append(f"{p.name}={m:.2f}>cold")
     return ("ok" if not bad else "WRONG " + ",".join(bad[:6])), w

@@ -49,9 +49,22 @@ def _likely(task: Any, world: World, starts: Sequence[Position]) -> tuple[Any, n
 
 
 def _regions(grounded: Any) -> str:
-    return "; ".join(
-        f"{'unlikely' if r.excluded else 'likely'} '{r.name}'" for r in grounded.regions
-    )
+    """``likely 'bottom rooms'; less likely 'top rooms' (weight 0.50); unlikely 'corridor'``."""
+    out, peak = [], max((r.weight for r in grounded.regions if not r.excluded), default=1.0)
+    # (a region's weight is its peak: a text region's 1, or RANK_WEIGHT per rank below)
+    for r in grounded.regions:
+        if r.excluded:
+            out.append(f"unlikely '{r.name}'")
+        elif r.weight < peak:
+            out.append(f"less likely '{r.name}' (weight {r.weight:.2f})")
+        else:
+            out.append(f"likely '{r.name}'" + (f" (weight {r.weight:.2f})" if r.weight < 1 else ""))
+    return "; ".join(out)
+
+
+def _ranked(grounded: Any) -> bool:
+    """Whether some likely regions weigh less than others (a ranked or weighted prior)."""
+    return len({r.weight for r in grounded.regions if not r.excluded}) > 1
 
 
 def _has_words(task: Any) -> bool:
@@ -123,10 +136,14 @@ def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray)
             )
         return out
     share = n_likely / max(n_free, 1)
-    out.append(
+    holds = (
         f"{_HEAD} on the whole map the likely region holds {n_likely} of the {n_free} "
         f"reachable free cells ({share:.1%})"
     )
+    if _ranked(full):  # "the bottom rooms, then the top rooms": how much is the first
+        n_first = int(((full.weights >= 0.75) & world.reachable).sum())
+        holds += f", the most likely part {n_first} ({n_first / max(n_free, 1):.1%})"
+    out.append(holds)
     if n_likely == 0 and _has_words(task):
         out.append(
             f"{_HEAD} warning: no reachable free cell of this map is likely once it is known: "

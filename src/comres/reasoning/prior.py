@@ -23,7 +23,7 @@ where the corridor runs left-right (``Layout.hand_side``).
 Grammar (case-insensitive, punctuation ignored; a leading subject such as "the red mug is" is
 skipped)::
 
-    prior   := and_grp (("or" | "nor" | "then" | ",") and_grp)*
+    prior   := and_grp (("or" | "nor" | "then" | "maybe" | "but more likely" | ",") and_grp)*
     and_grp := item (("and" | "but" | "," | "." | "except" | "but not") item)*
     item    := ["not" | "outside" | "away from" | "far from" | "everywhere but"] term+
              | ("avoid" | "skip" | "stay out of" | "neither") item (("and" | "or") item)*
@@ -32,6 +32,10 @@ skipped)::
                | east | northeast | ...
     depth   := deep | far | far end | end of | middle | center | halfway | near the entrance
     type    := corridor | hallway | rooms | offices | corners | dead ends
+
+Alternatives after "then" (or "otherwise", "if not there", a hedge such as "maybe" after an
+unhedged one) rank one lower and weigh ``RANK_WEIGHT`` (0.5) of the one before; "but more
+likely" ranks one higher; "or" alike.
 
 Inside one "and" group, terms of the same kind list alternatives (the top **and** bottom rooms:
 both sides) and terms of different kinds restrict each other (bottom rooms deep along the
@@ -62,7 +66,7 @@ from typing import Any, Literal, cast
 import numpy as np
 
 from comres.reasoning.prior_files import check_region_entry, heatmap_field, heatmap_weights
-from comres.reasoning.prior_grammar import Item, parse_groups, resolve_item
+from comres.reasoning.prior_grammar import Item, parse_ranked_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
 from comres.world.cells import Position
 
@@ -168,11 +172,12 @@ def _uniform(
 def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
     warnings: list[str] = []
     unknown: list[str] = []  # the words of the items that could not be grounded
-    groups = parse_groups(text)
+    groups, ranks = parse_ranked_groups(text)
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
+    field_ranks: list[int] = []
     ruled_out: list[tuple[str, np.ndarray]] = []
-    for group in groups:
+    for group, rank in zip(groups, ranks, strict=True):
         pos_items: list[list[str]] = []
         negs: list[tuple[list[str], str]] = []  # terms, and the words the prior used
         names: list[str] = []
@@ -242,6 +247,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             ruled_out.append((described, out))
         fields.append(f)
         regions.append(_region(_group_name(names, ruled), f))
+        field_ranks.append(rank)
+    if len(set(field_ranks)) > 1:
+        fields, regions = _rank_weights(fields, regions, field_ranks)
     if not fields:
         why = f"cannot ground {', '.join(map(repr, unknown))}" if unknown else "no spatial term"
         return None, [], [f"prior {text!r} not understood ({why}); using uniform weights"]
@@ -256,6 +264,29 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         if name not in excluded and float(left_out.max()) >= 0.5:
             excluded[name] = _region(name, left_out, excluded=True)
     return weights, regions + list(excluded.values()), warnings
+
+
+#: The weight of an alternative ranked one below another ("the bottom rooms, then the top
+#: rooms": the top rooms at 0.5); every rank below halves it again.
+RANK_WEIGHT = 0.5
+
+
+def _rank_weights(
+    fields: list[np.ndarray], regions: list[PriorRegion], ranks: list[int]
+) -> tuple[list[np.ndarray], list[PriorRegion]]:
+    """Scale each alternative's field by ``RANK_WEIGHT ** k``, ``k`` its place among the ranks
+    of the alternatives that name a region on this map (one that names none is dropped and
+    holds no place); the regions come back most likely first."""
+    keep = [i for i, f in enumerate(fields) if float(f.max()) >= 0.5]
+    if not keep:  # an empty region on this map, said as such by the caller
+        return fields, regions
+    place = {r: k for k, r in enumerate(sorted({ranks[i] for i in keep}))}
+    out_f, out_r = [], []
+    for i in sorted(keep, key=lambda i: ranks[i]):
+        f = (fields[i] * RANK_WEIGHT ** place[ranks[i]]).astype(np.float32)
+        out_f.append(f)
+        out_r.append(_region(regions[i].name, f))
+    return out_f, out_r
 
 
 def _group_name(likely: list[str], ruled: list[str]) -> str:
@@ -380,7 +411,15 @@ def _guidance(lay: Layout, regions: Sequence[PriorRegion]) -> str:
                 f"Likely region '{reg.name}': rows {r0}-{r1 - 1}, cols {c0}-{c1 - 1} "
                 f"(weight up to {reg.weight:.2f})."
             )
-    lines.append("Send robots to the unknown space of the likely region first, then sweep outward.")
+    if len({r.weight for r in regions if not r.excluded and r.box is not None}) > 1:
+        lines.append(
+            "Send robots to the unknown space of the likely regions first, the highest weight "
+            "before the lower ones, then sweep outward."
+        )
+    else:
+        lines.append(
+            "Send robots to the unknown space of the likely region first, then sweep outward."
+        )
     return "\n".join(lines)
 
 

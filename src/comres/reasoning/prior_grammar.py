@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Item", "parse_groups", "resolve_item"]
+__all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
@@ -65,13 +65,15 @@ def _strip_subject(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         if w in _ANCHORS:
             head = _lex(words[:i])
-            if all(s.startswith("?") or s in _NEG for s in head):
+            if all(s.startswith("?") or s in (*_NEG, "M:hedge") for s in head):
                 rest = words[i + 1 :]
                 # "... was left near the door": the verb, not the side
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
-                # "the mug can't be in the corridor": the subject goes, its "not" stays
-                return [x for x in words[:i] if (_PHRASES.get((x,)) or ("",))[0] in _NEG] + rest
+                # "the mug can't be in the corridor": the subject goes, its "not" (and a
+                # "maybe") stays
+                kept = (*_NEG, "M:hedge")
+                return [x for x in words[:i] if (_PHRASES.get((x,)) or ("",))[0] in kept] + rest
             break
     return words
 
@@ -92,7 +94,10 @@ class Item:
 
 _NEG = ("N:not", "N:bare")
 _LOCATES = ("P:near", "P:beside")
-_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "N:avoid")
+_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "N:avoid")
+#: connectives that open an alternative ranked below ("then"; "maybe" after an unhedged one)
+#: or above ("but more likely") the one before it
+_RANKED = ("C:then", "C:more", "C:maybe")
 
 
 def _spatial(symbols: list[str]) -> bool:
@@ -100,15 +105,17 @@ def _spatial(symbols: list[str]) -> bool:
     return any(x.startswith(("S:", "D:", "T:", "L:")) for x in symbols)
 
 
-def _split(symbols: list[str]) -> list[list[Item]]:
-    """Split into OR-groups of AND-items (commas follow the list's final connective).
+def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
+    """Split into OR-groups of AND-items (commas follow the list's final connective), with
+    each group's rank (0 the most likely; "then" ranks the next group one lower, "but more
+    likely" one higher, "or" the same).
 
     A ruling-out verb ("avoid") negates every item it lists, up to a sentence end, "but",
     "then", or a comma after which no "and" / "or" follows; a plain "not" that opens the prior
     before a literal "or" negates the whole list (neither). Negated items that open the first
     alternative or close the last one (exceptions) are every alternative's.
     """
-    has_or = any(s in ("C:or", "C:then") for s in symbols)
+    has_or = any(s in ("C:or", *_RANKED) for s in symbols)
     has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
     symbols = [comma if s == "C:comma" else s for s in symbols]
@@ -123,6 +130,8 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         elif symbols[k] in _SCOPE_ENDS:
             ahead = False
     groups: list[list[Item]] = [[]]
+    ranks = [0]
+    hedged = [False]  # whether the group says "maybe" of itself
     cur: list[str] = []
     neg_next = False  # the next item is negated (after "except", inside a scope)
     exception = False  # ... and is an exception, shared by every alternative
@@ -166,6 +175,9 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
+        if s == "M:hedge":
+            hedged[-1] = True
+            continue
         opens_neither = not groups[0] and len(groups) == 1 and cur[:1] == ["N:bare"]
         if s == "C:or" and not scope and opens_neither:
             scope = "neither"  # "not in the top or bottom rooms": neither
@@ -173,11 +185,20 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         if scope and s in ("C:or", "C:and", "C:andc") and in_list:
             flush()  # the scope's next item
             neg_next, exception = True, scope == "avoid"
-        elif s in ("C:or", "C:orc", "C:then"):
+        elif s in ("C:or", "C:orc", *_RANKED):
             negated_condition = s == "C:orc" and cur[:1] and cur[0] in _NEG
             flush()
             if not negated_condition:  # "away from the entrance, in the top or ...": a condition
+                # ranked against the last alternative that holds items; an empty one (the
+                # comma's, in "the lower rooms, then again maybe ...") gives way
+                j = max((i for i, g in enumerate(groups) if g), default=len(groups) - 1)
+                step = {"C:then": 1, "C:more": -1, "C:maybe": int(not hedged[j])}.get(s, 0)
+                rank = ranks[j] + step
+                if not groups[-1]:
+                    del groups[-1], ranks[-1], hedged[-1]
                 groups.append([])
+                ranks.append(rank)
+                hedged.append(s == "C:maybe")
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
@@ -198,9 +219,10 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         else:
             cur.append(s)
     flush()
+    ranks = [r for g, r in zip(groups, ranks, strict=True) if g]
     groups = [g for g in groups if g]
     if len(groups) < 2:
-        return groups
+        return groups, ranks
     # "... the top or the bottom rooms, but not near the entrance": every alternative's
     tail: list[Item] = []
     while len(groups[-1]) > 1 and groups[-1][-1].exception:
@@ -211,12 +233,13 @@ def _split(symbols: list[str]) -> list[list[Item]]:
         head.append(groups[0].pop(0))
     # an alternative that only rules out ("avoid the corridor, then check the top rooms")
     # qualifies the others instead of standing for everything else
-    positive = [g for g in groups if not all(it.negated for it in g)]
-    if positive and len(positive) < len(groups):
-        head += [it for g in groups if g not in positive for it in g]
-        groups = positive
+    keep = [not all(it.negated for it in g) for g in groups]
+    if any(keep) and not all(keep):
+        head += [it for g, k in zip(groups, keep, strict=True) if not k for it in g]
+        ranks = [r for r, k in zip(ranks, keep, strict=True) if k]
+        groups = [g for g, k in zip(groups, keep, strict=True) if k]
     _share_frame(groups)
-    return [head + g + tail for g in groups]
+    return [head + g + tail for g in groups], ranks
 
 
 def _share_frame(groups: list[list[Item]]) -> None:
@@ -345,6 +368,13 @@ def _drop_order_words(words: list[str]) -> list[str]:
 def parse_groups(text: str) -> list[list[Item]]:
     """``text`` as "or" groups of "and" items (a subject without a spatial term that opens a
     sentence is skipped; unknown words stay in the items as ``?word`` symbols)."""
+    return parse_ranked_groups(text)[0]
+
+
+def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
+    """:func:`parse_groups` with each group's rank: 0 the most likely, 1 the one to look at
+    next ("the bottom rooms, then the top rooms"), and so on (an alternative that "but more
+    likely" brings in ranks above the one before it; ranks may start below 0)."""
     words: list[str] = []
     sentence: list[str] = []
     for w in [*_drop_order_words(_tokens(text)), "."]:
@@ -353,7 +383,7 @@ def parse_groups(text: str) -> list[list[Item]]:
             sentence = []
         else:
             sentence.append(w)
-    groups = _split(_lex(words[:-1]))
+    groups, ranks = _split(_lex(words[:-1]))
     if groups:
         _resolve_ones(groups)
-    return groups
+    return groups, ranks

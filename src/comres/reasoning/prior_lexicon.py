@@ -181,15 +181,22 @@ _add(("C:except",), "except|except for|apart from|other than|but not|excluding|b
 _add(("C:and",), "and|also|plus|as well as|and also")
 _add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops here
 _add(("C:but",), "but|while|however|yet")
-_add(("C:or",), "or|nor|alternatively|otherwise|and or")
-_add(("C:then",), "then|and then|then again|after that|afterwards|next")
+_add(("C:or",), "or|nor|alternatively|and or")
+# a place to look next, ranked below the one before it (prior.RANK_WEIGHT)
+_add(("C:then",), "then|and then|after that|afterwards|next|otherwise|or else")
 # "check the bottom rooms. if not there, try the top rooms": a second place to look
 _add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found there|in there"))
 _add(("C:then",), "failing that|if that fails|if that does not work")
-# a hedged second place: "the bottom rooms, though it might be in the corridor"
-_add(("C:or",), "though|although|or possibly|or perhaps")
-_add(("C:or",), _combos("but", "more likely|most likely|probably|likelier|maybe|possibly"))
-_add(("C:or",), _combos(",", "possibly|maybe|perhaps|less likely|alternatively|or maybe"))
+# a hedged second place, ranked below an unhedged one: "the bottom rooms, though it might be
+# in the corridor", "probably the bottom rooms, maybe the corridor"; as likely as a hedged one:
+# "maybe the top rooms, maybe the bottom rooms"
+_add(("C:maybe",), "though|although|then again|or possibly|or perhaps|or maybe")
+_add(("C:maybe",), _combos("but", "maybe|possibly|perhaps|less likely"))
+_add(("C:maybe",), _combos(",|.|;", "possibly|maybe|perhaps|less likely|or maybe"))
+_add(("M:hedge",), "maybe|possibly|perhaps|could|might|may")
+_add(("C:or",), ", alternatively")
+# ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
+_add(("C:more",), _combos("but", "more likely|most likely|probably|likelier"))
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
