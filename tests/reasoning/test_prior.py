@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from comres.planners.base import TaskSpec
@@ -345,6 +345,10 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("The mug is in a top room. Maybe the mug is in the corridor.", (1.0, 0.0, 0.5)),
         # ... and "but more likely" ranks above
         ("it may be in the corridor, but more likely in the bottom rooms", (0.0, 1.0, 0.5)),
+        # a condition's place first: "if it is not in X, (then) Y"
+        ("if it is not in the bottom rooms, then check the top rooms", (0.5, 1.0, 0.0)),
+        ("If the mug isn't in the corridor, it is in one of the top rooms", (0.5, 0.0, 1.0)),
+        ("if not in the corridor then in the rooms", (0.5, 0.5, 1.0)),
         # an alternative that names nothing here holds no rank
         ("the top rooms but not the upper rooms, then the bottom rooms", (0.0, 1.0, 0.0)),
         # "or" ranks alike
@@ -619,6 +623,8 @@ _FRAMES = {
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.sampled_from(_WORDS), min_size=0, max_size=12), st.sampled_from(sorted(_FRAMES)))
+# found by a longer run: a filler ("seen") inside an "if ... not" condition
+@example(["if", "least", "seen", "not", "hall", "team", "except", "door"], "transposed")
 def test_any_word_salad_grounds_or_warns_never_crashes(words: list[str], frame: str) -> None:
     text = " ".join(words)
     grid, starts = _FRAMES[frame]

@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 147 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 148 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -371,6 +371,7 @@ CASES = [
     ("Probably a bottom room; maybe a top room.", THEN(E(ROOMS, "B"), E(ROOMS)), None),
     # a ranking: the place to look next weighs less; hedges rank below, "more likely" above
     ("the top rooms or else the bottom rooms", THEN(E(ROOMS, "A"), E(ROOMS)), None),
+    ("if it is not in the bottom rooms, check the top rooms", THEN(E(ROOMS, "B"), E(ROOMS)), None),
     ("probably the bottom rooms, maybe the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
     ("maybe the top rooms, maybe the bottom rooms", E(ROOMS), None),
     (

@@ -365,6 +365,42 @@ def _drop_order_words(words: list[str]) -> list[str]:
     return out
 
 
+#: words after "if ... not" that make it the lexicon's own "if not there" (a place to look next)
+_IF_NOT_THERE = frozenset(["there", "found", "in there"])
+
+
+def _conditional_first(words: list[str]) -> list[str]:
+    """ "If it is not in the bottom rooms, (then) check the top rooms": the condition's place is
+    the first to look, what follows its comma or "then" the next one. The "if ... not" goes
+    and a comma ending the condition becomes "then"; a condition that no comma or "then"
+    ends is left as it is (and rejected)."""
+    out = list(words)
+    k = 0
+    while k < len(out):
+        if out[k] != "if" or (k and out[k - 1] not in _CLAUSE_ENDS):
+            k += 1
+            continue
+        # "if it is not", "if the mug is not", "if not": a subject without a spatial term
+        neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
+        if neg is None or neg + 1 >= len(out) or out[neg + 1] in _IF_NOT_THERE:
+            k += 1
+            continue
+        if any(
+            (_PHRASES.get((w,)) or ("",))[0][:2] in ("S:", "D:", "T:") for w in out[k + 1 : neg]
+        ):
+            k += 1
+            continue
+        end = next((j for j in range(neg + 1, len(out)) if out[j] in (",", "then", ".", ";")), None)
+        if end is None or out[end] in (".", ";"):
+            k += 1
+            continue
+        if out[end] == "," and not (end + 1 < len(out) and out[end + 1] == "then"):
+            out[end] = "then"
+        del out[k : neg + 1]
+        k += 1
+    return out
+
+
 def parse_groups(text: str) -> list[list[Item]]:
     """``text`` as "or" groups of "and" items (a subject without a spatial term that opens a
     sentence is skipped; unknown words stay in the items as ``?word`` symbols)."""
@@ -377,7 +413,7 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     likely" brings in ranks above the one before it; ranks may start below 0)."""
     words: list[str] = []
     sentence: list[str] = []
-    for w in [*_drop_order_words(_tokens(text)), "."]:
+    for w in [*_conditional_first(_drop_order_words(_tokens(text))), "."]:
         if w in (".", ";"):
             words += [*_strip_subject(sentence), w]
             sentence = []
