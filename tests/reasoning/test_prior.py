@@ -349,6 +349,35 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("if it is not in the bottom rooms, then check the top rooms", (0.5, 1.0, 0.0)),
         ("If the mug isn't in the corridor, it is in one of the top rooms", (0.5, 0.0, 1.0)),
         ("if not in the corridor then in the rooms", (0.5, 0.5, 1.0)),
+        ("if you don't find it in the bottom rooms, try the top rooms", (0.5, 1.0, 0.0)),
+        ("if it is not in the top rooms check the bottom rooms", (1.0, 0.5, 0.0)),
+        ("should it not be in the corridor, check the top rooms", (0.5, 0.0, 1.0)),
+        # the order in other words
+        ("the top rooms, then, the corridor", (1.0, 0.0, 0.5)),
+        ("not the corridor; the top rooms first, then the bottom ones", (1.0, 0.5, 0.0)),
+        ("bottom rooms -> top rooms", (0.5, 1.0, 0.0)),
+        ("start with the corridor and move on to the rooms", (0.5, 0.5, 1.0)),
+        ("top rooms first, corridor next", (1.0, 0.0, 0.5)),
+        ("the bottom rooms first, the top rooms next, and the corridor last", (0.5, 1.0, 0.25)),
+        ("search the bottom rooms before the top rooms", (0.5, 1.0, 0.0)),
+        ("go down the hallway and then into the top rooms", (1.0, 0.0, 0.0)),
+        # how likely each part says it is
+        ("the top rooms and maybe the corridor", (1.0, 0.0, 0.5)),
+        ("the bottom rooms, but it might also be in the corridor", (0.0, 1.0, 0.5)),
+        ("the top rooms, though more likely the bottom rooms", (0.5, 1.0, 0.0)),
+        ("possibly the corridor, probably the bottom rooms", (0.0, 1.0, 0.5)),
+        ("bottom rooms more likely, top rooms less likely", (0.5, 1.0, 0.0)),
+        ("probably the top rooms or the bottom rooms", (1.0, 1.0, 0.0)),
+        ("it's probably in the corridor, but likelier in the bottom rooms", (0.0, 1.0, 0.5)),
+        ("the bottom rooms are more likely than the top rooms", (0.5, 1.0, 0.0)),
+        ("the top rooms are less likely than the corridor", (0.5, 0.0, 1.0)),
+        ("the top rooms are as likely as the bottom rooms", (1.0, 1.0, 0.0)),
+        (
+            "a small chance it is in the corridor, but it is most likely in the bottom rooms",
+            (0.0, 1.0, 0.5),
+        ),
+        # "last" alone still rules its place out
+        ("check the top rooms last", (0.0, 1.0, 1.0)),
         # an alternative that names nothing here holds no rank
         ("the top rooms but not the upper rooms, then the bottom rooms", (0.0, 1.0, 0.0)),
         # "or" ranks alike
@@ -362,6 +391,20 @@ def test_ranked_alternatives_weigh_less_in_turn(text: str, means: tuple[float, .
     assert got == pytest.approx(means, abs=0.02), got
     likely = [r for r in g.regions if not r.excluded]
     assert [r.weight for r in likely] == sorted((r.weight for r in likely), reverse=True)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        PAPER,
+        "deep in the corridor, probably in the bottom rooms",
+        "It is in the corridor. Probably at the far end.",
+        "the mug is most likely in the bottom rooms",
+    ],
+)
+def test_a_likelihood_word_that_refines_one_place_ranks_nothing(text: str) -> None:
+    groups, ranks = prior_grammar.parse_ranked_groups(text)
+    assert len(groups) == 1 and ranks == [0]
 
 
 def test_a_ranked_prior_says_so_in_the_guidance_text() -> None:

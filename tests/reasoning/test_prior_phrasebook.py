@@ -1,4 +1,4 @@
-"""A phrasebook for the prior grammar: 148 phrasings judged on three maps, 22 that must be rejected.
+"""A phrasebook for the prior grammar: 152 phrasings judged on three maps, 22 that must be rejected.
 
 The maps: H, the test building of ``test_prior`` (a horizontal corridor, starts at its left
 end); T, its transpose (a vertical corridor; the side words of a phrasing are translated
@@ -372,6 +372,14 @@ CASES = [
     # a ranking: the place to look next weighs less; hedges rank below, "more likely" above
     ("the top rooms or else the bottom rooms", THEN(E(ROOMS, "A"), E(ROOMS)), None),
     ("if it is not in the bottom rooms, check the top rooms", THEN(E(ROOMS, "B"), E(ROOMS)), None),
+    (
+        "if you don't find it in the bottom rooms, try the top rooms",
+        THEN(E(ROOMS, "B"), E(ROOMS)),
+        None,
+    ),
+    ("possibly the corridor, probably the bottom rooms", THEN(E(ROOMS, "B"), E(CORR)), None),
+    ("the bottom rooms are more likely than the top rooms", THEN(E(ROOMS, "B"), E(ROOMS)), None),
+    ("go down the hallway and then into the rooms at the far end", E(ROOMS, **FAR), "same"),
     ("probably the bottom rooms, maybe the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
     ("maybe the top rooms, maybe the bottom rooms", E(ROOMS), None),
     (

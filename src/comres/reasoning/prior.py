@@ -33,9 +33,10 @@ skipped)::
     depth   := deep | far | far end | end of | middle | center | halfway | near the entrance
     type    := corridor | hallway | rooms | offices | corners | dead ends
 
-Alternatives after "then" (or "otherwise", "if not there", a hedge such as "maybe" after an
-unhedged one) rank one lower and weigh ``RANK_WEIGHT`` (0.5) of the one before; "but more
-likely" ranks one higher; "or" alike.
+Alternatives rank by their order ("then", "if not there", "before": one place later; the
+ordering words are :mod:`comres.reasoning.prior_order`'s), then by how likely each says it
+is ("maybe" below a plain one, "probably" above); one rank lower weighs ``RANK_WEIGHT`` (0.5)
+of the one above; "or" ranks alike.
 
 Inside one "and" group, terms of the same kind list alternatives (the top **and** bottom rooms:
 both sides) and terms of different kinds restrict each other (bottom rooms deep along the

@@ -7,6 +7,7 @@ terms on a layout. The grammar itself is documented there.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
@@ -16,18 +17,24 @@ from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
+from comres.reasoning.prior_order import order_words
 
 _NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "shan't"
+_CONDITIONS = frozenset(["if", "should", "unless"])
 
 
 def _tokens(text: str) -> list[str]:
     out = []
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
+        text = text.replace(arrow, " then ")
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text)
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
         w = raw.strip("'")
         if w.endswith("'s"):
             w = w[:-2]
+        elif w.endswith(("'d", "'m")) or w.endswith(("'ll", "'ve", "'re")):
+            w = w[: w.rindex("'")]  # "I'd start", "we've": the subject
         if w.endswith("n't") and len(w) > 3:  # "isn't", "can't": the verb and a "not"
             out += [_NT_STEMS.get(w[:-3], w[:-3]), "not"]
         elif w == "cannot":
@@ -62,17 +69,19 @@ def _lex(words: list[str]) -> list[str]:
 
 def _strip_subject(words: list[str]) -> list[str]:
     """Drop a leading subject ("the red mug is ...") when it holds no spatial term."""
+    if words[:1] and words[0] in _CONDITIONS:
+        return words  # "if it is not in ...": a condition, not a subject
     for i, w in enumerate(words):
         if w in _ANCHORS:
             head = _lex(words[:i])
-            if all(s.startswith("?") or s in (*_NEG, "M:hedge") for s in head):
+            if all(s.startswith("?") or s in (*_NEG, *_LEVELS) for s in head):
                 rest = words[i + 1 :]
                 # "... was left near the door": the verb, not the side
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
                 # "the mug can't be in the corridor": the subject goes, its "not" (and a
                 # "maybe") stays
-                kept = (*_NEG, "M:hedge")
+                kept = (*_NEG, *_LEVELS)
                 return [x for x in words[:i] if (_PHRASES.get((x,)) or ("",))[0] in kept] + rest
             break
     return words
@@ -94,10 +103,46 @@ class Item:
 
 _NEG = ("N:not", "N:bare")
 _LOCATES = ("P:near", "P:beside")
-_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "N:avoid")
-#: connectives that open an alternative ranked below ("then"; "maybe" after an unhedged one)
-#: or above ("but more likely") the one before it
-_RANKED = ("C:then", "C:more", "C:maybe")
+_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:alt", "N:avoid")
+#: connectives that open an alternative: the next place to look ("then"), a hedged one
+#: ("maybe"), a likelier one ("but more likely"), or one that says how likely it is itself
+_RANKED = ("C:then", "C:more", "C:maybe", "C:alt")
+#: how likely an alternative says it is: "maybe" below a plain one, "probably" above
+_LEVELS = {"M:hedge": -1, "M:likely": 1}
+_BREAKS = ("C:and", "C:but", "C:stop", "C:comma")
+
+
+def _mark_alternatives(symbols: list[str]) -> list[str]:
+    """Connectives that open an alternative because of how likely a part says it is: one
+    before a hedge ("the top rooms and maybe the corridor", "..., but it might be in the
+    corridor"), and one between two parts that each name a type when either says how likely
+    it is ("possibly the corridor, probably the bottom rooms", "the bottom rooms more likely,
+    the top rooms less likely"); "deep in the corridor, probably in the bottom rooms" stays
+    one place."""
+    out = list(symbols)
+    cuts = [k for k, x in enumerate(out) if x in _BREAKS]
+    bounds = [-1, *cuts, len(out)]
+    parts = [out[a + 1 : b] for a, b in itertools.pairwise(bounds)]
+    for n, k in enumerate(cuts):
+        before = next((p for p in reversed(parts[: n + 1]) if p), [])  # (", but": one cut)
+        after = parts[n + 1]
+        if after[:1] == ["M:hedge"]:
+            out[k] = "C:maybe"
+        elif (
+            _names_type(before) and _names_type(after) and any(x in _LEVELS for x in before + after)
+        ):
+            out[k] = "C:alt"
+    return out
+
+
+def _names_type(symbols: list[str]) -> bool:
+    """Whether ``symbols`` name a region type, a corridor that only frames a depth or a
+    relation ("deep in the corridor", "rooms along the corridor") aside."""
+    return any(
+        x.startswith("T:")
+        and not (x == "T:corridor" and k and symbols[k - 1].startswith(("D:", "L:", "P:", "E:")))
+        for k, x in enumerate(symbols)
+    )
 
 
 def _spatial(symbols: list[str]) -> bool:
@@ -107,14 +152,16 @@ def _spatial(symbols: list[str]) -> bool:
 
 def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     """Split into OR-groups of AND-items (commas follow the list's final connective), with
-    each group's rank (0 the most likely; "then" ranks the next group one lower, "but more
-    likely" one higher, "or" the same).
+    each group's rank (0 the most likely): by the order ("then" puts the next group one
+    place later), then by how likely a group says it is ("maybe" below, "probably" or "but
+    more likely" above a plain one); "or" ranks alike.
 
     A ruling-out verb ("avoid") negates every item it lists, up to a sentence end, "but",
     "then", or a comma after which no "and" / "or" follows; a plain "not" that opens the prior
     before a literal "or" negates the whole list (neither). Negated items that open the first
     alternative or close the last one (exceptions) are every alternative's.
     """
+    symbols = _mark_alternatives(symbols)
     has_or = any(s in ("C:or", *_RANKED) for s in symbols)
     has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
@@ -130,8 +177,10 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         elif symbols[k] in _SCOPE_ENDS:
             ahead = False
     groups: list[list[Item]] = [[]]
-    ranks = [0]
-    hedged = [False]  # whether the group says "maybe" of itself
+    # each group's place in the order ("then" adds one) and how likely it says it is
+    seqs, levels = [0], [0]
+    leading = [False]  # whether the level was said before the group's place ("probably the
+    # top rooms or the bottom rooms": of every plain "or" alternative after it)
     cur: list[str] = []
     neg_next = False  # the next item is negated (after "except", inside a scope)
     exception = False  # ... and is an exception, shared by every alternative
@@ -175,8 +224,9 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
-        if s == "M:hedge":
-            hedged[-1] = True
+        if s in _LEVELS:
+            levels[-1] = _LEVELS[s]
+            leading[-1] = not cur and not groups[-1]
             continue
         opens_neither = not groups[0] and len(groups) == 1 and cur[:1] == ["N:bare"]
         if s == "C:or" and not scope and opens_neither:
@@ -185,20 +235,26 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         if scope and s in ("C:or", "C:and", "C:andc") and in_list:
             flush()  # the scope's next item
             neg_next, exception = True, scope == "avoid"
+        elif s in ("C:or", "C:orc") and not cur and not groups[-1] and len(groups) > 1:
+            continue  # "the top rooms, then, the corridor": the ranked alternative stays open
         elif s in ("C:or", "C:orc", *_RANKED):
             negated_condition = s == "C:orc" and cur[:1] and cur[0] in _NEG
             flush()
             if not negated_condition:  # "away from the entrance, in the top or ...": a condition
-                # ranked against the last alternative that holds items; an empty one (the
+                # in order after the last alternative that holds items; an empty one (the
                 # comma's, in "the lower rooms, then again maybe ...") gives way
                 j = max((i for i, g in enumerate(groups) if g), default=len(groups) - 1)
-                step = {"C:then": 1, "C:more": -1, "C:maybe": int(not hedged[j])}.get(s, 0)
-                rank = ranks[j] + step
+                seq = seqs[j] + (s == "C:then")
+                inherit = s in ("C:or", "C:orc") and leading[j]
+                level = levels[j] if inherit else {"C:maybe": -1}.get(s, 0)
+                if s == "C:more":  # "probably X, but likelier Y": above X, whatever X says
+                    level = max(1, levels[j] + 1)
                 if not groups[-1]:
-                    del groups[-1], ranks[-1], hedged[-1]
+                    del groups[-1], seqs[-1], levels[-1], leading[-1]
                 groups.append([])
-                ranks.append(rank)
-                hedged.append(s == "C:maybe")
+                seqs.append(seq)
+                levels.append(level)
+                leading.append(inherit)
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
@@ -219,6 +275,9 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         else:
             cur.append(s)
     flush()
+    # the order first, then how likely each says it is: 0 the most likely
+    keys = [(q, -v) for q, v in zip(seqs, levels, strict=True)]
+    ranks = [sorted(set(keys)).index(key) for key in keys]
     ranks = [r for g, r in zip(groups, ranks, strict=True) if g]
     groups = [g for g in groups if g]
     if len(groups) < 2:
@@ -267,14 +326,18 @@ def _share_frame(groups: list[list[Item]]) -> None:
 def _resolve_ones(groups: list[list[Item]]) -> None:
     """ "The far rooms first, then the near ones": "ones" is the type (and side, unless it
     names its own) of the last item before it that names one; without one it says nothing."""
-    antecedent: list[str] = []
+    likely: list[str] = []  # the last item's that is not ruled out ...
+    anything: list[str] = []  # ... else the last one's
     for item in (it for g in groups for it in g):
         if "T:ones" in item.symbols:
             own = [x for x in item.symbols if x != "T:ones"]
             sided = any(x.startswith("S:") for x in own)
+            antecedent = likely or anything
             item.symbols = own + [x for x in antecedent if not (sided and x.startswith("S:"))]
         if any(x.startswith("T:") for x in item.symbols):
-            antecedent = [x for x in item.symbols if x.startswith(("T:", "S:"))]
+            anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
+            if not item.negated:
+                likely = anything
 
 
 def _locator(syms: list[str]) -> int | None:
@@ -336,71 +399,6 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
     return terms, problems
 
 
-_TYPE_WORDS = frozenset(
-    {"corridor", "corridors", "hallway", "hallways", "hall", "halls", "passage", "rooms", "room"}
-    | {"offices", "office", "ones", "chambers", "corners"}
-)
-_CLAUSE_ENDS = frozenset([".", ";", ",", "then", "and", "but"])
-_STARTED = frozenset(["in", "at", "with", "from", "by", "inside", "looking", "searching"])
-
-
-def _drop_order_words(words: list[str]) -> list[str]:
-    """Words that order the search rather than place the target: a leading "start" / "begin"
-    ("start in the bottom rooms") is skipped, a closing "last" ("check the corridor last")
-    rules its place out (the least likely)."""
-    out = []
-    for k, w in enumerate(words):
-        prev = words[k - 1] if k else "."
-        nxt = words[k + 1] if k + 1 < len(words) else "."
-        if (
-            w in ("start", "begin")
-            and prev in {*_CLAUSE_ENDS, "first", "please"}
-            and nxt in _STARTED
-        ):
-            continue
-        if w == "last" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
-            out += ["least", "likely"]  # "check the corridor last": it is the least likely
-            continue
-        out.append(w)
-    return out
-
-
-#: words after "if ... not" that make it the lexicon's own "if not there" (a place to look next)
-_IF_NOT_THERE = frozenset(["there", "found", "in there"])
-
-
-def _conditional_first(words: list[str]) -> list[str]:
-    """ "If it is not in the bottom rooms, (then) check the top rooms": the condition's place is
-    the first to look, what follows its comma or "then" the next one. The "if ... not" goes
-    and a comma ending the condition becomes "then"; a condition that no comma or "then"
-    ends is left as it is (and rejected)."""
-    out = list(words)
-    k = 0
-    while k < len(out):
-        if out[k] != "if" or (k and out[k - 1] not in _CLAUSE_ENDS):
-            k += 1
-            continue
-        # "if it is not", "if the mug is not", "if not": a subject without a spatial term
-        neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
-        if neg is None or neg + 1 >= len(out) or out[neg + 1] in _IF_NOT_THERE:
-            k += 1
-            continue
-        if any(
-            (_PHRASES.get((w,)) or ("",))[0][:2] in ("S:", "D:", "T:") for w in out[k + 1 : neg]
-        ):
-            k += 1
-            continue
-        end = next((j for j in range(neg + 1, len(out)) if out[j] in (",", "then", ".", ";")), None)
-        if end is None or out[end] in (".", ";"):
-            k += 1
-            continue
-        if out[end] == "," and not (end + 1 < len(out) and out[end + 1] == "then"):
-            out[end] = "then"
-        del out[k : neg + 1]
-        k += 1
-    return out
-
-
 def parse_groups(text: str) -> list[list[Item]]:
     """``text`` as "or" groups of "and" items (a subject without a spatial term that opens a
     sentence is skipped; unknown words stay in the items as ``?word`` symbols)."""
@@ -413,7 +411,7 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     likely" brings in ranks above the one before it; ranks may start below 0)."""
     words: list[str] = []
     sentence: list[str] = []
-    for w in [*_conditional_first(_drop_order_words(_tokens(text))), "."]:
+    for w in [*order_words(_tokens(text)), "."]:
         if w in (".", ";"):
             words += [*_strip_subject(sentence), w]
             sentence = []

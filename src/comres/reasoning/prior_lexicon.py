@@ -168,7 +168,7 @@ _add(
 _add(
     ("N:avoid",),
     "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
-    "not bother with|no need to check|no need to search",
+    "not bother with|no need to check|no need to search|forget|forget about|never mind",
 )
 # "everywhere but the corridor and the top rooms": the whole list is ruled out
 _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
@@ -183,9 +183,16 @@ _add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops 
 _add(("C:but",), "but|while|however|yet")
 _add(("C:or",), "or|nor|alternatively|and or")
 # a place to look next, ranked below the one before it (prior.RANK_WEIGHT)
-_add(("C:then",), "then|and then|after that|afterwards|next|otherwise|or else")
+_add(
+    ("C:then",),
+    "then|and then|after that|afterwards|next|otherwise|or else|finally|and finally|lastly|"
+    "and lastly|only then|move on to|and move on to|moving on to|move to|and move to",
+)
+# "the bottom rooms are more likely than the top rooms": the first, then the second
+_add(("C:then",), "more likely than|likelier than|more probable than|rather than")
 # "check the bottom rooms. if not there, try the top rooms": a second place to look
 _add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found there|in there"))
+_add(("C:then",), "if not ,|if not then|or if not|or if not ,|, if not ,")
 _add(("C:then",), "failing that|if that fails|if that does not work")
 # a hedged second place, ranked below an unhedged one: "the bottom rooms, though it might be
 # in the corridor", "probably the bottom rooms, maybe the corridor"; as likely as a hedged one:
@@ -193,10 +200,28 @@ _add(("C:then",), "failing that|if that fails|if that does not work")
 _add(("C:maybe",), "though|although|then again|or possibly|or perhaps|or maybe")
 _add(("C:maybe",), _combos("but", "maybe|possibly|perhaps|less likely"))
 _add(("C:maybe",), _combos(",|.|;", "possibly|maybe|perhaps|less likely|or maybe"))
-_add(("M:hedge",), "maybe|possibly|perhaps|could|might|may")
+_add(
+    ("M:hedge",),
+    "maybe|possibly|perhaps|could|might|may|less likely|less probable|possible|a possibility|"
+    "possibility|second most likely|second likeliest|a small chance|small chance|a slight "
+    "chance|slight chance|some chance|a chance|chance|less so",
+)
+_add((), "back then|by then|until then|since then|even then")  # no order
+_add((), "if needed|if necessary|if need be|if required|if nothing|if nothing else")
+_add(
+    ("M:likely",),
+    "probably|most likely|more likely|likelier|likeliest|most probably|most probable|"
+    "more probable|best bet|the best bet",
+)
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
-_add(("C:more",), _combos("but", "more likely|most likely|probably|likelier"))
+_add(
+    ("C:more",),
+    _combos("but|though|although|or", "more likely|most likely|probably|likelier"),
+)
+_add(("C:more",), "less likely than|less probable than")
+# "the top rooms are as likely as the bottom rooms": alike
+_add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as")
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
@@ -224,7 +249,10 @@ _FILLER_TEXT = (
     "spot location wing wings all any whole entire either some among robots robot let us "
     "start from anywhere everywhere quadrant quadrants wall walls try trying mostly mainly "
     "especially particularly primarily chiefly now more less rather instead still again "
-    "actually just really do does did thinks believes expects says said reckon suspect"
+    "actually just really do does did thinks believes expects says said reckon suspect "
+    "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
+    "had my our even seem seems appear appears moved rolled taken carried brought dropped "
+    "wandered"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"

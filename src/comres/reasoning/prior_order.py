@@ -1,0 +1,152 @@
+"""Words that order the search rather than place the target, read before the prior grammar.
+
+"Start with", a closing "next" / "last", "before" between two places, a condition ("if it is
+not in X, try Y") and a walk along the corridor up to "then" are rewritten, on the tokens of
+:mod:`comres.reasoning.prior_grammar`, into the grammar's own "then" or dropped;
+:mod:`comres.reasoning.prior` documents what each means.
+"""
+
+from __future__ import annotations
+
+from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
+from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+
+__all__ = ["order_words"]
+
+
+def order_words(words: list[str]) -> list[str]:
+    """``words`` (tokens) with their ordering words rewritten or dropped."""
+    return _conditional_first(_drop_paths(_drop_order_words(words)))
+
+
+_TYPE_WORDS = frozenset(
+    {"corridor", "corridors", "hallway", "hallways", "hall", "halls", "passage", "rooms", "room"}
+    | {"offices", "office", "ones", "chambers", "corners"}
+)
+_CLAUSE_ENDS = frozenset([".", ";", ",", "then", "and", "but"])
+_STARTED = frozenset(["in", "at", "with", "from", "by", "inside", "looking", "searching"])
+
+
+def _opens_place(words: list[str]) -> bool:
+    """Whether ``words`` open with a room or corridor ("the top rooms", "checking the
+    corridor"), not a depth ("before the middle" stays a depth)."""
+    rest = [w for w in words if w not in ("the", "checking", "searching", "looking", "in", "at")]
+    return bool(rest) and (
+        rest[0] in _TYPE_WORDS
+        or (
+            (_PHRASES.get((rest[0],)) or ("",))[0][:2] == "S:"
+            and rest[1:2] in ([], *[[t] for t in _TYPE_WORDS])
+        )
+    )
+
+
+def _drop_order_words(words: list[str]) -> list[str]:
+    """Words that order the search rather than place the target: a leading "start" / "begin"
+    ("start in the bottom rooms", "start with") is skipped; a closing "next" / "second" ("the
+    top rooms first, the corridor next"), and "last" in a ranking, make their place the next
+    to look at ("then"); a closing "last" alone ("check the corridor last") rules its place
+    out (the least likely)."""
+    out: list[str] = []
+    ranked = bool({"first", "then", "next", "second", "finally", "after"} & set(words))
+    for k, w in enumerate(words):
+        prev = words[k - 1] if k else "."
+        nxt = words[k + 1] if k + 1 < len(words) else "."
+        if w == "with" and prev in ("start", "begin") and out[-1:] != [prev]:
+            continue  # "start with the corridor": both go
+        if (
+            w in ("start", "begin")
+            and prev in {*_CLAUSE_ENDS, "first", "please", "so", "i", "we"}
+            and nxt in _STARTED
+        ):
+            continue
+        if w == "last" and ranked and prev in _CLAUSE_ENDS and nxt == ",":
+            out.append("then")  # "Next, the corridor. Last, the bottom rooms."
+            continue
+        if w == "," and prev == "last" and out[-1:] == ["then"]:
+            continue
+        if w == "before" and _opens_place(words[k + 1 : k + 4]):
+            out.append("then")  # "the bottom rooms before the top rooms"
+            continue
+        closing = prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS
+        if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
+            # "the top rooms first, the corridor next / last": a place to look next
+            cut = max((i for i, x in enumerate(out) if x in (",", "and", ";", ".")), default=-1)
+            if cut >= 0 and out[cut] in (",", "and"):
+                out[cut] = "then"
+            elif cut >= 0:
+                out.insert(cut + 1, "then")
+            continue
+        if w == "last" and closing:
+            out += ["least", "likely"]  # "check the corridor last": it is the least likely
+            continue
+        out.append(w)
+    return out
+
+
+#: words that open the consequent of a condition with no comma: "if it is not in the top
+#: rooms check the bottom rooms", "if the mug is not in the corridor it is in ..."
+_CONSEQUENT = frozenset(["check", "try", "search", "look", "go", "it", "then"])
+
+
+def _word_is_place(word: str) -> bool:
+    """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
+    return (_PHRASES.get((word,)) or ("",))[0][:2] in ("S:", "D:", "T:")
+
+
+_PATH_VERBS = frozenset(["go", "walk", "head", "drive", "move", "follow"])
+_CORRIDOR_WORDS = frozenset(["corridor", "hallway", "hall", "passage", "corridors", "hallways"])
+
+
+def _drop_paths(words: list[str]) -> list[str]:
+    """ "Go down the hallway and then into the rooms at the far end": the way there is no
+    place to look, so a path verb with a corridor up to the "then" goes."""
+    out = list(words)
+    k = 0
+    while k < len(out):
+        if out[k] in _PATH_VERBS and (not k or out[k - 1] in _CLAUSE_ENDS):
+            corr = next(
+                (j for j in range(k + 1, min(k + 5, len(out))) if out[j] in _CORRIDOR_WORDS), -1
+            )
+            then = next((j for j in range(corr + 1, corr + 4) if out[j : j + 1] == ["then"]), -1)
+            if corr >= 0 and then >= 0 and all(w in (",", "and") for w in out[corr + 1 : then]):
+                del out[k : then + 1]
+                continue
+        k += 1
+    return out
+
+
+def _conditional_first(words: list[str]) -> list[str]:
+    """ "If (it is) not in the bottom rooms, (then) check the top rooms", "should it not be in
+    ...": the condition's place is the first to look, the consequent's the next one. The "if
+    ... not" goes and "then" ends the condition; a condition that no comma, "then" or verb
+    ends is left as it is (and rejected), as are the lexicon's own phrases ("if not there",
+    "if that does not work")."""
+    out = list(words)
+    k = 0
+    while k < len(out):
+        if out[k] not in ("if", "should") or (k and out[k - 1] not in _CLAUSE_ENDS):
+            k += 1
+            continue
+        own = any(tuple(out[k : k + n]) in _PHRASES for n in range(2, _MAX_PHRASE + 1))
+        # a subject without a spatial term before the "not": "if it is not", "if not"
+        neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
+        subject = out[k + 1 : neg] if neg is not None else []
+        if own or neg is None or any(_word_is_place(w) for w in subject):
+            k += 1
+            continue
+        # the condition's place comes first ("if you don't find it in the bottom rooms, ...")
+        place = next((j for j in range(neg + 1, len(out)) if _word_is_place(out[j])), None)
+        ends = (",", ".", ";", *_CONSEQUENT)
+        start = len(out) if place is None else place + 1
+        end = next((j for j in range(start, len(out)) if out[j] in ends), None)
+        if end is None or out[end] in (".", ";"):
+            k += 1
+            continue
+        if out[end] == ",":
+            if not (end + 1 < len(out) and out[end + 1] == "then"):
+                out[end] = "then"
+        elif out[end] != "then":
+            out.insert(end, "then")
+        del out[k : neg + 1]
+        k += 1
+    return out
