@@ -55,6 +55,15 @@ def test_a_ranked_prior_names_the_less_likely_part_and_counts_the_first(small) -
     # one rank: no such part is named
     plain = prior_messages(TaskSpec("search", prior=PAPER), small, starts)
     assert not any("most likely part" in line for line in plain)
+    # weighted boxes: each weight below 1 is said, and the most likely part is the heavier box
+    boxes = (
+        {"name": "a", "box": [30, 0, 60, 30], "weight": 0.7},
+        {"name": "b", "box": [30, 30, 60, 60], "weight": 0.6},
+    )
+    said = prior_messages(TaskSpec("search", prior_regions=boxes), small, starts)
+    assert said[0].endswith("likely 'a' (weight 0.70); less likely 'b' (weight 0.60)")
+    in_a = int(small.reachable[30:60, 0:30].sum())
+    assert said[1].endswith(f", the most likely part {in_a} ({in_a / total:.1%})")
 
 
 def test_a_region_without_free_cells_and_one_covering_everything_warn(small) -> None:  # type: ignore[no-untyped-def]

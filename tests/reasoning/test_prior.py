@@ -378,6 +378,26 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ),
         # "last" alone still rules its place out
         ("check the top rooms last", (0.0, 1.0, 1.0)),
+        # the ordering words in other spellings and places
+        ("I'd start with the bottom rooms, then the top rooms", (0.5, 1.0, 0.0)),
+        ("bottom rooms => top rooms", (0.5, 1.0, 0.0)),
+        ("bottom rooms \u2192 the corridor", (0.0, 1.0, 0.5)),
+        ("bottom rooms > top rooms > corridor", (0.5, 1.0, 0.25)),
+        ("Check the top rooms. Next, the corridor. Last, the bottom rooms.", (1.0, 0.25, 0.5)),
+        ("the top rooms first. the corridor next", (1.0, 0.0, 0.5)),
+        ("the top rooms first, the bottom rooms second, the corridor third", (1.0, 0.5, 0.25)),
+        ("search the corridor before checking the top rooms", (0.5, 0.0, 1.0)),
+        # a level said after its place is not every later "or" alternative's
+        ("the corridor maybe, or the top rooms", (1.0, 0.0, 0.5)),
+        # an alternative that only rules out moves out of the ranking
+        ("the top rooms or not the corridor, then the bottom rooms", (1.0, 0.5, 0.0)),
+        # a walk names no place; a place one goes to does
+        ("go along the corridor, then into the bottom rooms", (0.0, 1.0, 0.0)),
+        ("go to the corridor, then the top rooms", (0.5, 0.0, 1.0)),
+        (
+            "check the top rooms, then move on to the corridor then the bottom rooms",
+            (1.0, 0.25, 0.5),
+        ),
         # an alternative that names nothing here holds no rank
         ("the top rooms but not the upper rooms, then the bottom rooms", (0.0, 1.0, 0.0)),
         # "or" ranks alike
@@ -405,6 +425,46 @@ def test_ranked_alternatives_weigh_less_in_turn(text: str, means: tuple[float, .
 def test_a_likelihood_word_that_refines_one_place_ranks_nothing(text: str) -> None:
     groups, ranks = prior_grammar.parse_ranked_groups(text)
     assert len(groups) == 1 and ranks == [0]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "if it is in the corridor, then the top rooms",  # no "not": no order, a condition
+        "if it is not in the corridor,",  # a condition with no consequent
+        "if it is not in the corridor, then",
+    ],
+)
+def test_a_condition_that_names_no_order_is_rejected(text: str) -> None:
+    g = grounded(text)
+    assert g.source == "rejected" and "cannot ground 'if'" in g.warnings[0]
+
+
+def test_a_condition_stops_at_its_sentence() -> None:
+    # "if it is not." names no place: the next sentence's places rank alike
+    g = grounded("if it is not. the corridor, the top rooms")
+    assert mean_in(g.weights, *TOP_ROOMS) == mean_in(g.weights, *CORRIDOR) == 1.0
+
+
+def test_a_refining_comma_stays_one_place_before_a_hedged_alternative() -> None:
+    g = grounded("in the corridor, near the bottom rooms; possibly the top rooms")
+    assert [(r.name, r.weight) for r in g.regions] == [
+        ("corridor beside bottom rooms", 1.0),
+        ("top rooms", 0.5),
+    ]
+
+
+def test_a_ranked_text_region_keeps_its_places_scaled_by_the_entry_weight() -> None:
+    g = ground_prior(
+        [{"name": "r", "text": "the bottom rooms, then the top rooms", "weight": 0.8}], GT, STARTS
+    )
+    assert [r.name for r in g.regions] == ["r: bottom rooms", "r: top rooms"]
+    assert [r.weight for r in g.regions] == pytest.approx([0.8, 0.4])
+    assert mean_in(g.weights, *TOP_ROOMS) == pytest.approx(0.4)
+    assert "the highest weight before the lower ones" in g.guidance_text
+    # one rank: one region, as before
+    plain = ground_prior([{"name": "r", "text": "the bottom rooms"}], GT, STARTS)
+    assert [r.name for r in plain.regions] == ["r"]
 
 
 def test_a_ranked_prior_says_so_in_the_guidance_text() -> None:

@@ -141,7 +141,8 @@ def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray)
         f"reachable free cells ({share:.1%})"
     )
     if _ranked(full):  # "the bottom rooms, then the top rooms": how much is the first
-        n_first = int(((full.weights >= 0.75) & world.reachable).sum())
+        top, second = sorted({r.weight for r in full.regions if not r.excluded})[::-1][:2]
+        n_first = int(((full.weights >= (top + second) / 2) & world.reachable).sum())
         holds += f", the most likely part {n_first} ({n_first / max(n_free, 1):.1%})"
     out.append(holds)
     if n_likely == 0 and _has_words(task):

@@ -61,7 +61,7 @@ heat map alone, as an ndarray.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal, cast
 
 import numpy as np
@@ -377,11 +377,19 @@ def _ground_structured(
                     continue
                 f = (hw * weight).astype(np.float32)
             else:
-                tw, _, tw_warn = _ground_text(str(e["text"]), lay)
+                tw, text_regions, tw_warn = _ground_text(str(e["text"]), lay)
                 warnings += [f"prior region {name!r}: {m}" for m in tw_warn]
                 if tw is None:
                     continue
                 f = (tw * weight).astype(np.float32)
+                likely = [r for r in text_regions if not r.excluded]
+                if len({r.weight for r in likely}) > 1 and f.any():  # a ranking: each place
+                    fields.append(f)
+                    regions += [
+                        replace(r, name=f"{name}: {r.name}", weight=r.weight * weight)
+                        for r in likely
+                    ]
+                    continue
         except (TypeError, ValueError) as exc:
             warnings.append(f"prior region {name!r} malformed ({exc}); skipped")
             continue

@@ -8,7 +8,7 @@ terms on a layout. The grammar itself is documented there.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
@@ -128,6 +128,8 @@ def _mark_alternatives(symbols: list[str]) -> list[str]:
         after = parts[n + 1]
         if after[:1] == ["M:hedge"]:
             out[k] = "C:maybe"
+        elif out[k] == "C:but" and after[:1] == ["M:likely"]:
+            out[k] = "C:more"  # "maybe near the entrance, but more likely deep in ..."
         elif (
             _names_type(before) and _names_type(after) and any(x in _LEVELS for x in before + after)
         ):
@@ -150,6 +152,34 @@ def _spatial(symbols: list[str]) -> bool:
     return any(x.startswith(("S:", "D:", "T:", "L:")) for x in symbols)
 
 
+@dataclass
+class _Alt:
+    """One "or" alternative while splitting: its items, its place in the order ("then" adds
+    one), how likely it says it is (-1 "maybe", 0, +1 "probably") and whether that was said
+    before its place (then every plain "or" alternative after it shares it: "probably the top
+    rooms or the bottom rooms")."""
+
+    items: list[Item] = field(default_factory=list)
+    seq: int = 0
+    level: int = 0
+    leading: bool = False
+
+
+def _next_alt(connective: str, before: _Alt) -> _Alt:
+    """The alternative ``connective`` opens after ``before`` (the last one with items)."""
+    seq = before.seq + (connective == "C:then")
+    if connective in ("C:or", "C:orc") and before.leading:
+        return _Alt(seq=seq, level=before.level, leading=True)
+    # "probably X, but likelier Y": above X, whatever X says of itself
+    level = {"C:maybe": -1, "C:more": max(1, before.level + 1)}.get(connective, 0)
+    return _Alt(seq=seq, level=level)
+
+
+def _dense(ranks: list[int]) -> list[int]:
+    """Ranks renumbered 0, 1, ... in the same order."""
+    return [sorted(set(ranks)).index(r) for r in ranks]
+
+
 def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     """Split into OR-groups of AND-items (commas follow the list's final connective), with
     each group's rank (0 the most likely): by the order ("then" puts the next group one
@@ -161,9 +191,11 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     before a literal "or" negates the whole list (neither). Negated items that open the first
     alternative or close the last one (exceptions) are every alternative's.
     """
+    # (an "and", "but" or sentence end that opens a hedged alternative still makes the commas
+    # "and": "in the corridor, near the bottom rooms; possibly the top rooms")
+    has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
     symbols = _mark_alternatives(symbols)
     has_or = any(s in ("C:or", *_RANKED) for s in symbols)
-    has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
     symbols = [comma if s == "C:comma" else s for s in symbols]
     # whether an "avoid" list goes on past each comma: an explicit "and" / "or" follows
@@ -176,11 +208,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             ahead = True
         elif symbols[k] in _SCOPE_ENDS:
             ahead = False
-    groups: list[list[Item]] = [[]]
-    # each group's place in the order ("then" adds one) and how likely it says it is
-    seqs, levels = [0], [0]
-    leading = [False]  # whether the level was said before the group's place ("probably the
-    # top rooms or the bottom rooms": of every plain "or" alternative after it)
+    alts = [_Alt()]
     cur: list[str] = []
     neg_next = False  # the next item is negated (after "except", inside a scope)
     exception = False  # ... and is an exception, shared by every alternative
@@ -207,7 +235,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 else:
                     syms.append(sym)
             exc = not n and neg and (exception or (after_but and part[0] in _NEG))
-            last = groups[-1][-1] if groups[-1] else None
+            last = alts[-1].items[-1] if alts[-1].items else None
             if (  # "in the corridor, near the bottom rooms": which stretch of it
                 refines
                 and not neg
@@ -219,42 +247,35 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 last.symbols += syms
                 last.text += " , " + " ".join(part)
                 continue
-            groups[-1].append(Item(neg, syms, " ".join(part), exc, refines and not n))
+            alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n))
         cur = []
         neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
-        if s in _LEVELS:
-            levels[-1] = _LEVELS[s]
-            leading[-1] = not cur and not groups[-1]
+        if s in _LEVELS:  # (no weaker than its connective said: "..., but likelier ...")
+            level = alts[-1].level
+            alts[-1].level = max(level, 1) if _LEVELS[s] > 0 else min(level, -1)
+            alts[-1].leading = not cur and not alts[-1].items
             continue
-        opens_neither = not groups[0] and len(groups) == 1 and cur[:1] == ["N:bare"]
+        opens_neither = len(alts) == 1 and not alts[0].items and cur[:1] == ["N:bare"]
         if s == "C:or" and not scope and opens_neither:
             scope = "neither"  # "not in the top or bottom rooms": neither
         in_list = s == "C:or" or (scope == "avoid" and (s == "C:and" or goes_on[k]))
         if scope and s in ("C:or", "C:and", "C:andc") and in_list:
             flush()  # the scope's next item
             neg_next, exception = True, scope == "avoid"
-        elif s in ("C:or", "C:orc") and not cur and not groups[-1] and len(groups) > 1:
+        elif s in ("C:or", "C:orc") and not cur and not alts[-1].items and len(alts) > 1:
             continue  # "the top rooms, then, the corridor": the ranked alternative stays open
         elif s in ("C:or", "C:orc", *_RANKED):
             negated_condition = s == "C:orc" and cur[:1] and cur[0] in _NEG
             flush()
             if not negated_condition:  # "away from the entrance, in the top or ...": a condition
-                # in order after the last alternative that holds items; an empty one (the
-                # comma's, in "the lower rooms, then again maybe ...") gives way
-                j = max((i for i, g in enumerate(groups) if g), default=len(groups) - 1)
-                seq = seqs[j] + (s == "C:then")
-                inherit = s in ("C:or", "C:orc") and leading[j]
-                level = levels[j] if inherit else {"C:maybe": -1}.get(s, 0)
-                if s == "C:more":  # "probably X, but likelier Y": above X, whatever X says
-                    level = max(1, levels[j] + 1)
-                if not groups[-1]:
-                    del groups[-1], seqs[-1], levels[-1], leading[-1]
-                groups.append([])
-                seqs.append(seq)
-                levels.append(level)
-                leading.append(inherit)
+                # after the last alternative that holds items; an empty one (the comma's, in
+                # "the lower rooms, then again maybe ...") gives way
+                before = next((a for a in reversed(alts) if a.items), alts[-1])
+                if not alts[-1].items:
+                    alts.pop()
+                alts.append(_next_alt(s, before))
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
@@ -275,13 +296,13 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         else:
             cur.append(s)
     flush()
+    alts = [a for a in alts if a.items]
     # the order first, then how likely each says it is: 0 the most likely
-    keys = [(q, -v) for q, v in zip(seqs, levels, strict=True)]
-    ranks = [sorted(set(keys)).index(key) for key in keys]
-    ranks = [r for g, r in zip(groups, ranks, strict=True) if g]
-    groups = [g for g in groups if g]
+    keys = sorted({(a.seq, -a.level) for a in alts})
+    ranks = [keys.index((a.seq, -a.level)) for a in alts]
+    groups = [a.items for a in alts]
     if len(groups) < 2:
-        return groups, ranks
+        return groups, _dense(ranks)
     # "... the top or the bottom rooms, but not near the entrance": every alternative's
     tail: list[Item] = []
     while len(groups[-1]) > 1 and groups[-1][-1].exception:
@@ -298,7 +319,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         ranks = [r for r, k in zip(ranks, keep, strict=True) if k]
         groups = [g for g, k in zip(groups, keep, strict=True) if k]
     _share_frame(groups)
-    return [head + g + tail for g in groups], ranks
+    return [head + g + tail for g in groups], _dense(ranks)
 
 
 def _share_frame(groups: list[list[Item]]) -> None:
@@ -407,8 +428,8 @@ def parse_groups(text: str) -> list[list[Item]]:
 
 def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     """:func:`parse_groups` with each group's rank: 0 the most likely, 1 the one to look at
-    next ("the bottom rooms, then the top rooms"), and so on (an alternative that "but more
-    likely" brings in ranks above the one before it; ranks may start below 0)."""
+    next ("the bottom rooms, then the top rooms"), and so on (ranks 0, 1, ... with no gaps;
+    an alternative that "but more likely" brings in ranks above the one before it)."""
     words: list[str] = []
     sentence: list[str] = []
     for w in [*order_words(_tokens(text)), "."]:

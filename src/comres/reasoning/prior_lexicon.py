@@ -197,9 +197,8 @@ _add(("C:then",), "failing that|if that fails|if that does not work")
 # a hedged second place, ranked below an unhedged one: "the bottom rooms, though it might be
 # in the corridor", "probably the bottom rooms, maybe the corridor"; as likely as a hedged one:
 # "maybe the top rooms, maybe the bottom rooms"
+# (after "and", "but", a comma or a sentence end the hedge itself opens the alternative)
 _add(("C:maybe",), "though|although|then again|or possibly|or perhaps|or maybe")
-_add(("C:maybe",), _combos("but", "maybe|possibly|perhaps|less likely"))
-_add(("C:maybe",), _combos(",|.|;", "possibly|maybe|perhaps|less likely|or maybe"))
 _add(
     ("M:hedge",),
     "maybe|possibly|perhaps|could|might|may|less likely|less probable|possible|a possibility|"
@@ -215,10 +214,7 @@ _add(
 )
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
-_add(
-    ("C:more",),
-    _combos("but|though|although|or", "more likely|most likely|probably|likelier"),
-)
+_add(("C:more",), _combos("though|although|or", "more likely|most likely|probably|likelier"))
 _add(("C:more",), "less likely than|less probable than")
 # "the top rooms are as likely as the bottom rooms": alike
 _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as")

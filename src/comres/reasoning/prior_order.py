@@ -27,10 +27,20 @@ _CLAUSE_ENDS = frozenset([".", ";", ",", "then", "and", "but"])
 _STARTED = frozenset(["in", "at", "with", "from", "by", "inside", "looking", "searching"])
 
 
+_GERUNDS = frozenset(["checking", "searching", "looking", "trying", "doing"])
+
+
+def _clause_has_place(words: list[str]) -> bool:
+    """Whether the clause ``words`` end in names a place ("the corridor before ...": yes;
+    "before the top rooms, ...": no)."""
+    start = max((i for i, x in enumerate(words) if x in (".", ";", ",")), default=-1)
+    return any(_word_is_place(w) for w in words[start + 1 :])
+
+
 def _opens_place(words: list[str]) -> bool:
     """Whether ``words`` open with a room or corridor ("the top rooms", "checking the
     corridor"), not a depth ("before the middle" stays a depth)."""
-    rest = [w for w in words if w not in ("the", "checking", "searching", "looking", "in", "at")]
+    rest = [w for w in words if w not in ("the", "in", "at", *_GERUNDS)]
     return bool(rest) and (
         rest[0] in _TYPE_WORDS
         or (
@@ -64,8 +74,10 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w == "," and prev == "last" and out[-1:] == ["then"]:
             continue
-        if w == "before" and _opens_place(words[k + 1 : k + 4]):
-            out.append("then")  # "the bottom rooms before the top rooms"
+        if w == "before" and _opens_place(words[k + 1 : k + 4]) and _clause_has_place(out):
+            out.append("then")  # "the bottom rooms before (checking) the top rooms"
+            continue
+        if w in _GERUNDS and out[-1:] == ["then"] and prev == "before":
             continue
         closing = prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS
         if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
@@ -93,25 +105,39 @@ def _word_is_place(word: str) -> bool:
     return (_PHRASES.get((word,)) or ("",))[0][:2] in ("S:", "D:", "T:")
 
 
-_PATH_VERBS = frozenset(["go", "walk", "head", "drive", "move", "follow"])
+_PATH_VERBS = frozenset(["go", "walk", "head", "drive"])
+_WALKS = frozenset(["down", "along", "through", "up"])
 _CORRIDOR_WORDS = frozenset(["corridor", "hallway", "hall", "passage", "corridors", "hallways"])
+
+
+def _walk_end(words: list[str], k: int) -> int | None:
+    """Where a walk along the corridor that starts at ``words[k]`` ends: the index of the
+    "then" after "go down / along / through the corridor (,) (and)", else None ("go to the
+    corridor, then ..." names the corridor as a place)."""
+    if words[k] not in _PATH_VERBS or k + 1 >= len(words) or words[k + 1] not in _WALKS:
+        return None
+    j = k + 2
+    while j < len(words) and words[j] == "the":
+        j += 1
+    if j >= len(words) or words[j] not in _CORRIDOR_WORDS:
+        return None
+    j += 1
+    while j < len(words) and words[j] in (",", "and"):
+        j += 1
+    return j if j < len(words) and words[j] == "then" else None
 
 
 def _drop_paths(words: list[str]) -> list[str]:
     """ "Go down the hallway and then into the rooms at the far end": the way there is no
-    place to look, so a path verb with a corridor up to the "then" goes."""
+    place to look, so a walk along the corridor up to its "then" goes."""
     out = list(words)
     k = 0
     while k < len(out):
-        if out[k] in _PATH_VERBS and (not k or out[k - 1] in _CLAUSE_ENDS):
-            corr = next(
-                (j for j in range(k + 1, min(k + 5, len(out))) if out[j] in _CORRIDOR_WORDS), -1
-            )
-            then = next((j for j in range(corr + 1, corr + 4) if out[j : j + 1] == ["then"]), -1)
-            if corr >= 0 and then >= 0 and all(w in (",", "and") for w in out[corr + 1 : then]):
-                del out[k : then + 1]
-                continue
-        k += 1
+        end = _walk_end(out, k) if not k or out[k - 1] in _CLAUSE_ENDS else None
+        if end is not None:
+            del out[k : end + 1]
+        else:
+            k += 1
     return out
 
 
@@ -134,17 +160,21 @@ def _conditional_first(words: list[str]) -> list[str]:
         if own or neg is None or any(_word_is_place(w) for w in subject):
             k += 1
             continue
-        # the condition's place comes first ("if you don't find it in the bottom rooms, ...")
-        place = next((j for j in range(neg + 1, len(out)) if _word_is_place(out[j])), None)
-        ends = (",", ".", ";", *_CONSEQUENT)
-        start = len(out) if place is None else place + 1
-        end = next((j for j in range(start, len(out)) if out[j] in ends), None)
-        if end is None or out[end] in (".", ";"):
+        # the condition's place, in its own sentence, comes first ("if you don't find it in
+        # the bottom rooms, ..."); the consequent must name a place too
+        stop = next((j for j in range(neg + 1, len(out)) if out[j] in (".", ";")), len(out))
+        place = next((j for j in range(neg + 1, stop) if _word_is_place(out[j])), None)
+        ends = (",", *_CONSEQUENT)
+        end = (
+            None
+            if place is None
+            else next((j for j in range(place + 1, stop) if out[j] in ends), None)
+        )
+        if end is None or not any(_word_is_place(w) for w in out[end + 1 : stop]):
             k += 1
             continue
         if out[end] == ",":
-            if not (end + 1 < len(out) and out[end + 1] == "then"):
-                out[end] = "then"
+            out[end] = "then"  # (", then" becomes "then then": one step, as "then, then")
         elif out[end] != "then":
             out.insert(end, "then")
         del out[k : neg + 1]
