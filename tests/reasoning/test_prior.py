@@ -387,6 +387,8 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("the top rooms first. the corridor next", (1.0, 0.0, 0.5)),
         ("the top rooms first, the bottom rooms second, the corridor third", (1.0, 0.5, 0.25)),
         ("search the corridor before checking the top rooms", (0.5, 0.0, 1.0)),
+        # a place said to be less likely, alone: below everywhere else
+        ("the corridor is less likely", (1.0, 1.0, 0.5)),
         # a level said after its place is not every later "or" alternative's
         ("the corridor maybe, or the top rooms", (1.0, 0.0, 0.5)),
         # an alternative that only rules out moves out of the ranking
@@ -438,6 +440,18 @@ def test_a_likelihood_word_that_refines_one_place_ranks_nothing(text: str) -> No
 def test_a_condition_that_names_no_order_is_rejected(text: str) -> None:
     g = grounded(text)
     assert g.source == "rejected" and "cannot ground 'if'" in g.warnings[0]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["it is probably in the bottom rooms and possibly deep", "the bottom rooms, maybe deep down"],
+)
+def test_a_hedged_depth_narrows_the_place_before_it_ranked_above(text: str) -> None:
+    g = grounded(text)
+    near_bottom, deep_bottom = (slice(34, 43), slice(2, 11)), (slice(34, 43), slice(62, 71))
+    assert mean_in(g.weights, *deep_bottom) == 1.0
+    assert mean_in(g.weights, *near_bottom) == 0.5  # the rest of the bottom rooms: next
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0
 
 
 def test_a_condition_stops_at_its_sentence() -> None:

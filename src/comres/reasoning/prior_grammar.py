@@ -8,7 +8,7 @@ terms on a layout. The grammar itself is documented there.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
@@ -108,7 +108,7 @@ _SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:
 #: ("maybe"), a likelier one ("but more likely"), or one that says how likely it is itself
 _RANKED = ("C:then", "C:more", "C:maybe", "C:alt")
 #: how likely an alternative says it is: "maybe" below a plain one, "probably" above
-_LEVELS = {"M:hedge": -1, "M:likely": 1}
+_LEVELS = {"M:hedge": -1, "M:less": -1, "M:likely": 1}
 _BREAKS = ("C:and", "C:but", "C:stop", "C:comma")
 
 
@@ -126,7 +126,7 @@ def _mark_alternatives(symbols: list[str]) -> list[str]:
     for n, k in enumerate(cuts):
         before = next((p for p in reversed(parts[: n + 1]) if p), [])  # (", but": one cut)
         after = parts[n + 1]
-        if after[:1] == ["M:hedge"]:
+        if after[:1] in (["M:hedge"], ["M:less"]):
             out[k] = "C:maybe"
         elif out[k] == "C:but" and after[:1] == ["M:likely"]:
             out[k] = "C:more"  # "maybe near the entrance, but more likely deep in ..."
@@ -163,16 +163,35 @@ class _Alt:
     seq: int = 0
     level: int = 0
     leading: bool = False
+    opener: str = ""  # the connective that opened it
+    less: bool = False  # it says "less likely" of itself
 
 
 def _next_alt(connective: str, before: _Alt) -> _Alt:
     """The alternative ``connective`` opens after ``before`` (the last one with items)."""
     seq = before.seq + (connective == "C:then")
     if connective in ("C:or", "C:orc") and before.leading:
-        return _Alt(seq=seq, level=before.level, leading=True)
+        return _Alt(seq=seq, level=before.level, leading=True, opener=connective)
     # "probably X, but likelier Y": above X, whatever X says of itself
     level = {"C:maybe": -1, "C:more": max(1, before.level + 1)}.get(connective, 0)
-    return _Alt(seq=seq, level=level)
+    return _Alt(seq=seq, level=level, opener=connective)
+
+
+def _refine_hedged(alts: list[_Alt]) -> None:
+    """ "The bottom rooms, maybe near the far end", "... and possibly deep": a hedged part that
+    names no region type of its own says where in the place before it the target more likely
+    is, so it becomes that place narrowed, ranked above it (in place)."""
+    for before, alt in itertools.pairwise(alts):
+        syms = [x for it in alt.items for x in it.symbols]
+        if (
+            alt.opener == "C:maybe"
+            and alt.seq == before.seq
+            and not any(x.startswith("T:") for x in syms)
+            and not any(it.negated for it in alt.items)
+            and _names_type([x for it in before.items for x in it.symbols])
+        ):
+            alt.items = before.items + alt.items
+            alt.level = before.level + 1
 
 
 def _dense(ranks: list[int]) -> list[int]:
@@ -256,6 +275,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             level = alts[-1].level
             alts[-1].level = max(level, 1) if _LEVELS[s] > 0 else min(level, -1)
             alts[-1].leading = not cur and not alts[-1].items
+            alts[-1].less = alts[-1].less or s == "M:less"
             continue
         opens_neither = len(alts) == 1 and not alts[0].items and cur[:1] == ["N:bare"]
         if s == "C:or" and not scope and opens_neither:
@@ -297,6 +317,11 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             cur.append(s)
     flush()
     alts = [a for a in alts if a.items]
+    if len(alts) == 1 and alts[0].less:
+        # "the corridor is less likely": less likely than everywhere else
+        items = alts[0].items
+        return [[replace(it, negated=not it.negated) for it in items], items], [0, 1]
+    _refine_hedged(alts)
     # the order first, then how likely each says it is: 0 the most likely
     keys = sorted({(a.seq, -a.level) for a in alts})
     ranks = [keys.index((a.seq, -a.level)) for a in alts]

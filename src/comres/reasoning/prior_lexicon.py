@@ -201,10 +201,11 @@ _add(("C:then",), "failing that|if that fails|if that does not work")
 _add(("C:maybe",), "though|although|then again|or possibly|or perhaps|or maybe")
 _add(
     ("M:hedge",),
-    "maybe|possibly|perhaps|could|might|may|less likely|less probable|possible|a possibility|"
-    "possibility|second most likely|second likeliest|a small chance|small chance|a slight "
-    "chance|slight chance|some chance|a chance|chance|less so",
+    "maybe|possibly|perhaps|could|might|may|possible|a possibility|possibility|second most "
+    "likely|second likeliest|a small chance|small chance|a slight chance|slight chance|some "
+    "chance|a chance|chance",
 )
+_add(("M:less",), "less likely|less probable|less so")  # (said of a place alone: below the rest)
 _add((), "back then|by then|until then|since then|even then")  # no order
 _add((), "if needed|if necessary|if need be|if required|if nothing|if nothing else")
 _add(
