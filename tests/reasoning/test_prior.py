@@ -389,8 +389,26 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("search the corridor before checking the top rooms", (0.5, 0.0, 1.0)),
         # a place said to be less likely, alone: below everywhere else
         ("the corridor is less likely", (1.0, 1.0, 0.5)),
-        # a level said after its place is not every later "or" alternative's
-        ("the corridor maybe, or the top rooms", (1.0, 0.0, 0.5)),
+        # in a plain "or" list, a level said before the first place or after any is the list's
+        ("the corridor maybe, or the top rooms", (1.0, 0.0, 1.0)),
+        ("the top rooms or the bottom rooms probably", (1.0, 1.0, 0.0)),
+        ("probably the corridor and the bottom rooms", (0.0, 1.0, 1.0)),
+        ("it's either in the corridor or, more likely, in a bottom room", (0.0, 1.0, 0.5)),
+        ("bottom rooms (most likely) or top rooms", (0.5, 1.0, 0.0)),
+        ("It's probably in the top rooms. Or the corridor.", (1.0, 0.0, 0.5)),
+        ("it may well be in the top rooms, but I'd bet on the bottom rooms", (0.5, 1.0, 0.0)),
+        ("the top rooms, and don't forget the corridor", (1.0, 0.0, 1.0)),
+        ("I forget where exactly, but probably the top rooms", (1.0, 0.0, 0.0)),
+        # ... between two places that each say theirs, each its own
+        ("bottom rooms more likely, top rooms less likely", (0.5, 1.0, 0.0)),
+        # likelihood phrases
+        ("it's more likely than not in the top rooms", (1.0, 0.0, 0.0)),
+        ("there's a small chance it's in the top rooms", (0.5, 1.0, 1.0)),
+        ("don't forget the corridor", (0.0, 0.0, 1.0)),
+        ("I forget which room, but it's in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("it was in the corridor before; now it's probably in the top rooms", (1.0, 0.0, 0.5)),
+        # "should not be" is no condition
+        ("shouldn't be in the corridor, probably the rooms", (1.0, 1.0, 0.0)),
         # an alternative that only rules out moves out of the ranking
         ("the top rooms or not the corridor, then the bottom rooms", (1.0, 0.5, 0.0)),
         # a walk names no place; a place one goes to does
@@ -440,6 +458,15 @@ def test_a_likelihood_word_that_refines_one_place_ranks_nothing(text: str) -> No
 def test_a_condition_that_names_no_order_is_rejected(text: str) -> None:
     g = grounded(text)
     assert g.source == "rejected" and "cannot ground 'if'" in g.warnings[0]
+
+
+def test_a_hedged_depth_narrows_every_place_of_the_or_list_before_it() -> None:
+    g = grounded("It's in the top rooms or the corridor. Maybe deep.")
+    near_top, deep_top = (slice(17, 26), slice(2, 11)), (slice(17, 26), slice(62, 71))
+    assert mean_in(g.weights, *deep_top) == 1.0 and mean_in(g.weights, *near_top) == 0.5
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0  # the deep corridor
+    assert mean_in(g.weights, slice(28, 32), slice(0, 10)) == 0.5
+    assert mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
 
 
 @pytest.mark.parametrize(

@@ -131,10 +131,20 @@ def _mark_alternatives(symbols: list[str]) -> list[str]:
         elif out[k] == "C:but" and after[:1] == ["M:likely"]:
             out[k] = "C:more"  # "maybe near the entrance, but more likely deep in ..."
         elif (
-            _names_type(before) and _names_type(after) and any(x in _LEVELS for x in before + after)
+            _names_type(before)
+            and _names_type(after)
+            and after[0] not in ("C:or", *_RANKED)  # ("the top rooms maybe, or ...": the "or")
+            and (any(x in _LEVELS for x in after) or _level_after_place(before))
         ):
             out[k] = "C:alt"
     return out
+
+
+def _level_after_place(part: list[str]) -> bool:
+    """Whether ``part`` says how likely it is after its place ("the bottom rooms more likely"),
+    not only before it ("probably the corridor and ...", said of the whole list)."""
+    first = next((k for k, x in enumerate(part) if x.startswith(("S:", "D:", "T:", "L:"))), None)
+    return first is not None and any(x in _LEVELS for x in part[first:])
 
 
 def _names_type(symbols: list[str]) -> bool:
@@ -155,43 +165,82 @@ def _spatial(symbols: list[str]) -> bool:
 @dataclass
 class _Alt:
     """One "or" alternative while splitting: its items, its place in the order ("then" adds
-    one), how likely it says it is (-1 "maybe", 0, +1 "probably") and whether that was said
-    before its place (then every plain "or" alternative after it shares it: "probably the top
-    rooms or the bottom rooms")."""
+    one), how likely it is (-1 "maybe", 0, +1 "probably"), whether it said so itself, before
+    its place or by the connective that opened it (``said``), a likelihood word after its
+    place (``trail``), that connective (``opener``) and whether it says "less likely"."""
 
     items: list[Item] = field(default_factory=list)
     seq: int = 0
     level: int = 0
-    leading: bool = False
-    opener: str = ""  # the connective that opened it
-    less: bool = False  # it says "less likely" of itself
+    said: bool = False
+    trail: int = 0
+    opener: str = ""
+    less: bool = False
 
 
 def _next_alt(connective: str, before: _Alt) -> _Alt:
-    """The alternative ``connective`` opens after ``before`` (the last one with items)."""
+    """The alternative ``connective`` opens after ``before`` (the last one with items); a
+    "but more likely" one's level is settled later (:func:`_settle_levels`)."""
     seq = before.seq + (connective == "C:then")
-    if connective in ("C:or", "C:orc") and before.leading:
-        return _Alt(seq=seq, level=before.level, leading=True, opener=connective)
-    # "probably X, but likelier Y": above X, whatever X says of itself
-    level = {"C:maybe": -1, "C:more": max(1, before.level + 1)}.get(connective, 0)
-    return _Alt(seq=seq, level=level, opener=connective)
+    said = connective in ("C:maybe", "C:more")
+    return _Alt(seq=seq, level=-1 if connective == "C:maybe" else 0, said=said, opener=connective)
 
 
-def _refine_hedged(alts: list[_Alt]) -> None:
+def _settle_levels(alts: list[_Alt]) -> None:
+    """Each alternative's level (in place). Plain "or" alternatives share one: the first one's
+    if it said one before its place ("probably the top rooms or the bottom rooms"), else one
+    said after a place ("the top rooms or the bottom rooms probably", "the corridor maybe,
+    or the top rooms"); one that says its own before its place keeps it ("the corridor or,
+    more likely, a bottom room"), as does one with "probably" after its place that does not
+    close the list ("the bottom rooms (most likely) or the top rooms"). "But more likely" is
+    one above the alternative before it."""
+    runs: list[list[_Alt]] = []
+    for alt in alts:
+        if runs and alt.opener in ("C:or", "C:orc"):
+            runs[-1].append(alt)
+        else:
+            runs.append([alt])
+    previous = 0
+    for run in runs:
+        head = run[0]
+        if head.opener == "C:more":  # "probably X, but likelier Y": above X, whatever X says
+            head.level = max(1, previous + 1)
+        # (a hedge after any place, or a word closing the list, is the list's; "probably"
+        # after a place inside it is that place's own: "the bottom rooms (most likely) or ...")
+        said_after = [a.trail for a in run if a.trail < 0 or (a.trail and a is run[-1])]
+        shared = head.level if head.said else next(iter(said_after), 0)
+        for alt in run:
+            if not alt.said:
+                alt.level = alt.trail if alt.trail > 0 and alt is not run[-1] else shared
+        previous = run[-1].level
+
+
+def _refine_hedged(alts: list[_Alt]) -> list[_Alt]:
     """ "The bottom rooms, maybe near the far end", "... and possibly deep": a hedged part that
-    names no region type of its own says where in the place before it the target more likely
-    is, so it becomes that place narrowed, ranked above it (in place)."""
-    for before, alt in itertools.pairwise(alts):
+    names no region type of its own says where in the places before it (a plain "or" list)
+    the target more likely is, so it becomes each of them narrowed, ranked above it."""
+    out: list[_Alt] = []
+    run_start = 0
+    for alt in alts:
         syms = [x for it in alt.items for x in it.symbols]
+        run = [a for a in out[run_start:] if a.seq == alt.seq]
+        typed = [a for a in run if _names_type([x for it in a.items for x in it.symbols])]
+        if alt.opener not in ("C:or", "C:orc"):
+            run_start = len(out)
         if (
             alt.opener == "C:maybe"
-            and alt.seq == before.seq
+            and typed
             and not any(x.startswith("T:") for x in syms)
             and not any(it.negated for it in alt.items)
-            and _names_type([x for it in before.items for x in it.symbols])
         ):
-            alt.items = before.items + alt.items
-            alt.level = before.level + 1
+            out += [
+                _Alt(items=a.items + alt.items, seq=alt.seq, level=a.level + 1, said=True)
+                for a in typed
+            ]
+            run_start = len(out)
+            continue
+        out.append(alt)
+    return out
 
 
 def _dense(ranks: list[int]) -> list[int]:
@@ -212,9 +261,11 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     """
     # (an "and", "but" or sentence end that opens a hedged alternative still makes the commas
     # "and": "in the corridor, near the bottom rooms; possibly the top rooms")
+    # (so does one between two places that say how likely each is: "the rooms, probably the
+    # bottom ones, at the far end" keeps its last comma an "and")
     has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
-    symbols = _mark_alternatives(symbols)
     has_or = any(s in ("C:or", *_RANKED) for s in symbols)
+    symbols = _mark_alternatives(symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
     symbols = [comma if s == "C:comma" else s for s in symbols]
     # whether an "avoid" list goes on past each comma: an explicit "and" / "or" follows
@@ -271,11 +322,14 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
-        if s in _LEVELS:  # (no weaker than its connective said: "..., but likelier ...")
-            level = alts[-1].level
-            alts[-1].level = max(level, 1) if _LEVELS[s] > 0 else min(level, -1)
-            alts[-1].leading = not cur and not alts[-1].items
-            alts[-1].less = alts[-1].less or s == "M:less"
+        if s in _LEVELS:
+            alt = alts[-1]
+            alt.less = alt.less or s == "M:less"
+            if cur or alt.items:
+                alt.trail = _LEVELS[s]  # "the bottom rooms more likely"
+            elif alt.opener != "C:more":  # (no weaker than "maybe" / "but likelier" said)
+                alt.level = max(alt.level, 1) if _LEVELS[s] > 0 else min(alt.level, -1)
+                alt.said = True
             continue
         opens_neither = len(alts) == 1 and not alts[0].items and cur[:1] == ["N:bare"]
         if s == "C:or" and not scope and opens_neither:
@@ -295,7 +349,10 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 before = next((a for a in reversed(alts) if a.items), alts[-1])
                 if not alts[-1].items:
                     alts.pop()
-                alts.append(_next_alt(s, before))
+                # ("It's probably in the top rooms. Or the corridor.": an afterthought, not
+                # one list with the sentence before)
+                after_stop = s == "C:or" and k and symbols[k - 1] == "C:stop"
+                alts.append(_next_alt("C:alt" if after_stop else s, before))
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
@@ -321,7 +378,8 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         # "the corridor is less likely": less likely than everywhere else
         items = alts[0].items
         return [[replace(it, negated=not it.negated) for it in items], items], [0, 1]
-    _refine_hedged(alts)
+    _settle_levels(alts)
+    alts = _refine_hedged(alts)
     # the order first, then how likely each says it is: 0 the most likely
     keys = sorted({(a.seq, -a.level) for a in alts})
     ranks = [keys.index((a.seq, -a.level)) for a in alts]

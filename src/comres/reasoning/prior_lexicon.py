@@ -170,6 +170,12 @@ _add(
     "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
     "not bother with|no need to check|no need to search|forget|forget about|never mind",
 )
+# ... but "don't forget the corridor" names it, and "I forget which room" nothing
+_add((), "do not forget|do not forget about|do not forget to check|remember|remember to check")
+_add(
+    (),
+    _combos("forget|forgot", "which|where|exactly where|where exactly", "|room|one|office|side"),
+)
 # "everywhere but the corridor and the top rooms": the whole list is ruled out
 _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
 _add(("N:avoid", "P:near"), "stay away from|keep away from")
@@ -202,16 +208,20 @@ _add(("C:maybe",), "though|although|then again|or possibly|or perhaps|or maybe")
 _add(
     ("M:hedge",),
     "maybe|possibly|perhaps|could|might|may|possible|a possibility|possibility|second most "
-    "likely|second likeliest|a small chance|small chance|a slight chance|slight chance|some "
-    "chance|a chance|chance",
+    "likely|second likeliest|some chance|a chance|chance",
 )
-_add(("M:less",), "less likely|less probable|less so")  # (said of a place alone: below the rest)
+# (said of a place alone: below everywhere else)
+_add(
+    ("M:less",),
+    "less likely|less probable|less so|a small chance|small chance|a slight chance|slight "
+    "chance|a tiny chance|tiny chance|an outside chance",
+)
 _add((), "back then|by then|until then|since then|even then")  # no order
 _add((), "if needed|if necessary|if need be|if required|if nothing|if nothing else")
 _add(
     ("M:likely",),
     "probably|most likely|more likely|likelier|likeliest|most probably|most probable|"
-    "more probable|best bet|the best bet",
+    "more probable|best bet|the best bet|more likely than not|bet on|would bet on",
 )
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"

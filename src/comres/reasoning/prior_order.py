@@ -79,6 +79,8 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w in _GERUNDS and out[-1:] == ["then"] and prev == "before":
             continue
+        if w == "before" and nxt in _CLAUSE_ENDS:
+            continue  # "it was in the corridor before; now ...": a time, not an order
         closing = prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS
         if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
             # "the top rooms first, the corridor next / last": a place to look next
@@ -154,10 +156,16 @@ def _conditional_first(words: list[str]) -> list[str]:
             k += 1
             continue
         own = any(tuple(out[k : k + n]) in _PHRASES for n in range(2, _MAX_PHRASE + 1))
-        # a subject without a spatial term before the "not": "if it is not", "if not"
+        # a subject without a spatial term before the "not": "if it is not", "if not",
+        # "should it not be" (a bare "should not be" is no condition)
         neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
         subject = out[k + 1 : neg] if neg is not None else []
-        if own or neg is None or any(_word_is_place(w) for w in subject):
+        if (
+            own
+            or neg is None
+            or any(_word_is_place(w) for w in subject)
+            or (out[k] == "should" and not subject)
+        ):
             k += 1
             continue
         # the condition's place, in its own sentence, comes first ("if you don't find it in
