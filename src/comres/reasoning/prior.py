@@ -35,8 +35,8 @@ skipped)::
 
 Alternatives rank by their order ("then", "if not there", "before": one place later; the
 ordering words are :mod:`comres.reasoning.prior_order`'s), then by how likely each says it
-is ("maybe" below a plain one, "probably" above); one rank lower weighs ``RANK_WEIGHT`` (0.5)
-of the one above; "or" ranks alike.
+is ("maybe" below a plain one, "probably" above: :mod:`comres.reasoning.prior_ranking`); one
+rank lower weighs ``RANK_WEIGHT`` (0.5) of the one above; "or" ranks alike.
 
 Inside one "and" group, terms of the same kind list alternatives (the top **and** bottom rooms:
 both sides) and terms of different kinds restrict each other (bottom rooms deep along the

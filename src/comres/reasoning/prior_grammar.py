@@ -7,11 +7,11 @@ terms on a layout. The grammar itself is documented there.
 
 from __future__ import annotations
 
-import itertools
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
+from comres.reasoning import prior_ranking as _rank
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
@@ -74,14 +74,14 @@ def _strip_subject(words: list[str]) -> list[str]:
     for i, w in enumerate(words):
         if w in _ANCHORS:
             head = _lex(words[:i])
-            if all(s.startswith("?") or s in (*_NEG, *_LEVELS) for s in head):
+            if all(s.startswith("?") or s in (*_NEG, *_rank.LEVELS) for s in head):
                 rest = words[i + 1 :]
                 # "... was left near the door": the verb, not the side
                 if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
                     rest = rest[1:]
                 # "the mug can't be in the corridor": the subject goes, its "not" (and a
                 # "maybe") stays
-                kept = (*_NEG, *_LEVELS)
+                kept = (*_NEG, *_rank.LEVELS)
                 return [x for x in words[:i] if (_PHRASES.get((x,)) or ("",))[0] in kept] + rest
             break
     return words
@@ -104,148 +104,11 @@ class Item:
 _NEG = ("N:not", "N:bare")
 _LOCATES = ("P:near", "P:beside")
 _SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:alt", "N:avoid")
-#: connectives that open an alternative: the next place to look ("then"), a hedged one
-#: ("maybe"), a likelier one ("but more likely"), or one that says how likely it is itself
-_RANKED = ("C:then", "C:more", "C:maybe", "C:alt")
-#: how likely an alternative says it is: "maybe" below a plain one, "probably" above
-_LEVELS = {"M:hedge": -1, "M:less": -1, "M:likely": 1}
-_BREAKS = ("C:and", "C:but", "C:stop", "C:comma")
-
-
-def _mark_alternatives(symbols: list[str]) -> list[str]:
-    """Connectives that open an alternative because of how likely a part says it is: one
-    before a hedge ("the top rooms and maybe the corridor", "..., but it might be in the
-    corridor"), and one between two parts that each name a type when either says how likely
-    it is ("possibly the corridor, probably the bottom rooms", "the bottom rooms more likely,
-    the top rooms less likely"); "deep in the corridor, probably in the bottom rooms" stays
-    one place."""
-    out = list(symbols)
-    cuts = [k for k, x in enumerate(out) if x in _BREAKS]
-    bounds = [-1, *cuts, len(out)]
-    parts = [out[a + 1 : b] for a, b in itertools.pairwise(bounds)]
-    for n, k in enumerate(cuts):
-        before = next((p for p in reversed(parts[: n + 1]) if p), [])  # (", but": one cut)
-        after = parts[n + 1]
-        if after[:1] in (["M:hedge"], ["M:less"]):
-            out[k] = "C:maybe"
-        elif out[k] == "C:but" and after[:1] == ["M:likely"]:
-            out[k] = "C:more"  # "maybe near the entrance, but more likely deep in ..."
-        elif (
-            _names_type(before)
-            and _names_type(after)
-            and after[0] not in ("C:or", *_RANKED)  # ("the top rooms maybe, or ...": the "or")
-            and (any(x in _LEVELS for x in after) or _level_after_place(before))
-        ):
-            out[k] = "C:alt"
-    return out
-
-
-def _level_after_place(part: list[str]) -> bool:
-    """Whether ``part`` says how likely it is after its place ("the bottom rooms more likely"),
-    not only before it ("probably the corridor and ...", said of the whole list)."""
-    first = next((k for k, x in enumerate(part) if x.startswith(("S:", "D:", "T:", "L:"))), None)
-    return first is not None and any(x in _LEVELS for x in part[first:])
-
-
-def _names_type(symbols: list[str]) -> bool:
-    """Whether ``symbols`` name a region type, a corridor that only frames a depth or a
-    relation ("deep in the corridor", "rooms along the corridor") aside."""
-    return any(
-        x.startswith("T:")
-        and not (x == "T:corridor" and k and symbols[k - 1].startswith(("D:", "L:", "P:", "E:")))
-        for k, x in enumerate(symbols)
-    )
 
 
 def _spatial(symbols: list[str]) -> bool:
     """Whether ``symbols`` name a place of their own (a side, depth, type or the entrance)."""
     return any(x.startswith(("S:", "D:", "T:", "L:")) for x in symbols)
-
-
-@dataclass
-class _Alt:
-    """One "or" alternative while splitting: its items, its place in the order ("then" adds
-    one), how likely it is (-1 "maybe", 0, +1 "probably"), whether it said so itself, before
-    its place or by the connective that opened it (``said``), a likelihood word after its
-    place (``trail``), that connective (``opener``) and whether it says "less likely"."""
-
-    items: list[Item] = field(default_factory=list)
-    seq: int = 0
-    level: int = 0
-    said: bool = False
-    trail: int = 0
-    opener: str = ""
-    less: bool = False
-
-
-def _next_alt(connective: str, before: _Alt) -> _Alt:
-    """The alternative ``connective`` opens after ``before`` (the last one with items); a
-    "but more likely" one's level is settled later (:func:`_settle_levels`)."""
-    seq = before.seq + (connective == "C:then")
-    said = connective in ("C:maybe", "C:more")
-    return _Alt(seq=seq, level=-1 if connective == "C:maybe" else 0, said=said, opener=connective)
-
-
-def _settle_levels(alts: list[_Alt]) -> None:
-    """Each alternative's level (in place). Plain "or" alternatives share one: the first one's
-    if it said one before its place ("probably the top rooms or the bottom rooms"), else one
-    said after a place ("the top rooms or the bottom rooms probably", "the corridor maybe,
-    or the top rooms"); one that says its own before its place keeps it ("the corridor or,
-    more likely, a bottom room"), as does one with "probably" after its place that does not
-    close the list ("the bottom rooms (most likely) or the top rooms"). "But more likely" is
-    one above the alternative before it."""
-    runs: list[list[_Alt]] = []
-    for alt in alts:
-        if runs and alt.opener in ("C:or", "C:orc"):
-            runs[-1].append(alt)
-        else:
-            runs.append([alt])
-    previous = 0
-    for run in runs:
-        head = run[0]
-        if head.opener == "C:more":  # "probably X, but likelier Y": above X, whatever X says
-            head.level = max(1, previous + 1)
-        # (a hedge after any place, or a word closing the list, is the list's; "probably"
-        # after a place inside it is that place's own: "the bottom rooms (most likely) or ...")
-        said_after = [a.trail for a in run if a.trail < 0 or (a.trail and a is run[-1])]
-        shared = head.level if head.said else next(iter(said_after), 0)
-        for alt in run:
-            if not alt.said:
-                alt.level = alt.trail if alt.trail > 0 and alt is not run[-1] else shared
-        previous = run[-1].level
-
-
-def _refine_hedged(alts: list[_Alt]) -> list[_Alt]:
-    """ "The bottom rooms, maybe near the far end", "... and possibly deep": a hedged part that
-    names no region type of its own says where in the places before it (a plain "or" list)
-    the target more likely is, so it becomes each of them narrowed, ranked above it."""
-    out: list[_Alt] = []
-    run_start = 0
-    for alt in alts:
-        syms = [x for it in alt.items for x in it.symbols]
-        run = [a for a in out[run_start:] if a.seq == alt.seq]
-        typed = [a for a in run if _names_type([x for it in a.items for x in it.symbols])]
-        if alt.opener not in ("C:or", "C:orc"):
-            run_start = len(out)
-        if (
-            alt.opener == "C:maybe"
-            and typed
-            and not any(x.startswith("T:") for x in syms)
-            and not any(it.negated for it in alt.items)
-        ):
-            out += [
-                _Alt(items=a.items + alt.items, seq=alt.seq, level=a.level + 1, said=True)
-                for a in typed
-            ]
-            run_start = len(out)
-            continue
-        out.append(alt)
-    return out
-
-
-def _dense(ranks: list[int]) -> list[int]:
-    """Ranks renumbered 0, 1, ... in the same order."""
-    return [sorted(set(ranks)).index(r) for r in ranks]
 
 
 def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
@@ -264,8 +127,8 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     # (so does one between two places that say how likely each is: "the rooms, probably the
     # bottom ones, at the far end" keeps its last comma an "and")
     has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
-    has_or = any(s in ("C:or", *_RANKED) for s in symbols)
-    symbols = _mark_alternatives(symbols)
+    has_or = any(s in ("C:or", *_rank.RANKED) for s in symbols)
+    symbols = _rank.mark_alternatives(symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
     symbols = [comma if s == "C:comma" else s for s in symbols]
     # whether an "avoid" list goes on past each comma: an explicit "and" / "or" follows
@@ -278,7 +141,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             ahead = True
         elif symbols[k] in _SCOPE_ENDS:
             ahead = False
-    alts = [_Alt()]
+    alts = [_rank.Alt()]
     cur: list[str] = []
     neg_next = False  # the next item is negated (after "except", inside a scope)
     exception = False  # ... and is an exception, shared by every alternative
@@ -322,13 +185,13 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         neg_next = exception = after_but = refines = False
 
     for k, s in enumerate(symbols):
-        if s in _LEVELS:
+        if s in _rank.LEVELS:
             alt = alts[-1]
             alt.less = alt.less or s == "M:less"
             if cur or alt.items:
-                alt.trail = _LEVELS[s]  # "the bottom rooms more likely"
+                alt.trail = _rank.LEVELS[s]  # "the bottom rooms more likely"
             elif alt.opener != "C:more":  # (no weaker than "maybe" / "but likelier" said)
-                alt.level = max(alt.level, 1) if _LEVELS[s] > 0 else min(alt.level, -1)
+                alt.level = max(alt.level, 1) if _rank.LEVELS[s] > 0 else min(alt.level, -1)
                 alt.said = True
             continue
         opens_neither = len(alts) == 1 and not alts[0].items and cur[:1] == ["N:bare"]
@@ -340,7 +203,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             neg_next, exception = True, scope == "avoid"
         elif s in ("C:or", "C:orc") and not cur and not alts[-1].items and len(alts) > 1:
             continue  # "the top rooms, then, the corridor": the ranked alternative stays open
-        elif s in ("C:or", "C:orc", *_RANKED):
+        elif s in ("C:or", "C:orc", *_rank.RANKED):
             negated_condition = s == "C:orc" and cur[:1] and cur[0] in _NEG
             flush()
             if not negated_condition:  # "away from the entrance, in the top or ...": a condition
@@ -352,7 +215,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 # ("It's probably in the top rooms. Or the corridor.": an afterthought, not
                 # one list with the sentence before)
                 after_stop = s == "C:or" and k and symbols[k - 1] == "C:stop"
-                alts.append(_next_alt("C:alt" if after_stop else s, before))
+                alts.append(_rank.next_alt("C:alt" if after_stop else s, before))
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop"):
             flush()
@@ -378,14 +241,14 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         # "the corridor is less likely": less likely than everywhere else
         items = alts[0].items
         return [[replace(it, negated=not it.negated) for it in items], items], [0, 1]
-    _settle_levels(alts)
-    alts = _refine_hedged(alts)
+    _rank.settle_levels(alts)
+    alts = _rank.refine_hedged(alts)
     # the order first, then how likely each says it is: 0 the most likely
     keys = sorted({(a.seq, -a.level) for a in alts})
     ranks = [keys.index((a.seq, -a.level)) for a in alts]
     groups = [a.items for a in alts]
     if len(groups) < 2:
-        return groups, _dense(ranks)
+        return groups, _rank.dense_ranks(ranks)
     # "... the top or the bottom rooms, but not near the entrance": every alternative's
     tail: list[Item] = []
     while len(groups[-1]) > 1 and groups[-1][-1].exception:
@@ -402,7 +265,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         ranks = [r for r, k in zip(ranks, keep, strict=True) if k]
         groups = [g for g, k in zip(groups, keep, strict=True) if k]
     _share_frame(groups)
-    return [head + g + tail for g in groups], _dense(ranks)
+    return [head + g + tail for g in groups], _rank.dense_ranks(ranks)
 
 
 def _share_frame(groups: list[list[Item]]) -> None:
