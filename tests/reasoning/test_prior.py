@@ -376,8 +376,33 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
             "a small chance it is in the corridor, but it is most likely in the bottom rooms",
             (0.0, 1.0, 0.5),
         ),
-        # "last" alone still rules its place out
-        ("check the top rooms last", (0.0, 1.0, 1.0)),
+        # from a final audit
+        ("the bottom rooms have priority over the corridor", (0.0, 1.0, 0.5)),
+        ("the corridor first and the top rooms after that", (0.5, 0.0, 1.0)),
+        ("top rooms first. If nothing, bottom rooms.", (1.0, 0.5, 0.0)),
+        (
+            "slight chance it's in the corridor, but mostly I'd expect the top rooms",
+            (1.0, 0.0, 0.5),
+        ),
+        (
+            "look in the corridor; failing that the top rooms; as a last resort the bottom rooms",
+            (0.5, 0.25, 1.0),
+        ),
+        ("the bottom rooms, and the corridor as a last resort", (0.0, 1.0, 0.5)),
+        ("the corridor or the top rooms, I'm leaning towards the top rooms", (1.0, 0.0, 0.5)),
+        ("the bottom rooms are a long shot; it's probably in the corridor", (0.0, 0.5, 1.0)),
+        ("the top rooms are my top pick, the corridor is second", (1.0, 0.0, 0.5)),
+        (
+            "the top rooms are more likely than the bottom rooms, and the corridor is least likely",
+            (1.0, 0.5, 0.25),
+        ),
+        # ... but where it was last seen is where it is likely
+        ("I saw it in the top rooms last", (1.0, 0.0, 0.0)),
+        ("it was in the corridor last", (0.0, 0.0, 1.0)),
+        ("I last saw it in the top rooms", (1.0, 0.0, 0.0)),
+        # "last" alone (or "least likely") puts its place below everywhere else
+        ("check the top rooms last", (0.5, 1.0, 1.0)),
+        ("the corridor is the least likely", (1.0, 1.0, 0.5)),
         # the ordering words in other spellings and places
         ("I'd start with the bottom rooms, then the top rooms", (0.5, 1.0, 0.0)),
         ("bottom rooms => top rooms", (0.5, 1.0, 0.0)),
@@ -478,6 +503,14 @@ def test_a_hedged_depth_narrows_the_place_before_it_ranked_above(text: str) -> N
     near_bottom, deep_bottom = (slice(34, 43), slice(2, 11)), (slice(34, 43), slice(62, 71))
     assert mean_in(g.weights, *deep_bottom) == 1.0
     assert mean_in(g.weights, *near_bottom) == 0.5  # the rest of the bottom rooms: next
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0
+
+
+def test_the_far_bottom_rooms_are_the_deep_ones() -> None:
+    g = grounded("first try the near bottom rooms, then the far bottom rooms")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0  # near: first
+    assert mean_in(g.weights, slice(34, 43), slice(62, 71)) == 0.5  # far: next
+    assert mean_in(g.weights, slice(34, 43), slice(38, 47)) < 0.3  # the middle: neither
     assert mean_in(g.weights, *TOP_ROOMS) == 0.0
 
 

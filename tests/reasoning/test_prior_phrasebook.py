@@ -283,7 +283,7 @@ CASES = [
     ("neither end of the corridor", E(CORR, dmin=MID_LO, dmax=MID_HI), "same"),
     ("in the top or bottom rooms near the entrance", E(ROOMS, **NEAR), None),
     ("start in the bottom rooms, then the corridor", THEN(E(ROOMS, "B"), E(CORR)), None),
-    ("check the top rooms last", NOT(E(ROOMS, "A")), None),
+    ("check the top rooms last", THEN(NOT(E(ROOMS, "A")), E(ROOMS, "A")), None),
     ("search from the entrance to the far end of the corridor", E(CORR), "same"),
     ("we already checked the corridor", E(ROOMS), "same"),
     (

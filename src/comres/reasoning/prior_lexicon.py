@@ -32,8 +32,9 @@ _add(("S:top",), "top|upper|uppermost|topmost|north|northern|northward")
 _add(("S:bottom",), "bottom|lower|lowest|bottommost|south|southern|southward")
 _add(("S:left",), "left|leftmost|west|western|westward|left hand|far left|far west|very left")
 _add(("S:right",), "right|rightmost|east|eastern|eastward|right hand|far right|far east|very right")
-_add(("S:top",), "far top|far north|very top")
-_add(("S:bottom",), "far bottom|far south|very bottom")
+# ("the far bottom rooms" are the deep ones: "far" is a depth there)
+_add(("S:top",), "very top")
+_add(("S:bottom",), "very bottom")
 _add(("S:top", "S:right"), "northeast|north east|northeastern")
 _add(("S:top", "S:left"), "northwest|north west|northwestern")
 _add(("S:bottom", "S:right"), "southeast|south east|southeastern")
@@ -102,6 +103,15 @@ _add(
     ),
 )
 _add((), "from one end to the other|end to end|from end to end")
+_add(
+    (),
+    _combos(
+        "from the",
+        "far end|end|other end|back",
+        "to the|back to the|towards the|toward the",
+        "entrance|start|beginning|near end|front",
+    ),
+)
 _add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
 
@@ -162,7 +172,7 @@ _add(
     "searched|checked|explored|visited|cleared|already searched|already checked|"
     "already covered|already explored|already visited|already looked in|already looked at|"
     "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
-    "has been searched|have been searched|been searched|been checked|least likely",
+    "has been searched|have been searched|been searched|been checked",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -181,7 +191,7 @@ _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|e
 _add(("N:avoid", "P:near"), "stay away from|keep away from")
 _add(
     ("N:not", "P:near"),
-    "away from|far from|far away from|distant from|not near|nowhere near",
+    "away from|far from|far away from|distant from|not near|nowhere near|a long way from",
 )
 _add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
 _add(("C:and",), "and|also|plus|as well as|and also")
@@ -214,10 +224,27 @@ _add(
 _add(
     ("M:less",),
     "less likely|less probable|less so|a small chance|small chance|a slight chance|slight "
-    "chance|a tiny chance|tiny chance|an outside chance",
+    "chance|a tiny chance|tiny chance|an outside chance|least likely|the least likely|least "
+    "probable",
 )
+_add(("M:likely",), "mostly|mainly|primarily|chiefly|especially|particularly")
+_add(
+    ("M:likely",),
+    "leaning towards|leaning toward|lean towards|lean toward|top pick|top choice|top candidate|"
+    "first choice|first guess|my first guess",
+)
+_add(("M:less",), "a long shot|long shot|an outside bet")
+# (before its place; after it, prior_order reads them as a closing "next")
+_add(("C:then",), "as a last resort|as a fallback|as a backup|at a push|secondarily")
 _add((), "back then|by then|until then|since then|even then")  # no order
-_add((), "if needed|if necessary|if need be|if required|if nothing|if nothing else")
+_add((), "if needed|if necessary|if need be|if required")
+# a place to look next: "top rooms first. If nothing, bottom rooms."
+_add(
+    ("C:then",),
+    "if nothing|if nothing else|if no luck|if still not|if still nothing|failing which|"
+    "followed by|priority over|has priority over|have priority over|precedence over|"
+    "takes precedence over|take precedence over",
+)
 _add(
     ("M:likely",),
     "probably|most likely|more likely|likelier|likeliest|most probably|most probable|"
@@ -231,6 +258,7 @@ _add(("C:more",), "less likely than|less probable than")
 _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as")
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
+_add((), "last saw|last saw it|last had it|last had")
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
 _add(("?ordinal",), "first room|first door|first office|first rooms|first doors|first one")
@@ -254,11 +282,12 @@ _FILLER_TEXT = (
     "those these search look check explore go for first please should could can may might "
     "will would we you i think believe expect guess building map environment space place "
     "spot location wing wings all any whole entire either some among robots robot let us "
-    "start from anywhere everywhere quadrant quadrants wall walls try trying mostly mainly "
+    "start from anywhere everywhere quadrant quadrants wall walls try trying only usually "
     "especially particularly primarily chiefly now more less rather instead still again "
     "actually just really do does did thinks believes expects says said reckon suspect "
     "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
+    "pretty sure earlier saw about sweep sweeping "
     "wandered"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())

@@ -50,14 +50,49 @@ def _opens_place(words: list[str]) -> bool:
     )
 
 
+#: phrases that close a place to look next, read as a closing "next"
+_CLOSING = (
+    ("after", "that"),
+    ("afterwards",),
+    ("later",),
+    ("as", "a", "last", "resort"),
+    ("as", "a", "backup"),
+    ("as", "a", "fallback"),
+    ("at", "a", "push"),
+)
+
+
+def _closing_phrases(words: list[str]) -> list[str]:
+    """ "The top rooms after that", "the corridor as a last resort": "next" in their place."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        n = next(
+            (
+                len(p)
+                for p in _CLOSING
+                if tuple(words[k : k + len(p)]) == p
+                and k
+                and words[k - 1] in _TYPE_WORDS
+                and (k + len(p) == len(words) or words[k + len(p)] in _CLAUSE_ENDS)
+            ),
+            0,
+        )
+        out.append("next" if n else words[k])
+        k += max(n, 1)
+    return out
+
+
 def _drop_order_words(words: list[str]) -> list[str]:
     """Words that order the search rather than place the target: a leading "start" / "begin"
     ("start in the bottom rooms", "start with") is skipped; a closing "next" / "second" ("the
-    top rooms first, the corridor next"), and "last" in a ranking, make their place the next
-    to look at ("then"); a closing "last" alone ("check the corridor last") rules its place
-    out (the least likely)."""
+    top rooms first, the corridor next", "... after that", "... as a last resort"), and "last"
+    in a ranking, make their place the next to look at ("then"); a closing "last" alone
+    ("check the corridor last") makes its place the least likely."""
+    words = _closing_phrases(words)
     out: list[str] = []
     ranked = bool({"first", "then", "next", "second", "finally", "after"} & set(words))
+    reported = bool({"saw", "seen", "was", "were", "had"} & set(words))
     for k, w in enumerate(words):
         prev = words[k - 1] if k else "."
         nxt = words[k + 1] if k + 1 < len(words) else "."
@@ -81,7 +116,9 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w == "before" and nxt in _CLAUSE_ENDS:
             continue  # "it was in the corridor before; now ...": a time, not an order
-        closing = prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS
+        # ("the corridor is second", "the bottom rooms my second": the place before the verb)
+        back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
+        closing = back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
         if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
             # "the top rooms first, the corridor next / last": a place to look next
             cut = max((i for i, x in enumerate(out) if x in (",", "and", ";", ".")), default=-1)
@@ -90,6 +127,8 @@ def _drop_order_words(words: list[str]) -> list[str]:
             elif cut >= 0:
                 out.insert(cut + 1, "then")
             continue
+        if w == "last" and closing and reported:
+            continue  # "I saw it in the top rooms last": where it was, no order
         if w == "last" and closing:
             out += ["least", "likely"]  # "check the corridor last": it is the least likely
             continue
