@@ -506,6 +506,15 @@ def test_a_hedged_depth_narrows_the_place_before_it_ranked_above(text: str) -> N
     assert mean_in(g.weights, *TOP_ROOMS) == 0.0
 
 
+def test_ones_after_a_refining_comma_narrows_the_place_before_it() -> None:
+    g = grounded("the bottom rooms, the deep ones")
+    assert [r.name for r in g.regions] == ["bottom rooms deep"]
+    assert mean_in(g.weights, slice(34, 43), slice(62, 71)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+    # a side of its own is another place
+    assert mean_in(grounded("the bottom rooms, the top ones").weights, *TOP_ROOMS) == 1.0
+
+
 def test_the_far_bottom_rooms_are_the_deep_ones() -> None:
     g = grounded("first try the near bottom rooms, then the far bottom rooms")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0  # near: first

@@ -292,19 +292,35 @@ def _share_frame(groups: list[list[Item]]) -> None:
 
 def _resolve_ones(groups: list[list[Item]]) -> None:
     """ "The far rooms first, then the near ones": "ones" is the type (and side, unless it
-    names its own) of the last item before it that names one; without one it says nothing."""
+    names its own) of the last item before it that names one; without one it says nothing.
+    After a comma that refines ("the bottom rooms, the deep ones") it narrows that item."""
     likely: list[str] = []  # the last item's that is not ruled out ...
     anything: list[str] = []  # ... else the last one's
-    for item in (it for g in groups for it in g):
-        if "T:ones" in item.symbols:
-            own = [x for x in item.symbols if x != "T:ones"]
-            sided = any(x.startswith("S:") for x in own)
-            antecedent = likely or anything
-            item.symbols = own + [x for x in antecedent if not (sided and x.startswith("S:"))]
-        if any(x.startswith("T:") for x in item.symbols):
-            anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
-            if not item.negated:
-                likely = anything
+    for group in groups:
+        for item in list(group):
+            if "T:ones" in item.symbols:
+                own = [x for x in item.symbols if x != "T:ones"]
+                sided = any(x.startswith("S:") for x in own)
+                at = group.index(item)
+                before = group[at - 1] if at else None
+                if (
+                    item.refines
+                    and not sided
+                    and not item.negated
+                    and before is not None
+                    and not before.negated
+                    and any(x.startswith("T:") for x in before.symbols)
+                ):
+                    before.symbols = before.symbols + own
+                    before.text += " , " + item.text
+                    group.remove(item)
+                    continue
+                antecedent = likely or anything
+                item.symbols = own + [x for x in antecedent if not (sided and x.startswith("S:"))]
+            if any(x.startswith("T:") for x in item.symbols):
+                anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
+                if not item.negated:
+                    likely = anything
 
 
 def _locator(syms: list[str]) -> int | None:
