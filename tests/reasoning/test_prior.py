@@ -380,6 +380,7 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("the bottom rooms have priority over the corridor", (0.0, 1.0, 0.5)),
         ("the corridor first and the top rooms after that", (0.5, 0.0, 1.0)),
         ("top rooms first. If nothing, bottom rooms.", (1.0, 0.5, 0.0)),
+        ("if nothing turns up in the corridor, look in the top rooms", (0.5, 0.0, 1.0)),
         (
             "slight chance it's in the corridor, but mostly I'd expect the top rooms",
             (1.0, 0.0, 0.5),

@@ -287,7 +287,7 @@ _FILLER_TEXT = (
     "actually just really do does did thinks believes expects says said reckon suspect "
     "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
-    "pretty sure earlier saw about sweep sweeping "
+    "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
     "wandered"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())

@@ -194,10 +194,16 @@ def _conditional_first(words: list[str]) -> list[str]:
         if out[k] not in ("if", "should") or (k and out[k - 1] not in _CLAUSE_ENDS):
             k += 1
             continue
-        own = any(tuple(out[k : k + n]) in _PHRASES for n in range(2, _MAX_PHRASE + 1))
+        # "if nothing turns up in the corridor, ...": "nothing" is the "not", and the lexicon's
+        # own "if nothing" ("..., if nothing, the top rooms") names no place of its own
+        nothing = out[k + 1 : k + 2] == ["nothing"]
+        own = not nothing and any(
+            tuple(out[k : k + n]) in _PHRASES for n in range(2, _MAX_PHRASE + 1)
+        )
         # a subject without a spatial term before the "not": "if it is not", "if not",
         # "should it not be" (a bare "should not be" is no condition)
-        neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
+        neg = k + 1 if nothing else None
+        neg = neg or next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
         subject = out[k + 1 : neg] if neg is not None else []
         if (
             own
