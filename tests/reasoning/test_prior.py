@@ -516,6 +516,20 @@ def test_ones_after_a_refining_comma_narrows_the_place_before_it() -> None:
     assert mean_in(grounded("the bottom rooms, the top ones").weights, *TOP_ROOMS) == 1.0
 
 
+@pytest.mark.parametrize(
+    ("text", "near_weight", "deep_weight"),
+    [
+        ("go to the far end of the corridor, then check the rooms there", 0.0, 0.5),
+        ("the corridor near the entrance, then the rooms there", 0.5, 0.0),
+        ("deep in the corridor, maybe in a room there", 0.0, 0.5),
+    ],
+)
+def test_there_is_the_place_said_before(text: str, near_weight: float, deep_weight: float) -> None:
+    w = grounded(text).weights
+    assert mean_in(w, slice(17, 26), slice(2, 11)) == pytest.approx(near_weight, abs=0.05)
+    assert mean_in(w, slice(34, 43), slice(62, 71)) == pytest.approx(deep_weight, abs=0.05)
+
+
 def test_the_far_bottom_rooms_are_the_deep_ones() -> None:
     g = grounded("first try the near bottom rooms, then the far bottom rooms")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0  # near: first

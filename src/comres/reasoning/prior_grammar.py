@@ -403,4 +403,25 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     groups, ranks = _split(_lex(words[:-1]))
     if groups:
         _resolve_ones(groups)
+        _resolve_there(groups)
     return groups, ranks
+
+
+def _resolve_there(groups: list[list[Item]]) -> None:
+    """ "Go to the far end of the corridor, then check the rooms there": "there" is the depth
+    of the last item before it that names one (in place); without one it says nothing."""
+    depth: list[str] = []
+    for item in (it for g in groups for it in g):
+        if "R:there" in item.symbols:
+            own = [x for x in item.symbols if x != "R:there"]
+            mine = any(x.startswith(("D:", "L:")) for x in own)
+            item.symbols = own + ([] if mine else depth)
+        syms = item.symbols
+        if not item.negated and any(x.startswith(("D:", "L:")) for x in syms):
+            # its depth, or "near the entrance" (a locator with its preposition)
+            depth = [
+                x
+                for k, x in enumerate(syms)
+                if x.startswith(("D:", "L:"))
+                or (x.startswith("P:") and k + 1 < len(syms) and syms[k + 1].startswith("L:"))
+            ]

@@ -259,6 +259,7 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
+_add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
 _add(("?ordinal",), "first room|first door|first office|first rooms|first doors|first one")

@@ -116,6 +116,9 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w == "before" and nxt in _CLAUSE_ENDS:
             continue  # "it was in the corridor before; now ...": a time, not an order
+        if w == "there" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
+            out.append("there_ref")  # "the rooms there": the place said before
+            continue
         # ("the corridor is second", "the bottom rooms my second": the place before the verb)
         back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
         closing = back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
