@@ -62,11 +62,6 @@ def _regions(grounded: Any) -> str:
     return "; ".join(out)
 
 
-def _ranked(grounded: Any) -> bool:
-    """Whether some likely regions weigh less than others (a ranked or weighted prior)."""
-    return len({r.weight for r in grounded.regions if not r.excluded}) > 1
-
-
 def _has_words(task: Any) -> bool:
     """Whether part of the prior is text (grounded anew on every coordination step's map),
     not only boxes, polygons and heat maps (fixed on the grid)."""
@@ -111,6 +106,8 @@ def prior_messages(
 
 def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray) -> list[str]:
     """The lines of :func:`prior_messages` but the target's."""
+    from comres.reasoning.prior import is_ranked
+
     n_free, n_likely = int(world.reachable.sum()), int(likely.sum())
     out = [f"{_HEAD} {w}" for w in blank.warnings]
     if blank.informative and blank.regions:
@@ -140,7 +137,7 @@ def _meaning(task: Any, world: World, blank: Any, full: Any, likely: np.ndarray)
         f"{_HEAD} on the whole map the likely region holds {n_likely} of the {n_free} "
         f"reachable free cells ({share:.1%})"
     )
-    if _ranked(full):  # "the bottom rooms, then the top rooms": how much is the first
+    if is_ranked(full.regions):  # "the bottom rooms, then the top rooms": the first's share
         top, second = sorted({r.weight for r in full.regions if not r.excluded})[::-1][:2]
         n_first = int(((full.weights >= (top + second) / 2) & world.reachable).sum())
         holds += f", the most likely part {n_first} ({n_first / max(n_free, 1):.1%})"

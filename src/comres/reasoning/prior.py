@@ -78,6 +78,7 @@ __all__ = [
     "PriorRegion",
     "ground_prior",
     "ground_task_prior",
+    "is_ranked",
     "prior_alias",
 ]
 
@@ -290,6 +291,12 @@ def _rank_weights(
     return out_f, out_r
 
 
+def is_ranked(regions: Sequence[PriorRegion]) -> bool:
+    """Whether the likely (not ruled-out, non-empty) regions weigh differently: a ranking
+    ("the bottom rooms, then the top rooms") or weighted parts of a structured prior."""
+    return len({r.weight for r in regions if not r.excluded and r.box is not None}) > 1
+
+
 def _group_name(likely: list[str], ruled: list[str]) -> str:
     """A group's region name that shows where each "not" stops: "rooms, not near the
     entrance", "neither top rooms nor corridor"."""
@@ -382,12 +389,12 @@ def _ground_structured(
                 if tw is None:
                     continue
                 f = (tw * weight).astype(np.float32)
-                likely = [r for r in text_regions if not r.excluded]
-                if len({r.weight for r in likely}) > 1 and f.any():  # a ranking: each place
+                if is_ranked(text_regions) and f.any():  # a ranking: each place a region
                     fields.append(f)
                     regions += [
                         replace(r, name=f"{name}: {r.name}", weight=r.weight * weight)
-                        for r in likely
+                        for r in text_regions
+                        if not r.excluded
                     ]
                     continue
         except (TypeError, ValueError) as exc:
@@ -420,7 +427,7 @@ def _guidance(lay: Layout, regions: Sequence[PriorRegion]) -> str:
                 f"Likely region '{reg.name}': rows {r0}-{r1 - 1}, cols {c0}-{c1 - 1} "
                 f"(weight up to {reg.weight:.2f})."
             )
-    if len({r.weight for r in regions if not r.excluded and r.box is not None}) > 1:
+    if is_ranked(regions):
         lines.append(
             "Send robots to the unknown space of the likely regions first, the highest weight "
             "before the lower ones, then sweep outward."

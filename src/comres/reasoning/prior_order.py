@@ -43,10 +43,7 @@ def _opens_place(words: list[str]) -> bool:
     rest = [w for w in words if w not in ("the", "in", "at", *_GERUNDS)]
     return bool(rest) and (
         rest[0] in _TYPE_WORDS
-        or (
-            (_PHRASES.get((rest[0],)) or ("",))[0][:2] == "S:"
-            and rest[1:2] in ([], *[[t] for t in _TYPE_WORDS])
-        )
+        or (_kind(rest[0]) == "S:" and (len(rest) == 1 or rest[1] in _TYPE_WORDS))
     )
 
 
@@ -119,9 +116,7 @@ def _drop_order_words(words: list[str]) -> list[str]:
         if w == "there" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
             out.append("there_ref")  # "the rooms there": the place said before
             continue
-        # ("the corridor is second", "the bottom rooms my second": the place before the verb)
-        back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
-        closing = back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
+        closing = w in ("next", "second", "third", "last") and _closes_place(words, k)
         if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
             # "the top rooms first, the corridor next / last": a place to look next
             cut = max((i for i, x in enumerate(out) if x in (",", "and", ";", ".")), default=-1)
@@ -139,14 +134,27 @@ def _drop_order_words(words: list[str]) -> list[str]:
     return out
 
 
+def _closes_place(words: list[str], k: int) -> bool:
+    """Whether ``words[k]`` ends its clause right after a place ("the corridor next", "the
+    corridor is second", "the bottom rooms my second": the place before the verb)."""
+    nxt = words[k + 1] if k + 1 < len(words) else "."
+    back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
+    return back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
+
+
 #: words that open the consequent of a condition with no comma: "if it is not in the top
 #: rooms check the bottom rooms", "if the mug is not in the corridor it is in ..."
 _CONSEQUENT = frozenset(["check", "try", "search", "look", "go", "it", "then"])
 
 
+def _kind(word: str) -> str:
+    """The kind of the first symbol ``word`` alone stands for ("S:", "D:", ...; "" if none)."""
+    return (_PHRASES.get((word,)) or ("",))[0][:2]
+
+
 def _word_is_place(word: str) -> bool:
     """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
-    return (_PHRASES.get((word,)) or ("",))[0][:2] in ("S:", "D:", "T:")
+    return _kind(word) in ("S:", "D:", "T:")
 
 
 _PATH_VERBS = frozenset(["go", "walk", "head", "drive"])
@@ -205,8 +213,10 @@ def _conditional_first(words: list[str]) -> list[str]:
         )
         # a subject without a spatial term before the "not": "if it is not", "if not",
         # "should it not be" (a bare "should not be" is no condition)
-        neg = k + 1 if nothing else None
-        neg = neg or next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
+        if nothing:
+            neg: int | None = k + 1
+        else:
+            neg = next((j for j in range(k + 1, min(k + 6, len(out))) if out[j] == "not"), None)
         subject = out[k + 1 : neg] if neg is not None else []
         if (
             own
