@@ -448,6 +448,41 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("the top rooms but not the upper rooms, then the bottom rooms", (0.0, 1.0, 0.0)),
         # "or" ranks alike
         ("the bottom rooms or the corridor", (0.0, 1.0, 1.0)),
+        # lists that say their own order
+        ("in order: the bottom rooms, the top rooms, the corridor", (0.5, 1.0, 0.25)),
+        ("the bottom rooms and the top rooms, in that order", (0.5, 1.0, 0.0)),
+        ("1) the bottom rooms 2) the top rooms", (0.5, 1.0, 0.0)),
+        ("1. the corridor 2. the top rooms 3. the bottom rooms", (0.5, 0.25, 1.0)),
+        ("first the bottom rooms, second the top rooms, third the corridor", (0.5, 1.0, 0.25)),
+        ("firstly the bottom rooms, secondly the top rooms", (0.5, 1.0, 0.0)),
+        ("My guess: bottom rooms. Second guess: the corridor.", (0.0, 1.0, 0.5)),
+        ("first, the bottom rooms; second, the corridor", (0.0, 1.0, 0.5)),
+        ("the top rooms, but check the bottom rooms first", (0.5, 1.0, 0.0)),
+        ("the corridor second, the bottom rooms first", (0.0, 1.0, 0.5)),
+        ("before checking the top rooms, look in the bottom rooms", (0.5, 1.0, 0.0)),
+        ("after checking the corridor, look in the top rooms", (0.5, 0.0, 1.0)),
+        ("the bottom rooms, with the top rooms as a backup", (0.5, 1.0, 0.0)),
+        ("the corridor, with the top rooms as plan b", (0.5, 0.0, 1.0)),
+        ("bottom rooms first. corridor after.", (0.0, 1.0, 0.5)),
+        ("bottom rooms, else the corridor", (0.0, 1.0, 0.5)),
+        ("I'm leaning towards the corridor, but the top rooms are possible too", (0.5, 0.0, 1.0)),
+        # conditions: several places ruled out in turn, emptiness, and no place of their own
+        (
+            "if it's not in the bottom rooms, and not in the corridor, then the top rooms",
+            (0.5, 1, 1),
+        ),
+        (
+            "if it is not in the bottom rooms and not in the corridor, try the top rooms",
+            (0.5, 1, 1),
+        ),
+        ("if the top rooms are empty, search the bottom rooms", (1.0, 0.5, 0.0)),
+        ("if the corridor has nothing, try the top rooms", (0.5, 0.0, 1.0)),
+        ("in case it's not in the bottom rooms, look in the corridor", (0.0, 1.0, 0.5)),
+        ("look in the bottom rooms. if you can't find it there, check the top rooms", (0.5, 1, 0)),
+        ("The laptop is probably in a bottom room. If it isn't, check the corridor.", (0, 1, 0.5)),
+        # "it" / "them" after a word that places something by it: the place said before
+        ("check the corridor, then the rooms off it", (0.5, 0.5, 1.0)),
+        ("check the top rooms, then the corridor next to them", (1.0, 0.0, 0.5)),
     ],
 )
 def test_ranked_alternatives_weigh_less_in_turn(text: str, means: tuple[float, ...]) -> None:
@@ -528,6 +563,42 @@ def test_there_is_the_place_said_before(text: str, near_weight: float, deep_weig
     w = grounded(text).weights
     assert mean_in(w, slice(17, 26), slice(2, 11)) == pytest.approx(near_weight, abs=0.05)
     assert mean_in(w, slice(34, 43), slice(62, 71)) == pytest.approx(deep_weight, abs=0.05)
+
+
+def test_it_after_near_is_the_place_said_before() -> None:
+    g = grounded("start at the far end of the corridor, then the rooms near it")
+    assert mean_in(g.weights, slice(17, 26), slice(2, 11)) == 0.0  # rooms near the entrance
+    assert mean_in(g.weights, slice(34, 43), slice(62, 71)) == pytest.approx(0.5, abs=0.05)
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0  # the corridor's far end
+    # with no place before it, "it" is still nothing to be near
+    assert grounded("the rooms near it").source == "rejected"
+
+
+def test_a_bare_end_after_a_corridor_end_is_the_corridor_s() -> None:
+    g = grounded("the far end of the corridor first, then the near end")
+    assert mean_in(g.weights, *TOP_ROOMS) == mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
+    assert mean_in(g.weights, slice(28, 32), slice(0, 10)) == pytest.approx(0.5, abs=0.05)
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0
+
+
+@pytest.mark.parametrize(
+    ("text", "part"),
+    [
+        ("the dog ran into one of the rooms below the corridor", BOTTOM_ROOMS),
+        ("I left my keys in one of the upper rooms", TOP_ROOMS),
+        ("the cat is hiding in a bottom room", BOTTOM_ROOMS),
+    ],
+)
+def test_a_subject_that_a_verb_ends_is_skipped(text: str, part: tuple[slice, slice]) -> None:
+    g = grounded(text)
+    assert g.source == "text" and not g.warnings, g.warnings
+    assert mean_in(g.weights, *part) == 1.0
+    assert mean_in(g.weights, *CORRIDOR) == 0.0
+
+
+def test_not_too_far_is_not_far() -> None:
+    a, b = grounded("not too far from the entrance"), grounded("not far from the entrance")
+    assert a.source == "text" and np.array_equal(a.weights, b.weights)
 
 
 def test_the_far_bottom_rooms_are_the_deep_ones() -> None:

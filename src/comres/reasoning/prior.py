@@ -34,9 +34,11 @@ skipped)::
     type    := corridor | hallway | rooms | offices | corners | dead ends
 
 Alternatives rank by their order ("then", "if not there", "before": one place later; the
-ordering words are :mod:`comres.reasoning.prior_order`'s), then by how likely each says it
-is ("maybe" below a plain one, "probably" above: :mod:`comres.reasoning.prior_ranking`); one
-rank lower weighs ``RANK_WEIGHT`` (0.5) of the one above; "or" ranks alike.
+ordering words are :mod:`comres.reasoning.prior_order`'s, and lists that say their own order,
+"in order: X, Y" or "first X, second Y", :mod:`comres.reasoning.prior_sequence`'s), then by
+how likely each says it is ("maybe" below a plain one, "probably" above:
+:mod:`comres.reasoning.prior_ranking`); one rank lower weighs ``RANK_WEIGHT`` (0.5) of the one
+above; "or" ranks alike.
 
 Inside one "and" group, terms of the same kind list alternatives (the top **and** bottom rooms:
 both sides) and terms of different kinds restrict each other (bottom rooms deep along the

@@ -67,10 +67,41 @@ def _lex(words: list[str]) -> list[str]:
     return out
 
 
+#: verbs that end a subject before its preposition: "the dog ran into the bottom rooms", "I
+#: left my keys in ...", "(the cat is) hiding in ..."
+_SUBJECT_VERBS = frozenset(
+    {"ran", "run", "runs", "went", "goes", "rolled", "hiding", "hid", "hides", "put", "lost"}
+    | {"stashed", "forgot", "lying", "sitting", "standing", "parked", "waiting", "stuck"}
+    | {"fell", "crawled", "flew", "walked", "escaped", "ended", "left", "lay", "lies"}
+)
+_INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
+
+
+def _strip_verb_subject(words: list[str]) -> list[str]:
+    """Drop a leading subject that a verb ends before its preposition ("the dog ran into the
+    bottom rooms"), when it holds no spatial term; its "not" and "maybe" stay."""
+    p = next((i for i, w in enumerate(words) if w in _INTO), None)
+    if p is None or not any(w in _SUBJECT_VERBS for w in words[:p]):
+        return words
+    head = _lex(words[:p])
+    if not all(x.startswith("?") or x in (*_NEG, *_rank.LEVELS) for x in head):
+        return words
+    if any(x.startswith("?") and x[1:] not in words[:p] for x in head):
+        return words  # a phrase the lexicon rejects ("the first one"), not a subject
+    kept = (*_NEG, *_rank.LEVELS)
+    return [x for x in words[:p] if (_PHRASES.get((x,)) or ("",))[0] in kept] + words[p:]
+
+
 def _strip_subject(words: list[str]) -> list[str]:
-    """Drop a leading subject ("the red mug is ...") when it holds no spatial term."""
+    """Drop a leading subject ("the red mug is ...", "the dog ran into ...") when it holds
+    no spatial term."""
     if words[:1] and words[0] in _CONDITIONS:
         return words  # "if it is not in ...": a condition, not a subject
+    return _strip_verb_subject(_strip_anchor_subject(words))
+
+
+def _strip_anchor_subject(words: list[str]) -> list[str]:
+    """Drop a leading subject that an anchor verb ends ("the red mug is ...")."""
     for i, w in enumerate(words):
         if w in _ANCHORS:
             head = _lex(words[:i])
@@ -271,22 +302,33 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
 def _share_frame(groups: list[list[Item]]) -> None:
     """What the last alternative says after its own side or depth is every bare one's before
     it (in place): "in the middle or toward the end of the corridor" (its corridor frames the
-    middle too), "in the top or bottom rooms near the entrance" (the top rooms near it)."""
-    if groups[-1][-1].negated:
-        return
-    last = groups[-1][-1].symbols
-    framed = any(
-        s == "T:corridor" and k and last[k - 1].startswith(("D:", "L:")) for k, s in enumerate(last)
-    )
-    rest = [s for s in last if not s.startswith(("S:", "?"))]
-    for g in groups[:-1]:
+    middle too), "in the top or bottom rooms near the entrance" (the top rooms near it). A
+    corridor that frames a depth frames the bare depths after it too: "the far end of the
+    corridor first, then the near end" is the corridor's near end."""
+
+    def framed(item: Item) -> bool:
+        syms = item.symbols
+        return not item.negated and any(
+            s == "T:corridor" and k and syms[k - 1].startswith(("D:", "L:"))
+            for k, s in enumerate(syms)
+        )
+
+    last = groups[-1][-1]
+    rest = [s for s in last.symbols if not s.startswith(("S:", "?"))]
+    for n, g in enumerate(groups):
         if len(g) != 1 or not g[0].symbols or g[0].negated:
             continue
         syms = g[0].symbols
+        frames = groups[:n] if n == len(groups) - 1 else [*groups[:n], groups[-1]]
         # ("near the entrance or deep in the corridor": the entrance is a place of its own)
-        if framed and all(s.startswith("D:") for s in syms):
+        if all(s.startswith("D:") for s in syms) and any(framed(it) for h in frames for it in h):
             g[0].symbols = [*syms, "T:corridor"]
-        elif all(s.startswith("S:") for s in syms) and any(s.startswith("T:") for s in rest):
+        elif (
+            n < len(groups) - 1
+            and not last.negated
+            and all(s.startswith("S:") for s in syms)
+            and any(s.startswith("T:") for s in rest)
+        ):
             g[0].symbols = [*syms, *rest]
 
 

@@ -201,7 +201,7 @@ _add(("C:or",), "or|nor|alternatively|and or")
 # a place to look next, ranked below the one before it (prior.RANK_WEIGHT)
 _add(
     ("C:then",),
-    "then|and then|after that|afterwards|next|otherwise|or else|finally|and finally|lastly|"
+    "then|and then|after that|afterwards|next|otherwise|or else|, else|finally|and finally|lastly|"
     "and lastly|only then|move on to|and move on to|moving on to|move to|and move to",
 )
 # "the bottom rooms are more likely than the top rooms": the first, then the second
@@ -235,7 +235,11 @@ _add(
 )
 _add(("M:less",), "a long shot|long shot|an outside bet")
 # (before its place; after it, prior_order reads them as a closing "next")
-_add(("C:then",), "as a last resort|as a fallback|as a backup|at a push|secondarily")
+_add(
+    ("C:then",),
+    "as a last resort|as a fallback|as a backup|at a push|secondarily|as a second choice|"
+    "as a second option|as plan b",
+)
 _add((), "back then|by then|until then|since then|even then")  # no order
 _add((), "if needed|if necessary|if need be|if required")
 # a place to look next: "top rooms first. If nothing, bottom rooms."
@@ -259,6 +263,7 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
+_add((), "as well")  # "the top rooms are possible as well"
 _add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -289,7 +294,7 @@ _FILLER_TEXT = (
     "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
     "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
-    "wandered"
+    "wandered too"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"

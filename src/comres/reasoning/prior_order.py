@@ -10,12 +10,14 @@ from __future__ import annotations
 
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_sequence import sequence_words
 
 __all__ = ["order_words"]
 
 
 def order_words(words: list[str]) -> list[str]:
     """``words`` (tokens) with their ordering words rewritten or dropped."""
+    words = _resolve_pronouns(sequence_words(words))
     return _conditional_first(_drop_paths(_drop_order_words(words)))
 
 
@@ -50,31 +52,47 @@ def _opens_place(words: list[str]) -> bool:
 #: phrases that close a place to look next, read as a closing "next"
 _CLOSING = (
     ("after", "that"),
+    ("after",),
     ("afterwards",),
     ("later",),
     ("as", "a", "last", "resort"),
     ("as", "a", "backup"),
     ("as", "a", "fallback"),
     ("at", "a", "push"),
+    ("as", "a", "second", "choice"),
+    ("as", "a", "second", "option"),
+    ("as", "plan", "b"),
 )
 
 
+def _closing_at(words: list[str], k: int) -> int:
+    """The length of the closing phrase at ``words[k]`` after a place, else 0."""
+    return next(
+        (
+            len(p)
+            for p in _CLOSING
+            if tuple(words[k : k + len(p)]) == p
+            and k
+            and words[k - 1] in _TYPE_WORDS
+            and (k + len(p) == len(words) or words[k + len(p)] in _CLAUSE_ENDS)
+        ),
+        0,
+    )
+
+
 def _closing_phrases(words: list[str]) -> list[str]:
-    """ "The top rooms after that", "the corridor as a last resort": "next" in their place."""
+    """ "The top rooms after that", "the corridor as a last resort": "next" in their place;
+    "with the top rooms as a backup" likewise (the "with" goes)."""
     out: list[str] = []
     k = 0
     while k < len(words):
-        n = next(
-            (
-                len(p)
-                for p in _CLOSING
-                if tuple(words[k : k + len(p)]) == p
-                and k
-                and words[k - 1] in _TYPE_WORDS
-                and (k + len(p) == len(words) or words[k + len(p)] in _CLAUSE_ENDS)
-            ),
-            0,
-        )
+        if words[k] == "with" and (not k or words[k - 1] in _CLAUSE_ENDS):
+            end = next((j for j in range(k + 1, len(words)) if words[j] in _CLAUSE_ENDS), None)
+            end = len(words) if end is None else end
+            if any(i + _closing_at(words, i) == end for i in range(k + 2, end)):
+                k += 1
+                continue
+        n = _closing_at(words, k)
         out.append("next" if n else words[k])
         k += max(n, 1)
     return out
@@ -142,6 +160,47 @@ def _closes_place(words: list[str], k: int) -> bool:
     return back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
 
 
+#: words after which "it" / "them" is a place ("the rooms near it", "the corridor beside them")
+_POINTERS = frozenset(
+    {"near", "beside", "off", "along", "alongside", "by", "around", "opposite"}
+    | {"past", "beyond", "of", "below", "above", "under", "beneath", "behind", "lining"}
+)
+_TO_POINTERS = frozenset(["next", "close", "adjacent", "near", "closest", "nearest"])
+_SEGMENT_ENDS = frozenset([",", ";", ".", "then", "and", "but", "or"])
+
+
+def _antecedent(words: list[str]) -> list[str] | None:
+    """The place of the last clause before the one ``words`` end in that names one, from its
+    first place word to its last ("start at the far end of the corridor": "far end of the
+    corridor"); None without one."""
+    cut = max((i for i, x in enumerate(words) if x in _SEGMENT_ENDS), default=-1)
+    while cut >= 0:
+        start = max((i for i, x in enumerate(words[:cut]) if x in _SEGMENT_ENDS), default=-1)
+        # ("start at the far end": the verb "start" is no entrance, "the start" is)
+        places = [
+            i
+            for i in range(start + 1, cut)
+            if _kind(words[i]) in ("S:", "D:", "T:")
+            or (_kind(words[i]) == "L:" and i > start + 1 and words[i - 1] == "the")
+        ]
+        if places:
+            return words[places[0] : places[-1] + 1]
+        cut = start
+    return None
+
+
+def _resolve_pronouns(words: list[str]) -> list[str]:
+    """ "Check the corridor, then the rooms near it": "it" (or "them", "those") after a word
+    that places something by it is the place said before it; without one it stays."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        prev = words[k - 1] if k else ""
+        pointer = prev in _POINTERS or (prev == "to" and k > 1 and words[k - 2] in _TO_POINTERS)
+        place = _antecedent(out) if w in ("it", "them", "those") and pointer else None
+        out += ["the", *place] if place else [w]
+    return out
+
+
 #: words that open the consequent of a condition with no comma: "if it is not in the top
 #: rooms check the bottom rooms", "if the mug is not in the corridor it is in ..."
 _CONSEQUENT = frozenset(["check", "try", "search", "look", "go", "it", "then"])
@@ -153,8 +212,9 @@ def _kind(word: str) -> str:
 
 
 def _word_is_place(word: str) -> bool:
-    """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
-    return _kind(word) in ("S:", "D:", "T:")
+    """Whether ``word`` alone is a side, depth, region type or the entrance ("bottom",
+    "deep", "rooms", "entrance")."""
+    return _kind(word) in ("S:", "D:", "T:", "L:")
 
 
 _PATH_VERBS = frozenset(["go", "walk", "head", "drive"])
@@ -193,13 +253,51 @@ def _drop_paths(words: list[str]) -> list[str]:
     return out
 
 
+_EMPTY_VERBS = frozenset(
+    {"is", "are", "was", "were", "turn", "turns", "turned", "out", "come", "comes", "up"}
+    | {"prove", "proves", "all", "completely", "totally", "have", "has", "show", "shows"}
+)
+
+
+def _empty_conditions(words: list[str]) -> list[str]:
+    """ "In case it is not in X, ..." is "if it is not in X, ..."; "if X is / turns out
+    empty, ...", "if X has nothing, ..." are "if not in X, ..."."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        opens = not out or out[-1] in _CLAUSE_ENDS
+        if opens and words[k : k + 2] == ["in", "case"]:
+            out.append("if")
+            k += 2
+            continue
+        if opens and words[k] == "if":
+            stop = next(
+                (j for j in range(k + 1, len(words)) if words[j] in (",", ".", ";", "then")),
+                len(words),
+            )
+            empty = next((j for j in range(k + 1, stop) if words[j] in ("empty", "nothing")), None)
+            subject = words[k + 1 : empty] if empty is not None else []
+            if (
+                empty is not None
+                and "not" not in subject
+                and any(_word_is_place(w) for w in subject)
+                and all(w in _EMPTY_VERBS for w in words[empty + 1 : stop])
+            ):
+                out += ["if", "not", *(w for w in subject if w not in _EMPTY_VERBS)]
+                k = stop
+                continue
+        out.append(words[k])
+        k += 1
+    return out
+
+
 def _conditional_first(words: list[str]) -> list[str]:
     """ "If (it is) not in the bottom rooms, (then) check the top rooms", "should it not be in
     ...": the condition's place is the first to look, the consequent's the next one. The "if
     ... not" goes and "then" ends the condition; a condition that no comma, "then" or verb
     ends is left as it is (and rejected), as are the lexicon's own phrases ("if not there",
     "if that does not work")."""
-    out = list(words)
+    out = _empty_conditions(words)
     k = 0
     while k < len(out):
         if out[k] not in ("if", "should") or (k and out[k - 1] not in _CLAUSE_ENDS):
@@ -230,15 +328,27 @@ def _conditional_first(words: list[str]) -> list[str]:
         # the bottom rooms, ..."); the consequent must name a place too
         stop = next((j for j in range(neg + 1, len(out)) if out[j] in (".", ";")), len(out))
         place = next((j for j in range(neg + 1, stop) if _word_is_place(out[j])), None)
+        first_break = next((j for j in range(neg + 1, stop) if out[j] in (",", "then")), stop)
+        if place is not None and place > first_break:
+            place = None  # "if you can't find it there, check the top rooms": none of its own
+        joined, stop = (out, stop) if place is None else _join_negations(out, place + 1, stop)
         ends = (",", *_CONSEQUENT)
         end = (
             None
             if place is None
-            else next((j for j in range(place + 1, stop) if out[j] in ends), None)
+            else next((j for j in range(place + 1, stop) if joined[j] in ends), None)
         )
-        if end is None or not any(_word_is_place(w) for w in out[end + 1 : stop]):
+        if place is None and any(_word_is_place(w) for w in out[:k]):
+            # "look in the bottom rooms. if you can't find it there, check the top rooms": a
+            # condition that names no place of its own is "then" after the places before it
+            if any(_word_is_place(w) for w in out[first_break + 1 : stop]):
+                out[k : first_break + 1] = ["then"]
             k += 1
             continue
+        if end is None or not any(_word_is_place(w) for w in joined[end + 1 : stop]):
+            k += 1
+            continue
+        out = joined
         if out[end] == ",":
             out[end] = "then"  # (", then" becomes "then then": one step, as "then, then")
         elif out[end] != "then":
@@ -246,3 +356,29 @@ def _conditional_first(words: list[str]) -> list[str]:
         del out[k : neg + 1]
         k += 1
     return out
+
+
+def _join_negations(words: list[str], start: int, stop: int) -> tuple[list[str], int]:
+    """ "If it's not in X, and not in Y, then Z", "... not in X nor in Y ...": each further
+    "not" from ``start`` goes on the condition, as "or" ("X or Y"); returns the new words and
+    where their sentence now stops."""
+    out = list(words)
+    j = start
+    while j < stop:
+        if out[j] not in (",", "and", "or", "nor"):
+            j += 1
+            continue
+        m = j + (out[j] == ",")
+        joiner = out[m] if m < stop and out[m] in ("and", "or", "nor") else ""
+        m += bool(joiner)
+        while m < stop and out[m] in ("it", "is", "was", "be"):
+            m += 1
+        negated = m < stop and out[m] == "not"
+        m += negated
+        ends = (",", ".", ";", *_CONSEQUENT)
+        clause_end = next((i for i in range(m, stop) if out[i] in ends), stop)
+        if (negated or joiner == "nor") and any(_word_is_place(w) for w in out[m:clause_end]):
+            out[j:m] = ["or"]
+            stop -= m - j - 1
+        j += 1
+    return out, stop

@@ -1,0 +1,249 @@
+"""Lists that say their own order, rewritten into the prior grammar's "then" before it reads
+them: "in order: X, Y, Z" (or "X, Y and Z, in that order"), "first X, second Y, third Z",
+"1) X 2) Y", "X, but Y first" and "before (checking) X, look in Y".
+
+Each rewrite works on the tokens of :mod:`comres.reasoning.prior_grammar` within one sentence
+and leaves a sentence it does not recognise as it is; :mod:`comres.reasoning.prior` documents
+what each means.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+
+__all__ = ["sequence_words"]
+
+_ENDS = frozenset([".", ";"])
+_SEPARATORS = frozenset([",", "and", "or", "then"])
+#: words a clause may open with before its place: "check the bottom rooms", "look in ..."
+_LEADS = frozenset(
+    {
+        "the",
+        "check",
+        "checking",
+        "search",
+        "searching",
+        "look",
+        "looking",
+        "try",
+        "trying",
+        "in",
+        "at",
+    }
+    | {"inside", "into", "go", "going", "to", "you", "we", "i", "then", "it", "is"}
+)
+_ORDINALS = frozenset(["second", "secondly", "third", "thirdly", "fourth", "fourthly"])
+
+
+def sequence_words(words: list[str]) -> list[str]:
+    """``words`` (tokens) with the lists that say their order rewritten as "then" lists."""
+    out: list[str] = []
+    sentence: list[str] = []
+    for w in [*words, "."]:
+        if w in _ENDS:
+            out += [*_rewrite(sentence, any(_is_place(x) for x in out)), w]
+            sentence = []
+        else:
+            sentence.append(w)
+    # numbered lists span the "." after each number, so they are read on the whole text
+    return _numbered(out[:-1])
+
+
+def _rewrite(sentence: list[str], after_place: bool) -> list[str]:
+    """``sentence`` rewritten by each rule that recognises it; ``after_place``: whether a
+    sentence before it named a place ("... Second guess: the corridor.")."""
+    rules: tuple[Callable[[list[str]], list[str] | None], ...] = (
+        _in_order,
+        lambda s: _ordinal_openers(s, after_place),
+        _late_first,
+        _before_first,
+    )
+    for rule in rules:
+        new = rule(sentence)
+        if new is not None:
+            sentence = new
+    return sentence
+
+
+def _is_place(word: str) -> bool:
+    """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
+    return (_PHRASES.get((word,)) or ("",))[0][:2] in ("S:", "D:", "T:")
+
+
+def _opens_place(words: list[str]) -> bool:
+    """Whether ``words`` open with a place after a verb or article ("check the top rooms")."""
+    rest = [w for w in words if w not in _LEADS]
+    return bool(rest) and _is_place(rest[0])
+
+
+def _opens_region(words: list[str]) -> bool:
+    """Whether ``words`` open with a room or corridor after a verb or article ("checking the
+    top rooms"), not a depth ("before the middle" stays a depth)."""
+    rest = [w for w in words if w not in _LEADS]
+    kinds = [(_PHRASES.get((w,)) or ("",))[0][:2] for w in rest[:2]]
+    return kinds[:1] == ["T:"] or kinds == ["S:", "T:"]
+
+
+def _order_phrase(words: list[str]) -> tuple[int, int] | None:
+    """The span of "in (this / that / the following) order (of likelihood)" in ``words``."""
+    for a in range(len(words)):
+        if words[a] != "in":
+            continue
+        b = a + 1
+        if words[b : b + 2] == ["the", "following"]:
+            b += 2
+        elif b < len(words) and words[b] in ("this", "that", "decreasing", "descending"):
+            b += 1
+        if words[b : b + 1] != ["order"]:
+            continue
+        b += 1
+        if words[b : b + 1] == ["of"] and b + 1 < len(words):
+            b += 2 + (words[b + 1] in ("decreasing", "descending"))
+        return a, b
+    return None
+
+
+def _in_order(sentence: list[str]) -> list[str] | None:
+    """ "In order: the bottom rooms, the top rooms, the corridor", "the bottom rooms and the
+    top rooms, in that order": the list's commas and "and" are "then"."""
+    span = _order_phrase(sentence)
+    if span is None:
+        return None
+    a, b = span
+    head = [w for w in sentence[:a] if w != ","]
+    if all(not _is_place(w) for w in head):  # the phrase opens the list
+        lead, items = sentence[:a], sentence[b:]
+    elif all(w == "," for w in sentence[b:]):  # ... or closes it
+        lead, items = [], sentence[:a]
+    else:
+        return None
+    while items and items[0] == ",":
+        items = items[1:]
+    while items and items[-1] == ",":
+        items = items[:-1]
+    joined: list[str] = []
+    for k, w in enumerate(items):
+        if w in _SEPARATORS and any(_is_place(x) for x in items[:k]):
+            if joined[-1:] != ["then"]:
+                joined.append("then")
+        else:
+            joined.append(w)
+    return [w for w in lead if w != ","] + joined
+
+
+def _ordinal_openers(sentence: list[str], after_place: bool = False) -> list[str] | None:
+    """ "First the bottom rooms, second the top rooms, third the corridor": an ordinal that
+    opens a clause after a place is "then" ("firstly" is "first"), and so is one that opens
+    the sentence after one that named a place ("My guess: the bottom rooms. Second guess:
+    the corridor.")."""
+    out: list[str] = []
+    changed = False
+    skip = False
+    for k, w in enumerate(sentence):
+        said = [x for x in out if x not in ("my", "our")]  # "my second guess"
+        prev = said[-1] if said else "."
+        if skip:
+            skip = False
+            continue
+        if w == "firstly":
+            out.append("first")
+            changed = True
+            continue
+        # "second guess: the corridor", "second, the corridor": the noun or comma goes too
+        noun = sentence[k + 1 : k + 2] in (
+            ["guess"],
+            ["choice"],
+            ["option"],
+            ["pick"],
+            ["bet"],
+            [","],
+        )
+        if (
+            w in _ORDINALS
+            and prev in (",", "and", "then", ".")
+            and (any(_is_place(x) for x in out) or (after_place and not said))
+            and _opens_place(sentence[k + 1 + noun : k + 4 + noun])
+        ):
+            skip = noun
+            while out and out[-1] in ("my", "our"):
+                out.pop()
+            if prev in (",", "and", "then"):
+                out[-1] = "then"
+            else:
+                out.append("then")
+            changed = True
+        else:
+            out.append(w)
+    return out if changed else None
+
+
+def _clauses(sentence: list[str]) -> list[tuple[int, int]]:
+    """The spans of ``sentence``'s clauses between commas, "and", "but" and "then"."""
+    spans, start = [], 0
+    for k, w in enumerate([*sentence, ","]):
+        if w in (",", "and", "but", "then"):
+            if k > start:
+                spans.append((start, k))
+            start = k + 1
+    return spans
+
+
+def _late_first(sentence: list[str]) -> list[str] | None:
+    """ "The top rooms, but check the bottom rooms first": a clause that closes with "first"
+    after another place comes first, and the rest follows it ("then")."""
+    spans = _clauses(sentence)
+    for n, (a, b) in enumerate(spans):
+        if n == 0 or sentence[b - 1] != "first" or b - a < 2 or not _is_place(sentence[b - 2]):
+            continue
+        if not any(_is_place(w) for s0, s1 in spans[:n] for w in sentence[s0:s1]):
+            return None
+        cut = spans[n - 1][1]  # the joiner before the clause goes with it
+        rest = sentence[:cut] + sentence[b:]
+        return [*sentence[a : b - 1], "then", *rest]
+    return None
+
+
+def _before_first(sentence: list[str]) -> list[str] | None:
+    """ "Before checking the top rooms, look in the bottom rooms": the main clause's place is
+    the first to look, the one "before" names the next; "after checking the corridor, look
+    in the top rooms" the other way round."""
+    if sentence[:1] not in (["before"], ["after"]) or "," not in sentence:
+        return None
+    if not _opens_region(sentence[1:5]):
+        return None  # "before the middle, ...": a depth
+    comma = sentence.index(",")
+    condition = [w for w in sentence[1:comma] if w not in ("checking", "searching", "looking")]
+    main = sentence[comma + 1 :]
+    if not any(_is_place(w) for w in condition) or not any(_is_place(w) for w in main):
+        return None
+    if sentence[0] == "after":
+        return [*condition, "then", *main]
+    return [*main, "then", *condition]
+
+
+def _numbered(words: list[str]) -> list[str]:
+    """ "1) the bottom rooms 2) the top rooms", "1. ... 2. ...": numbers 1, 2, ... that each
+    open a place are "then" after the first (the first goes, with the "." after each)."""
+    numbers = [k for k, w in enumerate(words) if w.isdigit()]
+    expected, keep = 1, []
+    for k in numbers:
+        after = k + 1 + (words[k + 1 : k + 2] == ["."])
+        if int(words[k]) == expected and _opens_place(words[after : after + 4]):
+            keep.append(k)
+            expected += 1
+    if len(keep) < 2:
+        return words
+    out: list[str] = []
+    for k, w in enumerate(words):
+        if k in keep:
+            if k != keep[0]:
+                while out and out[-1] in (",", ".", ";", "and"):
+                    out.pop()
+                out.append("then")
+        elif w == "." and k - 1 in keep:
+            continue
+        else:
+            out.append(w)
+    return out
