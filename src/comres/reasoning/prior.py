@@ -71,6 +71,7 @@ import numpy as np
 from comres.reasoning.prior_files import check_region_entry, heatmap_field, heatmap_weights
 from comres.reasoning.prior_grammar import Item, parse_ranked_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
+from comres.reasoning.prior_names import depth_clash, describe, group_name
 from comres.world.cells import Position
 
 __all__ = [
@@ -211,7 +212,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 # (no "wider" or "narrower": a dropped "bottm rooms" may have been an alternative)
                 warnings.append(f"{cannot}; that part is ignored")
                 continue
-            described = _describe(terms)
+            described = describe(terms)
             (ruled if item.negated else names).append(described)
             # "on the left of the corridor": the side on that hand, walking down it
             hands = {t: lay.hand_side(t[2:]) for t in terms if t.startswith("H:")}
@@ -236,7 +237,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             resolved.append((item, terms))
         if not pos_items and not negs:
             continue
-        clash = _depth_clash(resolved, lay)
+        clash = depth_clash(resolved, lay)
         if clash:
             return None, [], [f"prior not understood: {clash}; using uniform weights"]
         f = positive_field(pos_items, lay)
@@ -250,7 +251,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)
-        regions.append(_region(_group_name(names, ruled), f))
+        regions.append(_region(group_name(names, ruled), f))
         field_ranks.append(rank)
     if len(set(field_ranks)) > 1:
         fields, regions = _rank_weights(fields, regions, field_ranks)
@@ -297,58 +298,6 @@ def is_ranked(regions: Sequence[PriorRegion]) -> bool:
     """Whether the likely (not ruled-out, non-empty) regions weigh differently: a ranking
     ("the bottom rooms, then the top rooms") or weighted parts of a structured prior."""
     return len({r.weight for r in regions if not r.excluded and r.box is not None}) > 1
-
-
-def _group_name(likely: list[str], ruled: list[str]) -> str:
-    """A group's region name that shows where each "not" stops: "rooms, not near the
-    entrance", "neither top rooms nor corridor"."""
-    if not ruled:
-        return " and ".join(likely)
-    if not likely:
-        return f"not {ruled[0]}" if len(ruled) == 1 else "neither " + " nor ".join(ruled)
-    return f"{' and '.join(likely)}, not {' nor '.join(ruled)}"
-
-
-def _depth_clash(resolved: list[tuple[Item, list[str]]], lay: Layout) -> str:
-    """Why a group's depths contradict each other ("" when they do not): an item that refines
-    the ones before it ("deep in the corridor, close to the start") names a depth that leaves
-    nothing of theirs. ``resolved``: the group's understood items with their terms."""
-    before: np.ndarray | None = None
-    words: list[str] = []
-    for item, terms in resolved:
-        depths = sorted({t[2:] for t in terms if t.startswith("D:")})
-        if item.negated or not depths:
-            continue
-        mine = np.maximum.reduce([lay.depth_field(d) for d in depths])
-        if before is not None and item.refines and float((before * mine).max()) < 0.5:
-            return (
-                f"{' / '.join(words)!r} and, after a comma, {_describe(terms)!r} name depths "
-                "that do not overlap (say 'or' for either)"
-            )
-        before = mine if before is None else np.maximum(before, mine)
-        words.append(_describe(terms))
-    return ""
-
-
-def _describe(terms: list[str]) -> str:
-    words = {
-        "F:depth": "(along the corridor)",
-        "F:rel": "(by the corridor)",
-        "D:near": "near the entrance",
-        "D:far": "far end",
-        "D:front": "nearer half",
-        "F:alongside": "beside",
-        "H:left": "on the left walking down the corridor",
-        "H:right": "on the right walking down the corridor",
-    }
-
-    def word(t: str) -> str:
-        t = t.lstrip("@")
-        if t.startswith("E:"):
-            return f"{t[2:]} end"
-        return words.get(t, t[2:].replace("deadends", "dead ends"))
-
-    return " ".join(word(t) for t in terms)
 
 
 def _ground_structured(
