@@ -480,6 +480,14 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("in case it's not in the bottom rooms, look in the corridor", (0.0, 1.0, 0.5)),
         ("look in the bottom rooms. if you can't find it there, check the top rooms", (0.5, 1, 0)),
         ("The laptop is probably in a bottom room. If it isn't, check the corridor.", (0, 1, 0.5)),
+        ("the bottom rooms, but first the corridor", (0.0, 0.5, 1.0)),
+        ("Before you search the bottom rooms, check the hallway", (0.0, 0.5, 1.0)),
+        # ("first choice" is a likelihood, not a clause to move first)
+        ("second choice would be the corridor, first choice the top rooms", (1.0, 0.0, 0.5)),
+        ("the top rooms with the corridor as a last resort", (1.0, 0.0, 0.5)),
+        ("in case the bottom rooms are empty, check the corridor", (0.0, 1.0, 0.5)),
+        ("if there's nothing in the top rooms, the corridor", (1.0, 0.0, 0.5)),
+        ("there's nothing in the top rooms", (0.0, 1.0, 1.0)),
         # "it" / "them" after a word that places something by it: the place said before
         ("check the corridor, then the rooms off it", (0.5, 0.5, 1.0)),
         ("check the top rooms, then the corridor next to them", (1.0, 0.0, 0.5)),
@@ -572,6 +580,47 @@ def test_it_after_near_is_the_place_said_before() -> None:
     assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0  # the corridor's far end
     # with no place before it, "it" is still nothing to be near
     assert grounded("the rooms near it").source == "rejected"
+
+
+def test_start_before_a_depth_is_the_verb() -> None:
+    g = grounded("Start deep in the corridor, then check the rooms off it")
+    assert mean_in(g.weights, slice(28, 32), slice(0, 10)) == 0.0  # not the entrance
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 71)) == pytest.approx(0.5, abs=0.05)
+
+
+@pytest.mark.parametrize(
+    ("text", "part", "first", "rest"),
+    [
+        # a refinement that closes with "first" narrows the place before it, ranked above
+        ("the top rooms, the near ones first", TOP_ROOMS, slice(2, 11), slice(50, 70)),
+        ("the bottom rooms, those near the end first", BOTTOM_ROOMS, slice(62, 71), slice(2, 40)),
+        ("the corridor, the far end first", CORRIDOR, slice(72, 80), slice(0, 40)),
+    ],
+)
+def test_a_refinement_said_first_ranks_above_the_rest_of_its_place(
+    text: str, part: tuple[slice, slice], first: slice, rest: slice
+) -> None:
+    g = grounded(text)
+    assert g.source == "text" and not g.warnings, g.warnings
+    assert mean_in(g.weights, part[0], first) == pytest.approx(1.0, abs=0.05)
+    assert mean_in(g.weights, part[0], rest) == pytest.approx(0.5, abs=0.05)
+    others = [p for p in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR) if p is not part]
+    assert all(mean_in(g.weights, *p) == 0.0 for p in others)
+
+
+def test_too_far_is_no_depth() -> None:
+    # "too" is skipped only where it says nothing ("not too far", "possible too")
+    g = grounded("the top rooms are too far away, so it's in the bottom rooms")
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0 and mean_in(g.weights, *BOTTOM_ROOMS) == 1.0
+    assert any("too" in w for w in g.warnings)
+
+
+def test_the_end_of_them_narrows_the_place_before() -> None:
+    # no place type before "them": nothing to resolve, "the end" refines the top rooms
+    g = grounded("the top rooms, the end of them")
+    assert mean_in(g.weights, slice(17, 26), slice(62, 71)) == 1.0
+    assert mean_in(g.weights, slice(17, 26), slice(2, 11)) == 0.0
 
 
 def test_a_bare_end_after_a_corridor_end_is_the_corridor_s() -> None:

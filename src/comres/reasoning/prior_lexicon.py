@@ -188,6 +188,8 @@ _add(
 )
 # "everywhere but the corridor and the top rooms": the whole list is ruled out
 _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
+# "there's nothing in the top rooms": already searched
+_add(("N:avoid",), "there nothing in|there is nothing in|there was nothing in|nothing in")
 _add(("N:avoid", "P:near"), "stay away from|keep away from")
 _add(
     ("N:not", "P:near"),
@@ -264,6 +266,7 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
+_add((), "continue with|carry on with|go on with")
 _add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -294,7 +297,7 @@ _FILLER_TEXT = (
     "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
     "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
-    "wandered too"
+    "wandered"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"

@@ -73,7 +73,7 @@ def _closing_at(words: list[str], k: int) -> int:
             for p in _CLOSING
             if tuple(words[k : k + len(p)]) == p
             and k
-            and words[k - 1] in _TYPE_WORDS
+            and (words[k - 1] in _TYPE_WORDS or _word_is_place(words[k - 1]))
             and (k + len(p) == len(words) or words[k + len(p)] in _CLAUSE_ENDS)
         ),
         0,
@@ -86,10 +86,13 @@ def _closing_phrases(words: list[str]) -> list[str]:
     out: list[str] = []
     k = 0
     while k < len(words):
-        if words[k] == "with" and (not k or words[k - 1] in _CLAUSE_ENDS):
+        opens = not k or words[k - 1] in _CLAUSE_ENDS or words[k - 1] in _TYPE_WORDS
+        if words[k] == "with" and opens:  # ("the bottom rooms with the corridor as a backup")
             end = next((j for j in range(k + 1, len(words)) if words[j] in _CLAUSE_ENDS), None)
             end = len(words) if end is None else end
             if any(i + _closing_at(words, i) == end for i in range(k + 2, end)):
+                if k and words[k - 1] in _TYPE_WORDS:
+                    out.append(",")  # "the bottom rooms with the corridor as ...": a list
                 k += 1
                 continue
         n = _closing_at(words, k)
@@ -116,9 +119,11 @@ def _drop_order_words(words: list[str]) -> list[str]:
         if (
             w in ("start", "begin")
             and prev in {*_CLAUSE_ENDS, "first", "please", "so", "i", "we"}
-            and nxt in _STARTED
+            and (nxt in _STARTED or _kind(nxt) in ("S:", "D:"))  # "start deep in ..."
         ):
             continue
+        if w == "too" and (prev == "not" or nxt in _CLAUSE_ENDS):
+            continue  # "not too far", "the top rooms are possible too" ("too far" stays)
         if w == "last" and ranked and prev in _CLAUSE_ENDS and nxt == ",":
             out.append("then")  # "Next, the corridor. Last, the bottom rooms."
             continue
@@ -157,7 +162,7 @@ def _closes_place(words: list[str], k: int) -> bool:
     corridor is second", "the bottom rooms my second": the place before the verb)."""
     nxt = words[k + 1] if k + 1 < len(words) else "."
     back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
-    return back in _TYPE_WORDS and nxt in _CLAUSE_ENDS
+    return (back in _TYPE_WORDS or _word_is_place(back)) and nxt in _CLAUSE_ENDS
 
 
 #: words after which "it" / "them" is a place ("the rooms near it", "the corridor beside them")
@@ -196,7 +201,10 @@ def _resolve_pronouns(words: list[str]) -> list[str]:
     for k, w in enumerate(words):
         prev = words[k - 1] if k else ""
         pointer = prev in _POINTERS or (prev == "to" and k > 1 and words[k - 2] in _TO_POINTERS)
-        place = _antecedent(out) if w in ("it", "them", "those") and pointer else None
+        # ("the top rooms, the end of them" narrows the top rooms: "them" stays a filler)
+        cut = max((i for i, x in enumerate(out) if x in _SEGMENT_ENDS), default=-1)
+        typed = any(_kind(x) == "T:" for x in out[cut + 1 :])
+        place = _antecedent(out) if w in ("it", "them", "those") and pointer and typed else None
         out += ["the", *place] if place else [w]
     return out
 
@@ -267,9 +275,7 @@ def _empty_conditions(words: list[str]) -> list[str]:
     while k < len(words):
         opens = not out or out[-1] in _CLAUSE_ENDS
         if opens and words[k : k + 2] == ["in", "case"]:
-            out.append("if")
-            k += 2
-            continue
+            words = [*words[:k], "if", *words[k + 2 :]]  # (read on as an "if")
         if opens and words[k] == "if":
             stop = next(
                 (j for j in range(k + 1, len(words)) if words[j] in (",", ".", ";", "then")),
@@ -305,6 +311,10 @@ def _conditional_first(words: list[str]) -> list[str]:
             continue
         # "if nothing turns up in the corridor, ...": "nothing" is the "not", and the lexicon's
         # own "if nothing" ("..., if nothing, the top rooms") names no place of its own
+        # ("if there is nothing in the corridor, ...": the same)
+        there = out[k + 1 : k + 3] in (["there", "nothing"], ["there", "is"], ["there", "was"])
+        if there and "nothing" in out[k + 2 : k + 4]:
+            del out[k + 1 : out.index("nothing", k + 2)]
         nothing = out[k + 1 : k + 2] == ["nothing"]
         own = not nothing and any(
             tuple(out[k : k + n]) in _PHRASES for n in range(2, _MAX_PHRASE + 1)

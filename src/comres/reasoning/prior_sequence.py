@@ -67,9 +67,14 @@ def _rewrite(sentence: list[str], after_place: bool) -> list[str]:
     return sentence
 
 
+def _kind(word: str) -> str:
+    """The kind of the first symbol ``word`` alone stands for ("S:", "D:", ...; "" if none)."""
+    return (_PHRASES.get((word,)) or ("",))[0][:2]
+
+
 def _is_place(word: str) -> bool:
     """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
-    return (_PHRASES.get((word,)) or ("",))[0][:2] in ("S:", "D:", "T:")
+    return _kind(word) in ("S:", "D:", "T:")
 
 
 def _opens_place(words: list[str]) -> bool:
@@ -82,7 +87,7 @@ def _opens_region(words: list[str]) -> bool:
     """Whether ``words`` open with a room or corridor after a verb or article ("checking the
     top rooms"), not a depth ("before the middle" stays a depth)."""
     rest = [w for w in words if w not in _LEADS]
-    kinds = [(_PHRASES.get((w,)) or ("",))[0][:2] for w in rest[:2]]
+    kinds = [_kind(w) for w in rest[:2]]
     return kinds[:1] == ["T:"] or kinds == ["S:", "T:"]
 
 
@@ -195,13 +200,27 @@ def _late_first(sentence: list[str]) -> list[str] | None:
     after another place comes first, and the rest follows it ("then")."""
     spans = _clauses(sentence)
     for n, (a, b) in enumerate(spans):
-        if n == 0 or sentence[b - 1] != "first" or b - a < 2 or not _is_place(sentence[b - 2]):
+        closes = sentence[b - 1] == "first" and b - a >= 2 and _is_place(sentence[b - 2])
+        # "the bottom rooms, but first the corridor" ("first choice ..." is a likelihood)
+        opens = sentence[a] == "first" and _opens_place(sentence[a + 1 : a + 4])
+        # the clause names a region of its own: "the corridor, the far end first" and "the
+        # top rooms, the near ones first" refine the place before them
+        own = any(_kind(w) == "T:" and w != "ones" for w in sentence[a:b])
+        if n == 0 or not (closes or opens):
+            continue
+        if not own and closes:
+            # ... they narrow it, ranked above the rest, as a hedged depth does ("the
+            # bottom rooms, maybe near the end"; "ones" as "probably the near ones")
+            word = "probably" if "ones" in sentence[a:b] else "maybe"
+            return [*sentence[:a], word, *sentence[a : b - 1], *sentence[b:]]
+        if not own:
             continue
         if not any(_is_place(w) for s0, s1 in spans[:n] for w in sentence[s0:s1]):
             return None
         cut = spans[n - 1][1]  # the joiner before the clause goes with it
         rest = sentence[:cut] + sentence[b:]
-        return [*sentence[a : b - 1], "then", *rest]
+        clause = sentence[a + 1 : b] if opens else sentence[a : b - 1]
+        return [*clause, "then", *rest]
     return None
 
 
@@ -211,7 +230,7 @@ def _before_first(sentence: list[str]) -> list[str] | None:
     in the top rooms" the other way round."""
     if sentence[:1] not in (["before"], ["after"]) or "," not in sentence:
         return None
-    if not _opens_region(sentence[1:5]):
+    if not _opens_region(sentence[1:7]):
         return None  # "before the middle, ...": a depth
     comma = sentence.index(",")
     condition = [w for w in sentence[1:comma] if w not in ("checking", "searching", "looking")]
