@@ -488,6 +488,8 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("in case the bottom rooms are empty, check the corridor", (0.0, 1.0, 0.5)),
         ("if there's nothing in the top rooms, the corridor", (1.0, 0.0, 0.5)),
         ("there's nothing in the top rooms", (0.0, 1.0, 1.0)),
+        ("If the top rooms are empty and the corridor is empty, the bottom rooms", (1, 0.5, 1)),
+        ("if the top rooms and the corridor turn out empty, check the bottom rooms", (1, 0.5, 1)),
         # "it" / "them" after a word that places something by it: the place said before
         ("check the corridor, then the rooms off it", (0.5, 0.5, 1.0)),
         ("check the top rooms, then the corridor next to them", (1.0, 0.0, 0.5)),

@@ -281,20 +281,39 @@ def _empty_conditions(words: list[str]) -> list[str]:
                 (j for j in range(k + 1, len(words)) if words[j] in (",", ".", ";", "then")),
                 len(words),
             )
-            empty = next((j for j in range(k + 1, stop) if words[j] in ("empty", "nothing")), None)
-            subject = words[k + 1 : empty] if empty is not None else []
-            if (
-                empty is not None
-                and "not" not in subject
-                and any(_word_is_place(w) for w in subject)
-                and all(w in _EMPTY_VERBS for w in words[empty + 1 : stop])
-            ):
-                out += ["if", "not", *(w for w in subject if w not in _EMPTY_VERBS)]
+            places = _empty_places(words[k + 1 : stop])
+            if places is not None:
+                out += ["if", "not", *places]
                 k = stop
                 continue
         out.append(words[k])
         k += 1
     return out
+
+
+def _empty_places(words: list[str]) -> list[str] | None:
+    """The places a condition says are empty, joined by "or" ("the top rooms are empty and
+    the corridor is empty", "the top rooms and the corridor turn out empty": "the top rooms
+    or the corridor"); None unless ``words`` say only that."""
+    parts: list[list[str]] = [[]]
+    for w in words:
+        if w in ("and", "or"):
+            parts.append([])
+        else:
+            parts[-1].append(w)
+    said: list[str] = []
+    for n, part in enumerate(parts):
+        empty = next((j for j, w in enumerate(part) if w in ("empty", "nothing")), None)
+        subject = part if empty is None else part[:empty]
+        if (
+            (empty is None and n == len(parts) - 1)  # the last part says "empty"
+            or "not" in subject
+            or not any(_word_is_place(w) for w in subject)
+            or (empty is not None and not all(w in _EMPTY_VERBS for w in part[empty + 1 :]))
+        ):
+            return None
+        said += [*(["or"] if said else []), *(w for w in subject if w not in _EMPTY_VERBS)]
+    return said
 
 
 def _conditional_first(words: list[str]) -> list[str]:
