@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from comres.planners.base import TaskSpec
 from comres.reasoning import prior_grammar
-from comres.reasoning.prior import ground_prior, ground_task_prior
+from comres.reasoning.prior import ground_prior, ground_task_prior, is_ranked
 from comres.world.cells import FREE, OCCUPIED, UNKNOWN
 
 H, W = 60, 80
@@ -490,6 +490,8 @@ TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR = (
         ("there's nothing in the top rooms", (0.0, 1.0, 1.0)),
         ("If the top rooms are empty and the corridor is empty, the bottom rooms", (1, 0.5, 1)),
         ("if the top rooms and the corridor turn out empty, check the bottom rooms", (1, 0.5, 1)),
+        ("1 - the top rooms, 2 - the bottom rooms", (1.0, 0.5, 0.0)),
+        ("if it's not in the top rooms, check the bottom rooms first", (1.0, 0.5, 0.0)),
         # "it" / "them" after a word that places something by it: the place said before
         ("check the corridor, then the rooms off it", (0.5, 0.5, 1.0)),
         ("check the top rooms, then the corridor next to them", (1.0, 0.0, 0.5)),
@@ -609,6 +611,46 @@ def test_a_refinement_said_first_ranks_above_the_rest_of_its_place(
     assert mean_in(g.weights, part[0], rest) == pytest.approx(0.5, abs=0.05)
     others = [p for p in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR) if p is not part]
     assert all(mean_in(g.weights, *p) == 0.0 for p in others)
+
+
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # the order rules must not fire on text that orders nothing (top, bottom, corridor)
+        ("in order to find it, check the top rooms and the bottom rooms", (1.0, 1.0, 0.0)),
+        ("check the top rooms, second room from the entrance", (None, 0.0, 0.0)),
+        ("the robots are parked at the entrance; it's in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("Look in the top rooms. If you don't find it, start over.", (1.0, 0.0, 0.0)),
+        ("It's in the top rooms, if I'm not mistaken, near the entrance", (None, 0.0, 0.0)),
+        (
+            "if it is not in the top rooms, check the corridor, and not the bottom rooms",
+            (1, 0, 0.5),
+        ),
+    ],
+)
+def test_order_rules_leave_text_that_orders_nothing(text: str, means: tuple) -> None:
+    g = grounded(text)
+    assert g.source == "text"
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    for want, have in zip(means, got, strict=True):
+        if want is not None:
+            assert have == pytest.approx(want, abs=0.02), got
+    assert is_ranked(g.regions) == (0.5 in means)  # no order where none was said
+
+
+def test_a_count_of_rooms_is_no_numbered_list() -> None:
+    _, ranks = prior_grammar.parse_ranked_groups("1 top room and 2 bottom rooms")
+    assert set(ranks) <= {0}
+    # and digits the tokenizer cannot read as numbers are unknown words, not a crash
+    for text in ("the top rooms \u00b2", "the top rooms \u2460", "1" * 5000 + ") the corridor"):
+        assert grounded(text).source == "rejected"
+
+
+def test_one_room_said_first_narrows_the_place_before_it() -> None:
+    g = grounded("the top rooms, the nearest room first")
+    assert mean_in(g.weights, slice(17, 26), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(17, 26), slice(50, 70)) == pytest.approx(0.5, abs=0.05)
+    assert mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
 
 
 def test_too_far_is_no_depth() -> None:

@@ -7,6 +7,7 @@ terms on a layout. The grammar itself is documented there.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
@@ -28,6 +29,8 @@ def _tokens(text: str) -> list[str]:
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
         text = text.replace(arrow, " then ")
+    # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
+    text = re.sub(r"\b(\d{1,2})(?:[):]|\s*[-\u2013](?=\s))", r"\1 .", text)
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text)
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
         w = raw.strip("'")
@@ -69,10 +72,11 @@ def _lex(words: list[str]) -> list[str]:
 
 #: verbs that end a subject before its preposition: "the dog ran into the bottom rooms", "I
 #: left my keys in ...", "(the cat is) hiding in ..."
+#: (verbs said of people or robots, "parked", "standing", "ended", are none: "the robots are
+#: parked at the entrance" is no subject of the target's place)
 _SUBJECT_VERBS = frozenset(
     {"ran", "run", "runs", "went", "goes", "rolled", "hiding", "hid", "hides", "put", "lost"}
-    | {"stashed", "forgot", "lying", "sitting", "standing", "parked", "waiting", "stuck"}
-    | {"fell", "crawled", "flew", "walked", "escaped", "ended", "left", "lay", "lies"}
+    | {"stashed", "forgot", "lying", "fell", "crawled", "flew", "escaped", "left", "lay", "lies"}
 )
 _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
 

@@ -8,7 +8,7 @@ documented in :mod:`comres.reasoning.prior`.
 
 from __future__ import annotations
 
-__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS"]
+__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS", "word_kind"]
 
 _PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
 
@@ -266,7 +266,7 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
-_add((), "continue with|carry on with|go on with")
+_add((), "continue with|carry on with|go on with|start over|start again|over again")
 _add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -310,3 +310,9 @@ _PREPOSITIONS = frozenset(
 #: Public names for the grammar
 PHRASES, FILLERS, ANCHORS = _PHRASES, _FILLERS, _ANCHORS
 MAX_PHRASE, PREPOSITIONS = _MAX_PHRASE, _PREPOSITIONS
+
+
+def word_kind(word: str) -> str:
+    """The kind of the first symbol ``word`` alone stands for ("S:", "D:", "T:", "L:", ...;
+    "" for none): "bottom" is a side, "rooms" a region type, "start" the entrance."""
+    return (_PHRASES.get((word,)) or ("",))[0][:2]

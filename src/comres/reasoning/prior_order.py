@@ -1,16 +1,20 @@
 """Words that order the search rather than place the target, read before the prior grammar.
 
-"Start with", a closing "next" / "last", "before" between two places, a condition ("if it is
-not in X, try Y") and a walk along the corridor up to "then" are rewritten, on the tokens of
-:mod:`comres.reasoning.prior_grammar`, into the grammar's own "then" or dropped;
-:mod:`comres.reasoning.prior` documents what each means.
+"Start with", a closing "next" / "last" / "as a backup" ("with Y as a backup"), "before"
+between two places, a condition ("if it is not in X, try Y", "if X is empty, ...", "if you
+can't find it there, ..."), a walk along the corridor up to "then" and "too" are rewritten,
+on the tokens of :mod:`comres.reasoning.prior_grammar`, into the grammar's own "then" or
+dropped, after "it" / "them" after "near" or "off" has become the place said before it and
+:mod:`comres.reasoning.prior_sequence` has read the lists that say their own order;
+docs/offline-reasoner.md (*Prior grounding*) documents what each means.
 """
 
 from __future__ import annotations
 
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
-from comres.reasoning.prior_sequence import sequence_words
+from comres.reasoning.prior_lexicon import word_kind as _kind
+from comres.reasoning.prior_sequence import opens_region, sequence_words
 
 __all__ = ["order_words"]
 
@@ -37,16 +41,6 @@ def _clause_has_place(words: list[str]) -> bool:
     "before the top rooms, ...": no)."""
     start = max((i for i, x in enumerate(words) if x in (".", ";", ",")), default=-1)
     return any(_word_is_place(w) for w in words[start + 1 :])
-
-
-def _opens_place(words: list[str]) -> bool:
-    """Whether ``words`` open with a room or corridor ("the top rooms", "checking the
-    corridor"), not a depth ("before the middle" stays a depth)."""
-    rest = [w for w in words if w not in ("the", "in", "at", *_GERUNDS)]
-    return bool(rest) and (
-        rest[0] in _TYPE_WORDS
-        or (_kind(rest[0]) == "S:" and (len(rest) == 1 or rest[1] in _TYPE_WORDS))
-    )
 
 
 #: phrases that close a place to look next, read as a closing "next"
@@ -120,6 +114,7 @@ def _drop_order_words(words: list[str]) -> list[str]:
             w in ("start", "begin")
             and prev in {*_CLAUSE_ENDS, "first", "please", "so", "i", "we"}
             and (nxt in _STARTED or _kind(nxt) in ("S:", "D:"))  # "start deep in ..."
+            and nxt not in ("over", "again")  # ("start over" says nothing of where)
         ):
             continue
         if w == "too" and (prev == "not" or nxt in _CLAUSE_ENDS):
@@ -129,7 +124,7 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w == "," and prev == "last" and out[-1:] == ["then"]:
             continue
-        if w == "before" and _opens_place(words[k + 1 : k + 4]) and _clause_has_place(out):
+        if w == "before" and opens_region(words[k + 1 : k + 4]) and _clause_has_place(out):
             out.append("then")  # "the bottom rooms before (checking) the top rooms"
             continue
         if w in _GERUNDS and out[-1:] == ["then"] and prev == "before":
@@ -196,7 +191,9 @@ def _antecedent(words: list[str]) -> list[str] | None:
 
 def _resolve_pronouns(words: list[str]) -> list[str]:
     """ "Check the corridor, then the rooms near it": "it" (or "them", "those") after a word
-    that places something by it is the place said before it; without one it stays."""
+    that places something by it, in a clause that names a region type of its own, is the
+    place of the last clause before it that names one (a clause ends at a comma, "and",
+    "or", "then", ...); otherwise it stays (a filler)."""
     out: list[str] = []
     for k, w in enumerate(words):
         prev = words[k - 1] if k else ""
@@ -212,11 +209,6 @@ def _resolve_pronouns(words: list[str]) -> list[str]:
 #: words that open the consequent of a condition with no comma: "if it is not in the top
 #: rooms check the bottom rooms", "if the mug is not in the corridor it is in ..."
 _CONSEQUENT = frozenset(["check", "try", "search", "look", "go", "it", "then"])
-
-
-def _kind(word: str) -> str:
-    """The kind of the first symbol ``word`` alone stands for ("S:", "D:", ...; "" if none)."""
-    return (_PHRASES.get((word,)) or ("",))[0][:2]
 
 
 def _word_is_place(word: str) -> bool:
@@ -358,22 +350,14 @@ def _conditional_first(words: list[str]) -> list[str]:
         stop = next((j for j in range(neg + 1, len(out)) if out[j] in (".", ";")), len(out))
         place = next((j for j in range(neg + 1, stop) if _word_is_place(out[j])), None)
         first_break = next((j for j in range(neg + 1, stop) if out[j] in (",", "then")), stop)
-        if place is not None and place > first_break:
-            place = None  # "if you can't find it there, check the top rooms": none of its own
-        joined, stop = (out, stop) if place is None else _join_negations(out, place + 1, stop)
-        ends = (",", *_CONSEQUENT)
-        end = (
-            None
-            if place is None
-            else next((j for j in range(place + 1, stop) if joined[j] in ends), None)
-        )
-        if place is None and any(_word_is_place(w) for w in out[:k]):
-            # "look in the bottom rooms. if you can't find it there, check the top rooms": a
-            # condition that names no place of its own is "then" after the places before it
-            if any(_word_is_place(w) for w in out[first_break + 1 : stop]):
-                out[k : first_break + 1] = ["then"]
+        if place is None or place > first_break:
+            # "if you can't find it there, check the top rooms": none of its own
+            out = _placeless_condition(out, k, neg, first_break, stop)
             k += 1
             continue
+        joined, stop = _join_negations(out, place + 1, stop)
+        ends = (",", *_CONSEQUENT)
+        end = next((j for j in range(place + 1, stop) if joined[j] in ends), None)
         if end is None or not any(_word_is_place(w) for w in joined[end + 1 : stop]):
             k += 1
             continue
@@ -387,13 +371,56 @@ def _conditional_first(words: list[str]) -> list[str]:
     return out
 
 
+#: the words of a condition that names no place of its own: "if it isn't", "if you don't
+#: find it (there)", "if we can't see it in there" (an aside, "if I'm not mistaken", is none)
+_PLACELESS = frozenset(
+    {"it", "you", "we", "they", "that", "is", "are", "was", "do", "does", "did", "can", "could"}
+    | {"will", "find", "found", "see", "spot", "locate", "there", "here", "in", "be", "turn"}
+    | {"turns", "up", "show", "shows", "any", "luck"}
+)
+
+
+def _placeless_condition(out: list[str], k: int, neg: int, end: int, stop: int) -> list[str]:
+    """ "Look in the bottom rooms. If you can't find it there, check the top rooms": a
+    condition ``out[k:end]`` that names no place of its own, after places said before it, is
+    "then" (``neg``: its "not", ``stop``: its sentence's end); else ``out`` as it is."""
+    if not all(w in _PLACELESS for w in out[k + 1 : end] if w not in ("not", "nothing")):
+        return out
+    if not any(_word_is_place(w) for w in out[:k]) or not _names_place(out[end + 1 : stop]):
+        return out
+    return [*out[:k], "then", *out[end + 1 :]]
+
+
+def _names_place(words: list[str]) -> bool:
+    """Whether ``words`` name a side, depth, region type or the entrance once read by the
+    lexicon's longest phrases ("start over" names none, "the top rooms" does)."""
+    i = 0
+    while i < len(words):
+        n = next(
+            (
+                n
+                for n in range(min(_MAX_PHRASE, len(words) - i), 0, -1)
+                if tuple(words[i : i + n]) in _PHRASES
+            ),
+            0,
+        )
+        symbols = _PHRASES[tuple(words[i : i + n])] if n else ()
+        if any(x[:2] in ("S:", "D:", "T:", "L:") for x in symbols):
+            return True
+        i += max(n, 1)
+    return False
+
+
 def _join_negations(words: list[str], start: int, stop: int) -> tuple[list[str], int]:
     """ "If it's not in X, and not in Y, then Z", "... not in X nor in Y ...": each further
-    "not" from ``start`` goes on the condition, as "or" ("X or Y"); returns the new words and
-    where their sentence now stops."""
+    "not" from ``start`` goes on the condition, as "or" ("X or Y"), up to the condition's
+    end (the first break that no "not" follows); returns the new words and where their
+    sentence now stops."""
     out = list(words)
     j = start
     while j < stop:
+        if out[j] in _CONSEQUENT:
+            break  # "if it is not in X check Y ...": the consequent
         if out[j] not in (",", "and", "or", "nor"):
             j += 1
             continue
@@ -409,5 +436,7 @@ def _join_negations(words: list[str], start: int, stop: int) -> tuple[list[str],
         if (negated or joiner == "nor") and any(_word_is_place(w) for w in out[m:clause_end]):
             out[j:m] = ["or"]
             stop -= m - j - 1
+        elif out[j] == ",":
+            break  # the condition ends here
         j += 1
     return out, stop

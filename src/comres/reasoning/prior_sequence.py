@@ -3,37 +3,28 @@ them: "in order: X, Y, Z" (or "X, Y and Z, in that order"), "first X, second Y, 
 "1) X 2) Y", "X, but Y first" and "before (checking) X, look in Y".
 
 Each rewrite works on the tokens of :mod:`comres.reasoning.prior_grammar` within one sentence
-and leaves a sentence it does not recognise as it is; :mod:`comres.reasoning.prior` documents
-what each means.
+and leaves a sentence it does not recognise as it is; docs/offline-reasoner.md (*Prior
+grounding*) documents what each means.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_lexicon import word_kind as _kind
 
-__all__ = ["sequence_words"]
+__all__ = ["opens_region", "sequence_words"]
 
 _ENDS = frozenset([".", ";"])
 _SEPARATORS = frozenset([",", "and", "or", "then"])
 #: words a clause may open with before its place: "check the bottom rooms", "look in ..."
 _LEADS = frozenset(
-    {
-        "the",
-        "check",
-        "checking",
-        "search",
-        "searching",
-        "look",
-        "looking",
-        "try",
-        "trying",
-        "in",
-        "at",
-    }
-    | {"inside", "into", "go", "going", "to", "you", "we", "i", "then", "it", "is"}
+    {"the", "check", "checking", "search", "searching", "look", "looking", "try", "trying"}
+    | {"in", "at", "inside", "into", "go", "going", "to", "you", "we", "i", "then", "it", "is"}
+    | {"doing"}
 )
+#: words for one room or an antecedent, not a region of their own ("the nearest room first")
+_ONE = frozenset(["ones", "room", "office", "chamber", "one"])
 _ORDINALS = frozenset(["second", "secondly", "third", "thirdly", "fourth", "fourthly"])
 
 
@@ -67,11 +58,6 @@ def _rewrite(sentence: list[str], after_place: bool) -> list[str]:
     return sentence
 
 
-def _kind(word: str) -> str:
-    """The kind of the first symbol ``word`` alone stands for ("S:", "D:", ...; "" if none)."""
-    return (_PHRASES.get((word,)) or ("",))[0][:2]
-
-
 def _is_place(word: str) -> bool:
     """Whether ``word`` alone is a side, depth or region type ("bottom", "deep", "rooms")."""
     return _kind(word) in ("S:", "D:", "T:")
@@ -83,12 +69,19 @@ def _opens_place(words: list[str]) -> bool:
     return bool(rest) and _is_place(rest[0])
 
 
-def _opens_region(words: list[str]) -> bool:
+def opens_region(words: list[str]) -> bool:
     """Whether ``words`` open with a room or corridor after a verb or article ("checking the
-    top rooms"), not a depth ("before the middle" stays a depth)."""
+    top rooms", "the top"), not a depth ("before the middle" stays a depth)."""
     rest = [w for w in words if w not in _LEADS]
     kinds = [_kind(w) for w in rest[:2]]
-    return kinds[:1] == ["T:"] or kinds == ["S:", "T:"]
+    return kinds[:1] == ["T:"] or kinds == ["S:", "T:"] or (kinds == ["S:"] and len(rest) == 1)
+
+
+def _one_room(words: list[str]) -> bool:
+    """Whether ``words`` open with one room ("second room from the entrance": an ordinal of
+    a room, not a step of a list)."""
+    rest = [w for w in words if w not in _LEADS]
+    return rest[:1] in (["room"], ["office"], ["door"], ["chamber"], ["one"])
 
 
 def _order_phrase(words: list[str]) -> tuple[int, int] | None:
@@ -101,8 +94,8 @@ def _order_phrase(words: list[str]) -> tuple[int, int] | None:
             b += 2
         elif b < len(words) and words[b] in ("this", "that", "decreasing", "descending"):
             b += 1
-        if words[b : b + 1] != ["order"]:
-            continue
+        if words[b : b + 1] != ["order"] or words[b + 1 : b + 2] == ["to"]:
+            continue  # ("in order to find it, ...": a purpose)
         b += 1
         if words[b : b + 1] == ["of"] and b + 1 < len(words):
             b += 2 + (words[b + 1] in ("decreasing", "descending"))
@@ -170,6 +163,7 @@ def _ordinal_openers(sentence: list[str], after_place: bool = False) -> list[str
             and prev in (",", "and", "then", ".")
             and (any(_is_place(x) for x in out) or (after_place and not said))
             and _opens_place(sentence[k + 1 + noun : k + 4 + noun])
+            and not _one_room(sentence[k + 1 + noun : k + 4 + noun])
         ):
             skip = noun
             while out and out[-1] in ("my", "our"):
@@ -198,6 +192,8 @@ def _clauses(sentence: list[str]) -> list[tuple[int, int]]:
 def _late_first(sentence: list[str]) -> list[str] | None:
     """ "The top rooms, but check the bottom rooms first": a clause that closes with "first"
     after another place comes first, and the rest follows it ("then")."""
+    if sentence[:1] in (["if"], ["should"], ["unless"]) or sentence[:2] == ["in", "case"]:
+        return None  # "if it's not in X, check Y first": the condition orders it
     spans = _clauses(sentence)
     for n, (a, b) in enumerate(spans):
         closes = sentence[b - 1] == "first" and b - a >= 2 and _is_place(sentence[b - 2])
@@ -205,14 +201,17 @@ def _late_first(sentence: list[str]) -> list[str] | None:
         opens = sentence[a] == "first" and _opens_place(sentence[a + 1 : a + 4])
         # the clause names a region of its own: "the corridor, the far end first" and "the
         # top rooms, the near ones first" refine the place before them
-        own = any(_kind(w) == "T:" and w != "ones" for w in sentence[a:b])
+        own = any(_kind(w) == "T:" and w not in _ONE for w in sentence[a:b])
         if n == 0 or not (closes or opens):
             continue
         if not own and closes:
             # ... they narrow it, ranked above the rest, as a hedged depth does ("the
             # bottom rooms, maybe near the end"; "ones" as "probably the near ones")
-            word = "probably" if "ones" in sentence[a:b] else "maybe"
-            return [*sentence[:a], word, *sentence[a : b - 1], *sentence[b:]]
+            if not _ONE & set(sentence[a:b]):
+                return [*sentence[:a], "maybe", *sentence[a : b - 1], *sentence[b:]]
+            # ("the nearest room" of the top rooms: the nearest ones)
+            clause = ["ones" if w in _ONE else w for w in sentence[a : b - 1]]
+            return [*sentence[:a], "probably", *clause, *sentence[b:]]
         if not own:
             continue
         if not any(_is_place(w) for s0, s1 in spans[:n] for w in sentence[s0:s1]):
@@ -230,7 +229,7 @@ def _before_first(sentence: list[str]) -> list[str] | None:
     in the top rooms" the other way round."""
     if sentence[:1] not in (["before"], ["after"]) or "," not in sentence:
         return None
-    if not _opens_region(sentence[1:7]):
+    if not opens_region(sentence[1:7]):
         return None  # "before the middle, ...": a depth
     comma = sentence.index(",")
     condition = [w for w in sentence[1:comma] if w not in ("checking", "searching", "looking")]
@@ -245,11 +244,13 @@ def _before_first(sentence: list[str]) -> list[str] | None:
 def _numbered(words: list[str]) -> list[str]:
     """ "1) the bottom rooms 2) the top rooms", "1. ... 2. ...": numbers 1, 2, ... that each
     open a place are "then" after the first (the first goes, with the "." after each)."""
-    numbers = [k for k, w in enumerate(words) if w.isdigit()]
+    numbers = [k for k, w in enumerate(words) if w.isascii() and w.isdigit() and len(w) < 3]
     expected, keep = 1, []
     for k in numbers:
-        after = k + 1 + (words[k + 1 : k + 2] == ["."])
-        if int(words[k]) == expected and _opens_place(words[after : after + 4]):
+        # ("1 top room and 2 bottom rooms" counts rooms: an item's number has its "." or ")")
+        if words[k + 1 : k + 2] != ["."]:
+            continue
+        if int(words[k]) == expected and _opens_place(words[k + 2 : k + 6]):
             keep.append(k)
             expected += 1
     if len(keep) < 2:
