@@ -662,6 +662,21 @@ def test_one_room_said_first_narrows_the_place_before_it() -> None:
     assert mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the top rooms near the entrance and the bottom rooms at the far end",
+        "the top rooms near the entrance, and the bottom rooms near the end",
+    ],
+)
+def test_a_trailing_depth_is_not_shared_with_a_place_that_says_its_own(text: str) -> None:
+    g = grounded(text)
+    assert mean_in(g.weights, slice(17, 26), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(17, 26), slice(62, 71)) == 0.0  # the far top rooms
+    assert mean_in(g.weights, slice(34, 43), slice(62, 71)) == pytest.approx(1.0, abs=0.1)
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+
+
 def test_too_far_is_no_depth() -> None:
     # "too" is skipped only where it says nothing ("not too far", "possible too")
     g = grounded("the top rooms are too far away, so it's in the bottom rooms")

@@ -453,6 +453,16 @@ def positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
     # (a corridor's locator, "@" terms, belongs to its corridor: "the bottom rooms and the
     # corridor near the far rooms" is all the bottom rooms)
     cut = max(k for k, x in enumerate(last) if x.startswith(("T:", "@"))) + 1
-    shared += last[cut:]
+    tail = last[cut:]
     typed[-1] = last[:cut]
-    return np.maximum.reduce([pool_field(t + shared, lay) for t in typed])
+
+    def qualified(t: list[str]) -> list[str]:
+        # ... but not an item that says its own depth or side: "the top rooms near the
+        # entrance and the bottom rooms at the far end" keeps the top rooms near it
+        own = {x[:2] for x in t if x.startswith(("D:", "S:"))}
+        if t is typed[-1]:
+            own = set()
+        drop = own | ({"F:"} if "D:" in own else set())
+        return t + shared + [x for x in tail if x[:2] not in drop]
+
+    return np.maximum.reduce([pool_field(qualified(t), lay) for t in typed])
