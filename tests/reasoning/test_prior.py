@@ -609,6 +609,14 @@ def test_start_before_a_depth_is_the_verb() -> None:
         ("the top rooms, the near ones first", TOP_ROOMS, slice(2, 11), slice(50, 70)),
         ("the bottom rooms, those near the end first", BOTTOM_ROOMS, slice(62, 71), slice(2, 40)),
         ("the corridor, the far end first", CORRIDOR, slice(72, 80), slice(0, 40)),
+        # ... and so does an emphasis on a part of it
+        ("the corridor, especially the end of it", CORRIDOR, slice(72, 80), slice(0, 40)),
+        (
+            "It's in the bottom rooms, mostly near the far end",
+            BOTTOM_ROOMS,
+            slice(62, 71),
+            slice(2, 40),
+        ),
     ],
 )
 def test_a_refinement_said_first_ranks_above_the_rest_of_its_place(

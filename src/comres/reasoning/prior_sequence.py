@@ -46,6 +46,7 @@ def _rewrite(sentence: list[str], after_place: bool) -> list[str]:
     """``sentence`` rewritten by each rule that recognises it; ``after_place``: whether a
     sentence before it named a place ("... Second guess: the corridor.")."""
     rules: tuple[Callable[[list[str]], list[str] | None], ...] = (
+        _emphasis,
         _in_order,
         lambda s: _ordinal_openers(s, after_place),
         _late_first,
@@ -239,6 +240,26 @@ def _before_first(sentence: list[str]) -> list[str] | None:
     if sentence[0] == "after":
         return [*condition, "then", *main]
     return [*main, "then", *condition]
+
+
+_EMPHASIS = frozenset(["especially", "particularly", "mostly", "mainly", "chiefly"])
+
+
+def _emphasis(sentence: list[str]) -> list[str] | None:
+    """ "The corridor, especially the end of it": an emphasis that opens a clause naming no
+    region of its own, after one that names a region type, narrows that place ranked above
+    the rest of it, as a hedged depth does ("the corridor, maybe the end")."""
+    for k, w in enumerate(sentence):
+        if w not in _EMPHASIS or not k or sentence[k - 1] != ",":
+            continue
+        end = next((j for j in range(k + 1, len(sentence)) if sentence[j] in _SEPARATORS), None)
+        clause = sentence[k + 1 : len(sentence) if end is None else end]
+        if any(_kind(x) == "T:" for x in clause) or not any(_is_place(x) for x in clause):
+            continue
+        if not any(_kind(x) == "T:" for x in sentence[:k]):
+            continue
+        return [*sentence[:k], "maybe", *sentence[k + 1 :]]
+    return None
 
 
 def _numbered(words: list[str]) -> list[str]:
