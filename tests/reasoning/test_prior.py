@@ -685,6 +685,53 @@ def test_a_trailing_depth_is_not_shared_with_a_place_that_says_its_own(text: str
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # asides (greetings, what it looks like, times, who saw it) and corrections around
+        # the places; warnings for the asides are fine (top rooms, bottom rooms, corridor)
+        ("Bottom rooms first. Top rooms next. Thanks!", (0.5, 1.0, 0.0)),
+        ("Priority list for today: bottom rooms first, then the top rooms", (0.5, 1.0, 0.0)),
+        ("It's a small white box. Probably in the bottom rooms, maybe the corridor.", (0, 1, 0.5)),
+        (
+            "Ok here's the plan: the bottom rooms, then the corridor. "
+            "Don't waste time on the top rooms.",
+            (0.0, 1.0, 0.5),
+        ),
+        ("It's in the top rooms. Actually, no, sorry, I meant the bottom rooms.", (0, 1, 0)),
+        ("I said the corridor earlier but I was wrong, it's in the top rooms", (1, 0, 0)),
+        ("Tom's scarf was most likely left in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("it was last seen at 14:32 in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("at about 7am someone saw it in the top rooms", (1.0, 0.0, 0.0)),
+        ("we already looked in the corridor this morning; it's in the bottom rooms", (0, 1, 0)),
+        ("Nothing in the corridor (checked at 8am). Try the top rooms.", (1.0, 0.0, 0.0)),
+        (
+            "Avoid the top rooms, there is a chemical spill there. "
+            "The sample case is probably in the corridor or in the bottom rooms.",
+            (0.0, 1.0, 1.0),
+        ),
+        ("priority one: the bottom rooms; priority two: the corridor", (0.0, 1.0, 0.5)),
+        ("high probability: bottom rooms. low probability: corridor.", (0.0, 1.0, 0.5)),
+        ("option 1: the top rooms. option 2: the corridor", (1.0, 0.0, 0.5)),
+        ("(a) the bottom rooms, (b) the top rooms", (0.5, 1.0, 0.0)),
+        ("don't go into the top rooms, it's in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("the corridor has not been checked", (0.0, 0.0, 1.0)),
+    ],
+)
+def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...]) -> None:
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
+
+
+def test_an_aside_in_a_ranked_prior_is_dropped_with_a_warning() -> None:
+    g = grounded("Bottom rooms first. Top rooms next. Thanks!")
+    assert g.warnings == ["cannot ground 'thanks'; that part is ignored"]
+    # ... but an alternative that is only an unknown place still rejects the prior
+    assert grounded("the top rooms or the kitchen").source == "rejected"
+
+
 def test_too_far_is_no_depth() -> None:
     # "too" is skipped only where it says nothing ("not too far", "possible too")
     g = grounded("the top rooms are too far away, so it's in the bottom rooms")

@@ -188,6 +188,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         names: list[str] = []
         ruled: list[str] = []  # the names of the group's negated items
         resolved: list[tuple[Item, list[str]]] = []  # the items understood, with their terms
+        understood = sum(not resolve_item(it)[1] for it in group)
         for item in group:
             terms, problems = resolve_item(item)
             if problems:
@@ -198,7 +199,11 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                     if problems == ["no spatial term"]
                     else f"cannot ground {what!r}"
                 )
-                if len(groups) > 1:
+                # a part with no place word at all beside an understood one ("Bottom rooms
+                # first. Top rooms next. Thanks!") is no alternative's place: it is dropped,
+                # as in a prior without alternatives
+                aside = understood and not any(s[:2] in _PLACE_KINDS for s in item.symbols)
+                if len(groups) > 1 and not aside:
                     return (
                         None,
                         [],
@@ -273,6 +278,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
 
 #: The weight of an alternative ranked one below another ("the bottom rooms, then the top
 #: rooms": the top rooms at 0.5); every rank below halves it again.
+#: symbol kinds that say where: a part with none of them is an aside ("Thanks!")
+_PLACE_KINDS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:"])
+
 RANK_WEIGHT = 0.5
 
 

@@ -29,9 +29,13 @@ def _tokens(text: str) -> list[str]:
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
         text = text.replace(arrow, " then ")
+    # a time says nothing of where: "at 14:32", "at about 7am", "by 8 a.m."
+    text = re.sub(r"\b\d{1,2}(?::\d\d)?\s*(?:[ap]\.m\.|[ap]m\b)|\b\d{1,2}:\d\d\b", " ", text)
     # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
-    text = re.sub(r"\b(\d{1,2})(?:[):]|\s*[-\u2013](?=\s))", r"\1 .", text)
-    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;'" else " " for ch in text)
+    text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
+    text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
+    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
+    cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
         w = raw.strip("'")
         if w.endswith("'s"):
@@ -44,6 +48,31 @@ def _tokens(text: str) -> list[str]:
             out += ["can", "not"]
         elif w:
             out.append(w)
+    return _colons(out)
+
+
+#: words that end a list's own heading before a colon ("in order:", "second guess:", "high
+#: probability:", "priority two:"), where the colon goes rather than ending a sentence
+_LIST_WORDS = frozenset(
+    {"order", "first", "firstly", "second", "secondly", "third", "thirdly", "guess", "choice"}
+    | {"probability", "priority", "chance", "likelihood", "option", "one", "two", "three"}
+)
+
+
+def _colons(words: list[str]) -> list[str]:
+    """ "Ok, here's the plan: the bottom rooms, then the corridor": a colon after words that
+    name no place ends a sentence (the words before it are an aside); after a place or a
+    list's own words ("in order:", "second guess:") it goes."""
+    out: list[str] = []
+    for w in words:
+        if w != ":":
+            out.append(w)
+            continue
+        start = max((i for i, x in enumerate(out) if x in (".", ";", ",")), default=-1)
+        head = out[start + 1 :]
+        said = any(_PHRASES.get((x,), ("",))[0][:2] in ("S:", "D:", "T:", "L:") for x in head)
+        if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
+            out.append(".")
     return out
 
 
@@ -78,6 +107,7 @@ _SUBJECT_VERBS = frozenset(
     {"ran", "run", "runs", "went", "goes", "rolled", "hiding", "hid", "hides", "put", "lost"}
     | {"stashed", "forgot", "lying", "fell", "crawled", "flew", "escaped", "left", "lay", "lies"}
 )
+_HEDGE_WORDS = frozenset(["probably", "most", "likely", "maybe", "possibly", "perhaps", "also"])
 _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
 
 
@@ -111,9 +141,10 @@ def _strip_anchor_subject(words: list[str]) -> list[str]:
             head = _lex(words[:i])
             if all(s.startswith("?") or s in (*_NEG, *_rank.LEVELS) for s in head):
                 rest = words[i + 1 :]
-                # "... was left near the door": the verb, not the side
-                if len(rest) > 1 and rest[0] == "left" and rest[1] in _PREPOSITIONS:
-                    rest = rest[1:]
+                # "... was (probably) left near the door": the verb, not the side
+                j = next((j for j, x in enumerate(rest) if x not in _HEDGE_WORDS), len(rest))
+                if j + 1 < len(rest) and rest[j] == "left" and rest[j + 1] in _PREPOSITIONS:
+                    rest = rest[:j] + rest[j + 1 :]
                 # "the mug can't be in the corridor": the subject goes, its "not" (and a
                 # "maybe") stays
                 kept = (*_NEG, *_rank.LEVELS)
@@ -136,7 +167,7 @@ class Item:
     refines: bool = False
 
 
-_NEG = ("N:not", "N:bare")
+_NEG = ("N:not", "N:bare", "N:done")
 _LOCATES = ("P:near", "P:beside")
 _SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:alt", "N:avoid")
 
@@ -196,10 +227,14 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         parts = [cur] if cut is None or neg_next else [cur[:cut], cur[cut:]]
         for n, part in enumerate(p for p in parts if p):
             neg = neg_next and not n
+            scoped = neg  # ruled out by a verb or "nothing in" before the item
             syms = []
             for sym in part:
+                if sym == "N:done" and scoped:
+                    continue  # "nothing in the corridor (checked at 8am)": said twice
                 if sym in _NEG:
                     neg = not neg
+                    scoped = False
                 else:
                     syms.append(sym)
             exc = not n and neg and (exception or (after_but and part[0] in _NEG))
@@ -223,7 +258,12 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         if s in _rank.LEVELS:
             alt = alts[-1]
             alt.less = alt.less or s == "M:less"
-            if cur or alt.items:
+            # ("... there is a spill there. It's probably in the corridor or the bottom rooms":
+            # said before the "or" list that its own sentence opens, it is the list's)
+            rest = symbols[k + 1 :]
+            sentence = rest[: rest.index("C:stop")] if "C:stop" in rest else rest
+            opens_list = not cur and k and symbols[k - 1] == "C:stop" and "C:or" in sentence
+            if (cur or alt.items) and not opens_list:
                 alt.trail = _rank.LEVELS[s]  # "the bottom rooms more likely"
             elif alt.opener != "C:more":  # (no weaker than "maybe" / "but likelier" said)
                 alt.level = max(alt.level, 1) if _rank.LEVELS[s] > 0 else min(alt.level, -1)

@@ -166,9 +166,10 @@ _add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a w
 _add(("N:not",), "outside|outside of|nowhere in|unlikely|not likely|hardly|doubt|doubtful")
 _add(("N:bare",), "nobody|noone")
 # a place already searched is ruled out: "we already checked the corridor", "the top rooms are
-# empty"; "check the corridor last" says the same (_drop_order_words)
+# empty" ("N:done": it does not undo a "nothing in" or "avoid" before it); "check the
+# corridor last" says the same (_drop_order_words)
 _add(
-    ("N:not",),
+    ("N:done",),
     "searched|checked|explored|visited|cleared|already searched|already checked|"
     "already covered|already explored|already visited|already looked in|already looked at|"
     "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
@@ -236,6 +237,9 @@ _add(
     "first choice|first guess|my first guess",
 )
 _add(("M:less",), "a long shot|long shot|an outside bet")
+# "high probability: the bottom rooms. low probability: the corridor."
+_add(("M:likely",), "high probability|high priority|top priority|high chance|highest priority")
+_add(("M:less",), "low probability|low priority|lower priority|low chance|lowest priority")
 # (before its place; after it, prior_order reads them as a closing "next")
 _add(
     ("C:then",),
@@ -267,6 +271,10 @@ _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "continue with|carry on with|go on with|start over|start again|over again")
+# "don't waste time on the top rooms": rule them out
+_add(("N:avoid",), _combos("not", "waste|spend", "|any|your|our", "time", "on|in|with"))
+_add(("N:avoid",), _combos("not", "enter|go into|go in|walk into|drive into"))
+_add((), "closed off|blocked off|cordoned off|sealed off")  # "it's closed off": why, not where
 _add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)
 _add((), _combos("we|i|you|someone|somebody|they|he|she", "left"))
 # ordinals and the robots' own left and right cannot be grounded: they must be rejected
@@ -297,7 +305,8 @@ _FILLER_TEXT = (
     "equally focus prioritise prioritize priority likeliest best bet so they them must have has "
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
     "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
-    "wandered"
+    "wandered morning afternoon evening tonight today yesterday ago her his their someone "
+    "somebody"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"

@@ -1,6 +1,7 @@
 """Lists that say their own order, rewritten into the prior grammar's "then" before it reads
 them: "in order: X, Y, Z" (or "X, Y and Z, in that order"), "first X, second Y, third Z",
-"1) X 2) Y", "X, but Y first" and "before (checking) X, look in Y".
+"1) X 2) Y", "X, but Y first" and "before (checking) X, look in Y"; and what a correction
+takes back ("the top rooms. Actually, no: the bottom rooms") is dropped first.
 
 Each rewrite works on the tokens of :mod:`comres.reasoning.prior_grammar` within one sentence
 and leaves a sentence it does not recognise as it is; docs/offline-reasoner.md (*Prior
@@ -28,8 +29,60 @@ _ONE = frozenset(["ones", "room", "office", "chamber", "one"])
 _ORDINALS = frozenset(["second", "secondly", "third", "thirdly", "fourth", "fourthly"])
 
 
+#: words that take back what was said before them: "the top rooms. Actually, no, sorry: the
+#: bottom rooms" is the bottom rooms
+_RETRACTIONS = (
+    ("actually", "no"),
+    ("actually", ",", "no"),
+    ("no", "wait"),
+    ("no", ",", "wait"),
+    ("wait", ",", "no"),
+    ("wait", "no"),
+    ("scratch", "that"),
+    ("correction",),
+    ("i", "meant"),
+    ("i", "was", "wrong"),
+    ("forget", "that"),
+    ("ignore", "that"),
+)
+
+
+def _after_retraction(words: list[str]) -> list[str]:
+    """``words`` after the last phrase that takes back what was said before it."""
+    cut = 0
+    for k in range(len(words)):
+        for p in _RETRACTIONS:
+            if tuple(words[k : k + len(p)]) == p:
+                cut = max(cut, k + len(p))
+    while cut and cut < len(words) and words[cut] in (",", ".", ";"):
+        cut += 1
+    return words[cut:]
+
+
+_NUMBER_WORDS = {"one": "first", "two": "second", "three": "third", "four": "fourth"}
+_NUMBERED_NOUNS = frozenset(["priority", "option", "choice", "guess", "step"])
+
+
+def _named_ordinals(words: list[str]) -> list[str]:
+    """ "Priority one: ...; priority two: ..." (or "option 2"): as "first ...; second ..."."""
+    out: list[str] = []
+    named = False  # the word before was such a number (its "." from "2:" goes)
+    for w in words:
+        number = {"1": "one", "2": "two", "3": "three", "4": "four"}.get(w, w)
+        if out and out[-1] in _NUMBERED_NOUNS and number in _NUMBER_WORDS:
+            out[-1] = _NUMBER_WORDS[number]
+            named = True
+            continue
+        if not (named and w == "."):
+            out.append(w)
+        named = False
+    return out
+
+
 def sequence_words(words: list[str]) -> list[str]:
-    """``words`` (tokens) with the lists that say their order rewritten as "then" lists."""
+    """``words`` (tokens) with what a correction takes back dropped ("..., actually no, ...")
+    and the lists that say their order rewritten as "then" lists."""
+    words = _named_ordinals(_after_retraction(words))
     out: list[str] = []
     sentence: list[str] = []
     for w in [*words, "."]:
@@ -265,13 +318,19 @@ def _emphasis(sentence: list[str]) -> list[str] | None:
 def _numbered(words: list[str]) -> list[str]:
     """ "1) the bottom rooms 2) the top rooms", "1. ... 2. ...": numbers 1, 2, ... that each
     open a place are "then" after the first (the first goes, with the "." after each)."""
-    numbers = [k for k, w in enumerate(words) if w.isascii() and w.isdigit() and len(w) < 3]
+    letters = {"a": 1, "b": 2, "c": 3, "d": 4}  # "(a) ..., (b) ..."
+    numbers = [
+        k
+        for k, w in enumerate(words)
+        if (w.isascii() and w.isdigit() and len(w) < 3) or w in letters
+    ]
     expected, keep = 1, []
     for k in numbers:
         # ("1 top room and 2 bottom rooms" counts rooms: an item's number has its "." or ")")
         if words[k + 1 : k + 2] != ["."]:
             continue
-        if int(words[k]) == expected and _opens_place(words[k + 2 : k + 6]):
+        value = letters.get(words[k]) or int(words[k])
+        if value == expected and _opens_place(words[k + 2 : k + 6]):
             keep.append(k)
             expected += 1
     if len(keep) < 2:
