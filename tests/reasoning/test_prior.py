@@ -716,6 +716,9 @@ def test_a_trailing_depth_is_not_shared_with_a_place_that_says_its_own(text: str
         ("(a) the bottom rooms, (b) the top rooms", (0.5, 1.0, 0.0)),
         ("don't go into the top rooms, it's in the bottom rooms", (0.0, 1.0, 0.0)),
         ("the corridor has not been checked", (0.0, 0.0, 1.0)),
+        ("Skip the corridor, it was searched an hour ago. Try the top rooms.", (1, 0, 0)),
+        # a bracketed aside's "not" negates nothing around it
+        ("The magnet collection (don't ask) is in the bottom rooms.", (0.0, 1.0, 0.0)),
     ],
 )
 def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...]) -> None:
@@ -723,6 +726,13 @@ def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...])
     assert g.source == "text", g.warnings
     got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
     assert got == pytest.approx(means, abs=0.02), got
+
+
+def test_a_corridor_locator_after_a_refining_depth_still_says_which_stretch() -> None:
+    g = grounded("It's in the corridor, toward the far end, next to the rooms on the south side.")
+    assert mean_in(g.weights, *TOP_ROOMS) == mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0
+    assert mean_in(g.weights, slice(28, 32), slice(0, 40)) == 0.0
 
 
 def test_an_aside_in_a_ranked_prior_is_dropped_with_a_warning() -> None:

@@ -34,6 +34,7 @@ def _tokens(text: str) -> list[str]:
     # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
     text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
     text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
+    text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
     cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
@@ -53,6 +54,20 @@ def _tokens(text: str) -> list[str]:
 
 #: words that end a list's own heading before a colon ("in order:", "second guess:", "high
 #: probability:", "priority two:"), where the colon goes rather than ending a sentence
+def _parenthetical(match: re.Match[str]) -> str:
+    """A bracketed aside that says nothing of where or how likely ("(don't ask)") loses its
+    "not", which would negate the place around it (its other words are dropped with a
+    warning, as any unknown words); "(most likely)", "(not the rooms)" and "(checked at
+    8am)" stay as they are."""
+    words = _tokens(match.group(1))
+    symbols = _lex(words)
+    if any(x[:2] in _ASIDE_KEEPS or x in ("N:done", "N:avoid") for x in symbols):
+        return f" {match.group(1)} "
+    return " " + " ".join(w for w in words if _PHRASES.get((w,), ("",))[0][:2] != "N:") + " "
+
+
+_ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
+
 _LIST_WORDS = frozenset(
     {"order", "first", "firstly", "second", "secondly", "third", "thirdly", "guess", "choice"}
     | {"probability", "priority", "chance", "likelihood", "option", "one", "two", "three"}
@@ -250,6 +265,18 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 last.symbols += syms
                 last.text += " , " + " ".join(part)
                 continue
+            host = _locator_host(alts[-1].items, syms) if refines and not neg else None
+            if host is not None and part[0] in _LOCATES:
+                # "in the corridor, toward the far end, next to the bottom rooms": the depth
+                # between them refines the corridor too
+                items = alts[-1].items
+                for between in items[host + 1 :]:
+                    items[host].symbols += between.symbols
+                    items[host].text += " , " + between.text
+                del items[host + 1 :]
+                items[host].symbols += syms
+                items[host].text += " , " + " ".join(part)
+                continue
             alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n))
         cur = []
         neg_next = exception = after_but = refines = False
@@ -407,6 +434,23 @@ def _resolve_ones(groups: list[list[Item]]) -> None:
                 anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
                 if not item.negated:
                     likely = anything
+
+
+def _locator_host(items: list[Item], syms: list[str]) -> int | None:
+    """The index of the corridor item that a locator ``syms`` after refining depths says
+    which stretch of ("in the corridor, toward the far end, next to the bottom rooms"), or
+    None: the items after it must be plain refinements that name no region type."""
+    for k in range(len(items) - 2, -1, -1):
+        between = items[k + 1 :]
+        if not all(
+            it.refines and not it.negated and not any(x.startswith("T:") for x in it.symbols)
+            for it in between
+        ):
+            return None
+        joined = items[k].symbols + [x for it in between for x in it.symbols] + syms
+        if not items[k].negated and _locator(joined) is not None:
+            return k
+    return None
 
 
 def _locator(syms: list[str]) -> int | None:

@@ -306,7 +306,7 @@ _FILLER_TEXT = (
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
     "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
     "wandered morning afternoon evening tonight today yesterday ago her his their someone "
-    "somebody"
+    "somebody hour hours minute minutes week weeks"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
