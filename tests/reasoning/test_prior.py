@@ -719,6 +719,12 @@ def test_a_trailing_depth_is_not_shared_with_a_place_that_says_its_own(text: str
         ("Skip the corridor, it was searched an hour ago. Try the top rooms.", (1, 0, 0)),
         # a bracketed aside's "not" negates nothing around it
         ("The magnet collection (don't ask) is in the bottom rooms.", (0.0, 1.0, 0.0)),
+        # a subject ended by its verb: one verb, two verbs, a depth right after the verb
+        ("I dropped my keys in the top rooms", (1.0, 0.0, 0.0)),
+        ("Our janitor found a phone earlier and put it in the bottom rooms", (0.0, 1.0, 0.0)),
+        ("the cart rolled into the corridor last time", (0.0, 0.0, 1.0)),
+        # "!" and "?" end a sentence: the two places are two sentences, not one place
+        ("Is it in the top rooms? No idea. The bottom rooms are likelier", (0.5, 1.0, 0.0)),
     ],
 )
 def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...]) -> None:
@@ -726,6 +732,20 @@ def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...])
     assert g.source == "text", g.warnings
     got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
     assert got == pytest.approx(means, abs=0.02), got
+
+
+def test_a_rule_out_and_an_aside_before_a_hedged_list_qualify_it_once() -> None:
+    g = grounded("Avoid the top rooms. Hmm. It is probably in the corridor or in the bottom rooms.")
+    assert g.warnings == ["cannot ground 'hmm'; that part is ignored"]
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx((0.0, 1.0, 1.0), abs=0.02), got
+
+
+def test_a_depth_right_after_a_verb_opens_the_place() -> None:
+    g = grounded("Last time it turned up deep in the corridor")
+    assert g.source == "text", g.warnings
+    assert mean_in(g.weights, slice(28, 32), slice(72, 80)) == 1.0
+    assert mean_in(g.weights, slice(28, 32), slice(0, 20)) == 0.0
 
 
 def test_a_corridor_locator_after_a_refining_depth_still_says_which_stretch() -> None:

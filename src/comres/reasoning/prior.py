@@ -72,6 +72,7 @@ from comres.reasoning.prior_files import check_region_entry, heatmap_field, heat
 from comres.reasoning.prior_grammar import Item, parse_ranked_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
 from comres.reasoning.prior_names import depth_clash, describe, group_name
+from comres.reasoning.prior_ranking import PLACE_KINDS as _PLACE_KINDS
 from comres.world.cells import Position
 
 __all__ = [
@@ -273,14 +274,12 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         left_out = np.where(weights < 0.5, out, 0.0)
         if name not in excluded and float(left_out.max()) >= 0.5:
             excluded[name] = _region(name, left_out, excluded=True)
-    return weights, regions + list(excluded.values()), warnings
+    # (an aside shared by every alternative is said once)
+    return weights, regions + list(excluded.values()), list(dict.fromkeys(warnings))
 
 
 #: The weight of an alternative ranked one below another ("the bottom rooms, then the top
 #: rooms": the top rooms at 0.5); every rank below halves it again.
-#: symbol kinds that say where: a part with none of them is an aside ("Thanks!")
-_PLACE_KINDS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:"])
-
 RANK_WEIGHT = 0.5
 
 

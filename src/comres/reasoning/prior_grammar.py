@@ -18,6 +18,7 @@ from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
+from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_order import order_words
 
 _NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "shan't"
@@ -35,6 +36,7 @@ def _tokens(text: str) -> list[str]:
     text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
     text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
     text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
+    text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
     cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
@@ -63,7 +65,7 @@ def _parenthetical(match: re.Match[str]) -> str:
     symbols = _lex(words)
     if any(x[:2] in _ASIDE_KEEPS or x in ("N:done", "N:avoid") for x in symbols):
         return f" {match.group(1)} "
-    return " " + " ".join(w for w in words if _PHRASES.get((w,), ("",))[0][:2] != "N:") + " "
+    return " " + " ".join(w for w in words if _kind(w) != "N:") + " "
 
 
 _ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
@@ -85,7 +87,7 @@ def _colons(words: list[str]) -> list[str]:
             continue
         start = max((i for i, x in enumerate(out) if x in (".", ";", ",")), default=-1)
         head = out[start + 1 :]
-        said = any(_PHRASES.get((x,), ("",))[0][:2] in ("S:", "D:", "T:", "L:") for x in head)
+        said = any(_kind(x) in ("S:", "D:", "T:", "L:") for x in head)
         if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
             out.append(".")
     return out
@@ -121,6 +123,8 @@ def _lex(words: list[str]) -> list[str]:
 _SUBJECT_VERBS = frozenset(
     {"ran", "run", "runs", "went", "goes", "rolled", "hiding", "hid", "hides", "put", "lost"}
     | {"stashed", "forgot", "lying", "fell", "crawled", "flew", "escaped", "left", "lay", "lies"}
+    | {"hide", "turned", "mounted", "installed", "found", "dumped", "tossed", "thrown", "threw"}
+    | {"slid", "misplaced", "forgotten", "abandoned", "dropped", "moved", "rolled", "carried"}
 )
 _HEDGE_WORDS = frozenset(["probably", "most", "likely", "maybe", "possibly", "perhaps", "also"])
 _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
@@ -129,11 +133,15 @@ _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards",
 def _strip_verb_subject(words: list[str]) -> list[str]:
     """Drop a leading subject that a verb ends before its preposition ("the dog ran into the
     bottom rooms"), when it holds no spatial term; its "not" and "maybe" stay."""
-    p = next((i for i, w in enumerate(words) if w in _INTO), None)
+    p = next(
+        (i for i, w in enumerate(words) if w in _INTO or _kind(w) == "D:"),
+        None,
+    )  # ("it turned up deep in the corridor": the depth opens the place)
     if p is None or not any(w in _SUBJECT_VERBS for w in words[:p]):
         return words
     head = _lex(words[:p])
-    if not all(x.startswith("?") or x in (*_NEG, *_rank.LEVELS) for x in head):
+    # ("the janitor found it and put it in ...": one subject, two verbs)
+    if not all(x.startswith("?") or x in (*_NEG, *_rank.LEVELS, "C:and") for x in head):
         return words
     if any(x.startswith("?") and x[1:] not in words[:p] for x in head):
         return words  # a phrase the lexicon rejects ("the first one"), not a subject
@@ -355,17 +363,22 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     tail: list[Item] = []
     while len(groups[-1]) > 1 and groups[-1][-1].exception:
         tail.insert(0, groups[-1].pop())
-    # "away from the entrance, in the top or the bottom rooms": likewise
     head: list[Item] = []
-    while len(groups[0]) > 1 and groups[0][0].negated:
-        head.append(groups[0].pop(0))
     # an alternative that only rules out ("avoid the corridor, then check the top rooms")
     # qualifies the others instead of standing for everything else
-    keep = [not all(it.negated for it in g) for g in groups]
+    # (an aside beside it names nothing: "avoid the top rooms, there is a spill there")
+    keep = [
+        not any(it.negated for it in g)
+        or any(not it.negated and _rank.says_where(it.symbols) for it in g)
+        for g in groups
+    ]
     if any(keep) and not all(keep):
         head += [it for g, k in zip(groups, keep, strict=True) if not k for it in g]
         ranks = [r for r, k in zip(ranks, keep, strict=True) if k]
         groups = [g for g, k in zip(groups, keep, strict=True) if k]
+    # "away from the entrance, in the top or the bottom rooms": every alternative's too
+    while len(groups[0]) > 1 and groups[0][0].negated:
+        head.append(groups[0].pop(0))
     _share_frame(groups)
     return [head + g + tail for g in groups], _rank.dense_ranks(ranks)
 

@@ -270,6 +270,7 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
+_add((), "last time|this time|next time|the last time|every time|each time")
 _add((), "continue with|carry on with|go on with|start over|start again|over again")
 # "don't waste time on the top rooms": rule them out
 _add(("N:avoid",), _combos("not", "waste|spend", "|any|your|our", "time", "on|in|with"))

@@ -17,12 +17,14 @@ if TYPE_CHECKING:
 
 __all__ = [
     "LEVELS",
+    "PLACE_KINDS",
     "RANKED",
     "Alt",
     "dense_ranks",
     "mark_alternatives",
     "next_alt",
     "refine_hedged",
+    "says_where",
     "settle_levels",
 ]
 
@@ -46,7 +48,9 @@ def mark_alternatives(symbols: list[str]) -> list[str]:
     bounds = [-1, *cuts, len(out)]
     parts = [out[a + 1 : b] for a, b in itertools.pairwise(bounds)]
     for n, k in enumerate(cuts):
-        before = next((p for p in reversed(parts[: n + 1]) if p), [])  # (", but": one cut)
+        # the last part that says where (", but": one cut; "Is it in the top rooms? Hmm.
+        # Probably the bottom rooms": an aside between the two)
+        before = next((p for p in reversed(parts[: n + 1]) if says_where(p)), [])
         after = parts[n + 1]
         if after[:1] in (["M:hedge"], ["M:less"]):
             out[k] = "C:maybe"
@@ -60,6 +64,15 @@ def mark_alternatives(symbols: list[str]) -> list[str]:
         ):
             out[k] = "C:alt"
     return out
+
+
+def says_where(part: list[str]) -> bool:
+    """Whether symbols ``part`` name a place (of any kind)."""
+    return any(x[:2] in PLACE_KINDS for x in part)
+
+
+#: symbol kinds that say where (a part with none is an aside: "Hmm.", "Thanks!")
+PLACE_KINDS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:"])
 
 
 def _level_after_place(part: list[str]) -> bool:
