@@ -734,6 +734,39 @@ def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...])
     assert got == pytest.approx(means, abs=0.02), got
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # a verb or a new subject after "and" / a comma ends what a ruling-out before it lists
+        ("skip the corridor and check the top rooms", (1.0, 0.0, 0.0)),
+        ("skip the corridor, check the top rooms and the bottom rooms", (1.0, 1.0, 0.0)),
+        ("avoid the corridor and it is in the top rooms", (1.0, 0.0, 0.0)),
+        ("we checked the corridor and it is in the top rooms", (1.0, 0.0, 0.0)),
+        # ... and an "and" list that a "searched" before or after it names is searched whole
+        ("we checked the corridor and the top rooms", (0.0, 1.0, 0.0)),
+        ("The corridor and the top rooms have been searched, it is in the bottom rooms", (0, 1, 0)),
+        ("the corridor and the top rooms are empty", (0.0, 1.0, 0.0)),
+        ("the top rooms and the corridor were searched already. try the bottom rooms", (0, 1, 0)),
+        ("the corridor and the top rooms are unlikely", (0.0, 1.0, 0.0)),
+        # ... but not a place with its own clause before the "and"
+        ("it is in the bottom rooms and the top rooms are empty", (0.0, 1.0, 0.0)),
+        # "so are", "too", "same for": said of the next place as well
+        ("The corridor is clear and so are the top rooms. Check the bottom rooms.", (0, 1, 0)),
+        ("the corridor has been checked, and the top rooms too. check the bottom rooms", (0, 1, 0)),
+        ("the corridor is empty, same for the top rooms", (0.0, 1.0, 0.0)),
+        ("the bottom rooms are likely and so is the corridor", (0.0, 1.0, 1.0)),
+        # a status list: "checked:" rules out what it lists, "left:" is what remains
+        ("checked: corridor and top rooms. left: bottom rooms", (0.0, 1.0, 0.0)),
+        ("Searched: the corridor, the top rooms. Remaining: the bottom rooms", (0.0, 1.0, 0.0)),
+    ],
+)
+def test_what_a_ruling_out_or_searched_is_said_of(text: str, means: tuple[float, ...]) -> None:
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
+
+
 def test_a_rule_out_and_an_aside_before_a_hedged_list_qualify_it_once() -> None:
     g = grounded("Avoid the top rooms. Hmm. It is probably in the corridor or in the bottom rooms.")
     assert g.warnings == ["cannot ground 'hmm'; that part is ignored"]

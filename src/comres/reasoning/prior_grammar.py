@@ -1,119 +1,27 @@
 """The prior grammar: natural-language Key Initial Information to groups of spatial terms.
 
-The tokenizer, the subject stripper and the split into "or" groups of "and" items, over the
+The subject stripper and the split into "or" groups of "and" items, over the
 lexicon of :mod:`comres.reasoning.prior_lexicon`; :mod:`comres.reasoning.prior` grounds the
 terms on a layout. The grammar itself is documented there.
 """
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, replace
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
 from comres.reasoning import prior_ranking as _rank
+from comres.reasoning.prior_clauses import clause_breaks, same_too, shared_done
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
-from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
-from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
+from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_order import order_words
+from comres.reasoning.prior_words import tokens as _tokens
 
-_NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "shan't"
 _CONDITIONS = frozenset(["if", "should", "unless"])
-
-
-def _tokens(text: str) -> list[str]:
-    out = []
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
-    for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
-        text = text.replace(arrow, " then ")
-    # a time says nothing of where: "at 14:32", "at about 7am", "by 8 a.m."
-    text = re.sub(r"\b\d{1,2}(?::\d\d)?\s*(?:[ap]\.m\.|[ap]m\b)|\b\d{1,2}:\d\d\b", " ", text)
-    # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
-    text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
-    text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
-    text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
-    text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
-    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
-    cleaned = cleaned.replace(":", " : ")
-    for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
-        w = raw.strip("'")
-        if w.endswith("'s"):
-            w = w[:-2]
-        elif w.endswith(("'d", "'m")) or w.endswith(("'ll", "'ve", "'re")):
-            w = w[: w.rindex("'")]  # "I'd start", "we've": the subject
-        if w.endswith("n't") and len(w) > 3:  # "isn't", "can't": the verb and a "not"
-            out += [_NT_STEMS.get(w[:-3], w[:-3]), "not"]
-        elif w == "cannot":
-            out += ["can", "not"]
-        elif w:
-            out.append(w)
-    return _colons(out)
-
-
-#: words that end a list's own heading before a colon ("in order:", "second guess:", "high
-#: probability:", "priority two:"), where the colon goes rather than ending a sentence
-def _parenthetical(match: re.Match[str]) -> str:
-    """A bracketed aside that says nothing of where or how likely ("(don't ask)") loses its
-    "not", which would negate the place around it (its other words are dropped with a
-    warning, as any unknown words); "(most likely)", "(not the rooms)" and "(checked at
-    8am)" stay as they are."""
-    words = _tokens(match.group(1))
-    symbols = _lex(words)
-    if any(x[:2] in _ASIDE_KEEPS or x in ("N:done", "N:avoid") for x in symbols):
-        return f" {match.group(1)} "
-    return " " + " ".join(w for w in words if _kind(w) != "N:") + " "
-
-
-_ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
-
-_LIST_WORDS = frozenset(
-    {"order", "first", "firstly", "second", "secondly", "third", "thirdly", "guess", "choice"}
-    | {"probability", "priority", "chance", "likelihood", "option", "one", "two", "three"}
-)
-
-
-def _colons(words: list[str]) -> list[str]:
-    """ "Ok, here's the plan: the bottom rooms, then the corridor": a colon after words that
-    name no place ends a sentence (the words before it are an aside); after a place or a
-    list's own words ("in order:", "second guess:") it goes."""
-    out: list[str] = []
-    for w in words:
-        if w != ":":
-            out.append(w)
-            continue
-        start = max((i for i, x in enumerate(out) if x in (".", ";", ",")), default=-1)
-        head = out[start + 1 :]
-        said = any(_kind(x) in ("S:", "D:", "T:", "L:") for x in head)
-        if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
-            out.append(".")
-    return out
-
-
-def _lex(words: list[str]) -> list[str]:
-    """Longest-match the phrase table; unknown words stay as ``?word``, fillers vanish."""
-    out: list[str] = []
-    i = 0
-    while i < len(words):
-        for n in range(min(_MAX_PHRASE, len(words) - i), 0, -1):
-            key = tuple(words[i : i + n])
-            if key in _PHRASES:
-                if not _PHRASES[key] and key[0] == "right" and out and out[-1].startswith("S:"):
-                    continue  # "top right in the rooms": the side, not "right in"
-                out.extend(_PHRASES[key])
-                i += n
-                break
-        else:
-            w = words[i]
-            if w == ",":
-                out.append("C:comma")
-            elif w not in _FILLERS:
-                out.append("?" + w)
-            i += 1
-    return out
 
 
 #: verbs that end a subject before its preposition: "the dog ran into the bottom rooms", "I
@@ -215,7 +123,9 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     # "and": "in the corridor, near the bottom rooms; possibly the top rooms")
     # (so does one between two places that say how likely each is: "the rooms, probably the
     # bottom ones, at the far end" keeps its last comma an "and")
-    has_and = any(s in ("C:and", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols)
+    has_and = any(
+        s in ("C:and", "C:same", "C:except", "C:but", "C:stop", "N:avoid") for s in symbols
+    )
     has_or = any(s in ("C:or", *_rank.RANKED) for s in symbols)
     symbols = _rank.mark_alternatives(symbols)
     comma = "C:orc" if has_or and not has_and else "C:andc"
@@ -237,9 +147,10 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     after_but = False
     refines = False  # the next item follows a comma that no "and" / "or" follows
     scope = ""  # "avoid" (a ruling-out verb) or "neither" (a leading plain "not" before "or")
+    same = False  # the next item is ruled out if the one before it is ("and so are ...")
 
     def flush() -> None:
-        nonlocal cur, neg_next, exception, after_but, refines
+        nonlocal cur, neg_next, exception, after_but, refines, same
         # "the rooms far from the entrance": a "not" after the item's own terms rules out only
         # what follows it (the rooms, not near the entrance), unless the item is already ruled
         # out as a whole ("avoid the rooms far from ...")
@@ -250,6 +161,9 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         parts = [cur] if cut is None or neg_next else [cur[:cut], cur[cut:]]
         for n, part in enumerate(p for p in parts if p):
             neg = neg_next and not n
+            before = alts[-1].items[-1] if alts[-1].items else None
+            if same and not n and before is not None:
+                neg, exception = before.negated, before.exception
             scoped = neg  # ruled out by a verb or "nothing in" before the item
             syms = []
             for sym in part:
@@ -287,7 +201,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 continue
             alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n))
         cur = []
-        neg_next = exception = after_but = refines = False
+        neg_next = exception = after_but = refines = same = False
 
     for k, s in enumerate(symbols):
         if s in _rank.LEVELS:
@@ -327,10 +241,11 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 after_stop = s == "C:or" and k and symbols[k - 1] == "C:stop"
                 alts.append(_rank.next_alt("C:alt" if after_stop else s, before))
             scope = ""
-        elif s in ("C:and", "C:andc", "C:stop"):
+        elif s in ("C:and", "C:andc", "C:stop", "C:same"):
             flush()
             scope = ""
             refines = s == "C:andc" and not goes_on[k]
+            same = s == "C:same"
         elif s == "C:but":
             flush()
             scope = ""
@@ -339,7 +254,13 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             flush()
             scope = ""
             neg_next = exception = True
-        elif s == "N:avoid":
+        elif s == "N:avoid" or (
+            # "we checked the corridor and the top rooms": a "searched" before what it lists
+            s == "N:done"
+            and not cur
+            and symbols[k + 1 : k + 2]
+            and _spatial(symbols[k + 1 : k + 2])
+        ):
             flush()
             scope = "avoid"
             neg_next = exception = True
@@ -537,7 +458,7 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     an alternative that "but more likely" brings in ranks above the one before it)."""
     words: list[str] = []
     sentence: list[str] = []
-    for w in [*order_words(_tokens(text)), "."]:
+    for w in [*shared_done(clause_breaks(order_words(same_too(_tokens(text))))), "."]:
         if w in (".", ";"):
             words += [*_strip_subject(sentence), w]
             sentence = []

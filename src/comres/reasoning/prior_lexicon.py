@@ -8,7 +8,7 @@ documented in :mod:`comres.reasoning.prior`.
 
 from __future__ import annotations
 
-__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS", "word_kind"]
+__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS", "lex", "word_kind"]
 
 _PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
 
@@ -198,6 +198,9 @@ _add(
 )
 _add(("C:except",), "except|except for|apart from|other than|but not|excluding|but outside")
 _add(("C:and",), "and|also|plus|as well as|and also")
+# "the corridor is clear, and so are the top rooms": said of them too, ruled out or likely
+_add(("C:same",), _combos("|and|but", "so|as", "is|are|was|were|has|have|did"))
+_add(("C:same",), "same for|same with|same goes for|the same for|the same goes for|likewise")
 _add(("C:stop",), ".|;")  # a sentence ends: an "avoid" or a "not ... or" stops here
 _add(("C:but",), "but|while|however|yet")
 _add(("C:or",), "or|nor|alternatively|and or")
@@ -307,7 +310,7 @@ _FILLER_TEXT = (
     "had my our even seem seems appear appears moved rolled taken carried brought dropped "
     "pretty sure earlier saw about sweep sweeping turns turned shows showed up "
     "wandered morning afternoon evening tonight today yesterday ago her his their someone "
-    "somebody hour hours minute minutes week weeks"
+    "somebody hour hours minute minutes week weeks were already"
 )
 _FILLERS = frozenset(_FILLER_TEXT.split())
 _ANCHOR_TEXT = "is are was lies lie located placed hidden sits kept stored be"
@@ -326,3 +329,26 @@ def word_kind(word: str) -> str:
     """The kind of the first symbol ``word`` alone stands for ("S:", "D:", "T:", "L:", ...;
     "" for none): "bottom" is a side, "rooms" a region type, "start" the entrance."""
     return (_PHRASES.get((word,)) or ("",))[0][:2]
+
+
+def lex(words: list[str]) -> list[str]:
+    """Longest-match the phrase table; unknown words stay as ``?word``, fillers vanish."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for n in range(min(_MAX_PHRASE, len(words) - i), 0, -1):
+            key = tuple(words[i : i + n])
+            if key in _PHRASES:
+                if not _PHRASES[key] and key[0] == "right" and out and out[-1].startswith("S:"):
+                    continue  # "top right in the rooms": the side, not "right in"
+                out.extend(_PHRASES[key])
+                i += n
+                break
+        else:
+            w = words[i]
+            if w == ",":
+                out.append("C:comma")
+            elif w not in _FILLERS:
+                out.append("?" + w)
+            i += 1
+    return out

@@ -33,7 +33,7 @@ __all__ = [
 RANKED = ("C:then", "C:more", "C:maybe", "C:alt")
 #: how likely an alternative says it is: "maybe" below a plain one, "probably" above
 LEVELS = {"M:hedge": -1, "M:less": -1, "M:likely": 1}
-_BREAKS = ("C:and", "C:but", "C:stop", "C:comma")
+_BREAKS = ("C:and", "C:same", "C:but", "C:stop", "C:comma")
 
 
 def mark_alternatives(symbols: list[str]) -> list[str]:

@@ -1,0 +1,170 @@
+"""Clauses inside a sentence, word by word: what a ruling-out or a "searched" is said of.
+
+Two passes of the prior grammar (:mod:`comres.reasoning.prior_grammar`) over the words, after
+the order words (:func:`comres.reasoning.prior_order.order_words`) and before the lexicon:
+
+- :func:`clause_breaks`: a verb or a new subject after "and" or a comma ends what a "not",
+  "avoid" or "we checked" before it rules out ("skip the corridor and check the top rooms",
+  "we checked the corridor, it is in the bottom rooms").
+- :func:`same_too` (before the order words): "... and the top rooms too" after a clause that
+  rules out says the same of them ("so are", the lexicon's "C:same").
+- :func:`shared_done`: a list of places that a plural "searched" closes is searched as a whole
+  ("the corridor and the top rooms have been searched").
+"""
+
+from __future__ import annotations
+
+from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_lexicon import lex as _lex
+from comres.reasoning.prior_lexicon import word_kind as _kind
+
+__all__ = ["clause_breaks", "same_too", "shared_done"]
+
+#: imperative verbs that open a clause of their own ("..., check the top rooms")
+_OPENERS = frozenset(
+    {"check", "search", "look", "try", "go", "head", "explore", "visit", "inspect", "focus"}
+    | {"start", "begin", "sweep", "scan", "examine", "cover", "move", "proceed", "send"}
+    | {"concentrate", "prioritise", "prioritize"}
+)
+#: subjects that open a clause ("... and it is in the top rooms"), unless a hedge follows
+#: ("the corridor, I think, or ...": an aside of the place before it)
+_SUBJECTS = frozenset({"it", "i", "we", "you", "they", "he", "she"})
+_HEDGE_VERBS = frozenset(
+    {"think", "guess", "believe", "reckon", "suppose", "bet", "mean", "hope", "feel", "expect"}
+)
+_NEGATIONS = ("N:avoid", "N:done", "N:not", "N:bare")
+#: the kinds of symbols that say where
+_PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
+
+
+def _opens_clause(words: list[str], k: int) -> bool:
+    nxt = words[k] if k < len(words) else ""
+    after = words[k + 1] if k + 1 < len(words) else ""
+    return nxt in _OPENERS or (nxt in _SUBJECTS and after not in _HEDGE_VERBS)
+
+
+def _rules_out(words: list[str]) -> bool:
+    """Whether ``words`` hold a word that rules out (a single word or a phrase of two)."""
+    pairs = zip(words, [*words[1:], ""], strict=True)
+    return any(
+        (_PHRASES.get((a,)) or ("",))[0] in _NEGATIONS
+        or (_PHRASES.get((a, b)) or ("",))[0] in _NEGATIONS
+        for a, b in pairs
+    )
+
+
+def clause_breaks(words: list[str]) -> list[str]:
+    """End the sentence at an "and" or a comma that opens a clause of its own, where the
+    clause before it rules something out: "skip the corridor and check the top rooms" is
+    "skip the corridor. check the top rooms" (the "skip" had ruled out both)."""
+    out: list[str] = []
+    start = 0  # where the current sentence starts in ``out``
+    for k, w in enumerate(words):
+        if w in (".", ";"):
+            start = len(out) + 1
+        elif w in ("and", ",") and _opens_clause(words, k + 1) and _rules_out(out[start:]):
+            if w == "and" and out and out[-1] == ",":
+                out.pop()  # ", and check ..."
+            out.append(".")
+            start = len(out)
+            continue
+        out.append(w)
+    return out
+
+
+#: the verb of a plural "searched": "are clear", "have been searched", "were both checked"
+_PLURAL = {("are",), ("were",), ("have", "been"), ("have", "both", "been"), ("have", "all", "been")}
+_DONE = frozenset(
+    {"searched", "checked", "explored", "visited", "cleared", "clear", "empty", "done"}
+    | {"covered", "ruled", "unlikely"}
+)
+_DETERMINERS = frozenset(["the", "a", "an", "both", "all", "our", "this", "that", "these", "those"])
+
+
+def _done_phrase(words: list[str], j: int) -> int:
+    """The length of a plural "searched" at ``words[j]`` (0 if none)."""
+    for verb in sorted(_PLURAL, key=len, reverse=True):
+        n = len(verb)
+        if tuple(words[j : j + n]) != verb:
+            continue
+        k = j + n
+        while k < len(words) and words[k] in ("both", "all", "already", "been"):
+            k += 1
+        if k < len(words) and words[k] in _DONE:
+            k += 1
+            if k < len(words) and words[k - 1] == "ruled" and words[k] == "out":
+                k += 1
+            while k < len(words) and words[k] in ("already", "too", "both"):
+                k += 1
+            return k - j
+    return 0
+
+
+def _bare_place(conjunct: list[str]) -> bool:
+    """Whether ``conjunct`` is a place and nothing else ("the top rooms", "the far end of the
+    corridor"), opening with an article or a place word (not "it is in ...")."""
+    if not conjunct or (conjunct[0] not in _DETERMINERS and _kind(conjunct[0]) not in _PLACE):
+        return False
+    symbols = _lex(conjunct)
+    return bool(symbols) and all(x[:2] in _PLACE for x in symbols)
+
+
+def shared_done(words: list[str]) -> list[str]:
+    """A plural "searched" after a list of places is each one's: "the corridor and the top
+    rooms have been searched" is "the corridor have been searched and the top rooms have been
+    searched" (it had been said of the top rooms alone). Only a list that opens its sentence
+    and names places and nothing else."""
+    out: list[str] = []
+    sentence: list[str] = []
+    for w in [*words, None]:
+        if w in (".", ";", None):
+            out += _share_in_sentence(sentence)
+            if w is not None:
+                out.append(w)
+            sentence = []
+        else:
+            sentence.append(w)
+    return out
+
+
+def _share_in_sentence(words: list[str]) -> list[str]:
+    for j in range(1, len(words)):
+        n = _done_phrase(words, j)
+        if not n:
+            continue
+        conjuncts: list[list[str]] = [[]]
+        for w in words[:j]:
+            if w in ("and", ","):
+                if conjuncts[-1]:
+                    conjuncts.append([])
+            else:
+                conjuncts[-1].append(w)
+        if "and" not in words[:j] or len(conjuncts) < 2 or not all(map(_bare_place, conjuncts)):
+            return words
+        done = words[j : j + n]
+        shared: list[str] = []
+        for c in conjuncts:
+            shared += [*([] if not shared else ["and"]), *c, *done]
+        return shared + words[j + n :]
+    return words
+
+
+_TOO = (("too",), ("as", "well"), ("also",))
+
+
+def same_too(words: list[str]) -> list[str]:
+    """ "The corridor is clear, and the top rooms too": "and so are the top rooms" (the
+    "too" had been dropped and the top rooms read as likely). Only a bare place after "and"
+    or a comma, closing its clause, after a clause that rules something out."""
+    out = list(words)
+    for k in range(len(out) - 1, 0, -1):
+        tail = next((t for t in _TOO if tuple(out[k : k + len(t)]) == t), None)
+        if tail is None or (k + len(tail) < len(out) and out[k + len(tail)] not in ".;,"):
+            continue
+        j = max((i for i in range(k) if out[i] in ("and", ",", ".", ";")), default=-1)
+        if j < 0 or out[j] in ".;" or not _bare_place(out[j + 1 : k]):
+            continue
+        start = max((i for i in range(j) if out[i] in (".", ";")), default=-1) + 1
+        if _rules_out(out[start:j]):
+            out[j + 1 : k + len(tail)] = ["so", "are", *out[j + 1 : k]]
+    return out

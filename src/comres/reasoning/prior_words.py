@@ -1,0 +1,104 @@
+"""The words of a prior: the tokenizer of the prior grammar.
+
+Lower case, contractions split ("isn't": "is not"), times dropped, numbered lists, bracketed
+asides and colons read (:mod:`comres.reasoning.prior_grammar` parses what comes out).
+"""
+
+from __future__ import annotations
+
+import re
+
+from comres.reasoning.prior_lexicon import lex as _lex
+from comres.reasoning.prior_lexicon import word_kind as _kind
+
+__all__ = ["tokens"]
+
+_NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "shan't"
+
+
+def tokens(text: str) -> list[str]:
+    """The words of ``text``, with "." "," ";" as words of their own."""
+    out = []
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
+        text = text.replace(arrow, " then ")
+    # a time says nothing of where: "at 14:32", "at about 7am", "by 8 a.m."
+    text = re.sub(r"\b\d{1,2}(?::\d\d)?\s*(?:[ap]\.m\.|[ap]m\b)|\b\d{1,2}:\d\d\b", " ", text)
+    # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
+    text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
+    text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
+    text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
+    text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
+    cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
+    cleaned = cleaned.replace(":", " : ")
+    for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
+        w = raw.strip("'")
+        if w.endswith("'s"):
+            w = w[:-2]
+        elif w.endswith(("'d", "'m")) or w.endswith(("'ll", "'ve", "'re")):
+            w = w[: w.rindex("'")]  # "I'd start", "we've": the subject
+        if w.endswith("n't") and len(w) > 3:  # "isn't", "can't": the verb and a "not"
+            out += [_NT_STEMS.get(w[:-3], w[:-3]), "not"]
+        elif w == "cannot":
+            out += ["can", "not"]
+        elif w:
+            out.append(w)
+    return _colons(out)
+
+
+#: words that end a list's own heading before a colon ("in order:", "second guess:", "high
+#: probability:", "priority two:"), where the colon goes rather than ending a sentence
+def _parenthetical(match: re.Match[str]) -> str:
+    """A bracketed aside that says nothing of where or how likely ("(don't ask)") loses its
+    "not", which would negate the place around it (its other words are dropped with a
+    warning, as any unknown words); "(most likely)", "(not the rooms)" and "(checked at
+    8am)" stay as they are."""
+    words = tokens(match.group(1))
+    symbols = _lex(words)
+    if any(x[:2] in _ASIDE_KEEPS or x in ("N:done", "N:avoid") for x in symbols):
+        return f" {match.group(1)} "
+    return " " + " ".join(w for w in words if _kind(w) != "N:") + " "
+
+
+_ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
+
+_LIST_WORDS = frozenset(
+    {"order", "first", "firstly", "second", "secondly", "third", "thirdly", "guess", "choice"}
+    | {"probability", "priority", "chance", "likelihood", "option", "one", "two", "three"}
+)
+
+
+_TODO = frozenset(["remaining", "todo", "unchecked", "unsearched", "pending", "open"])
+
+
+def _colons(words: list[str]) -> list[str]:
+    """ "Ok, here's the plan: the bottom rooms, then the corridor": a colon after words that
+    name no place ends a sentence (the words before it are an aside); after a place or a
+    list's own words ("in order:", "second guess:") it goes."""
+    out: list[str] = []
+    labels: list[int] = []  # where a "searched" label's list starts
+    for w in words:
+        if w != ":":
+            out.append(w)
+            continue
+        start = max((i for i, x in enumerate(out) if x in (".", ";", ",")), default=-1)
+        head = out[start + 1 :]
+        if head[-1:] == ["left"] or (head[-1:] and head[-1] in _TODO):
+            del out[start + 1 :]  # "left: the bottom rooms" (a status list: what is left)
+            out.append(".")
+            continue
+        if head and _kind(head[-1]) == "N:":
+            # "checked: the corridor, the top rooms": what it lists is searched (its commas
+            # an "and"); the label's other words are an aside ("Status - checked: ...")
+            keep = [w for w in head if _kind(w) == "N:"]
+            rest = [w for w in head if _kind(w) != "N:"]
+            out[start + 1 :] = [*rest, ".", *keep] if rest else keep
+            labels.append(len(out))
+            continue
+        said = any(_kind(x) in ("S:", "D:", "T:", "L:") for x in head)
+        if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
+            out.append(".")
+    for k in labels:
+        end = next((i for i in range(k, len(out)) if out[i] in (".", ";")), len(out))
+        out[k:end] = ["and" if w == "," else w for w in out[k:end]]
+    return out
