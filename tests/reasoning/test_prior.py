@@ -767,6 +767,53 @@ def test_what_a_ruling_out_or_searched_is_said_of(text: str, means: tuple[float,
     assert got == pytest.approx(means, abs=0.02), got
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # corrections: "or rather", "I mean", and "wrong about X" (X only, not what came before)
+        ("The top rooms, or rather the bottom rooms", (0.0, 1.0, 0.0)),
+        ("The corridor, I was wrong earlier about the top rooms.", (0.0, 0.0, 1.0)),
+        ("we've already been through the top rooms, so bottom ones", (0.0, 1.0, 0.0)),
+        # "less likely" is below the one before it, however likely that one says it is
+        ("could be in the top rooms, less likely the bottom ones", (1.0, 0.5, 0.0)),
+        ("maybe the top rooms, less likely the bottom rooms", (1.0, 0.5, 0.0)),
+        # a question answered "No." is ruled out ("No idea." is no answer)
+        ("Is it in the top rooms? No. Bottom rooms then.", (0.0, 1.0, 0.0)),
+        # the verb "left" and a spaced dash after words that name no place
+        ("Sarah left her laptop bag in the top rooms", (1.0, 0.0, 0.0)),
+        ("Dr. Chen's sample case - definitely in the bottom rooms", (0.0, 1.0, 0.0)),
+    ],
+)
+def test_corrections_and_asides_around_the_places(text: str, means: tuple[float, ...]) -> None:
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
+
+
+def test_swept_by_a_team_is_searched_not_near_it() -> None:
+    g = grounded("The corridor was swept by two robots, check the rooms")
+    assert g.warnings == []
+    assert [r.name for r in g.regions if r.excluded] == ["corridor"]
+
+
+def test_a_correction_that_names_no_region_keeps_the_side_said_before_it() -> None:
+    g = grounded("bottom rooms near the entrance, sorry, I mean near the far end")
+    assert mean_in(g.weights, *TOP_ROOMS) == mean_in(g.weights, *CORRIDOR) == 0.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(2, 20)) == 0.0
+
+
+def test_a_likelihood_after_a_comma_narrows_the_place_before_it_ranked_above_the_rest() -> None:
+    g = grounded("in one of the bottom rooms, probably near the far end")
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == pytest.approx(0.5)
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0
+    # ... but a place that names its own type stays one place (the paper's wording)
+    g = grounded("deep in the corridor, probably in the bottom rooms")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+
+
 def test_a_rule_out_and_an_aside_before_a_hedged_list_qualify_it_once() -> None:
     g = grounded("Avoid the top rooms. Hmm. It is probably in the corridor or in the bottom rooms.")
     assert g.warnings == ["cannot ground 'hmm'; that part is ignored"]

@@ -38,6 +38,15 @@ _HEDGE_WORDS = frozenset(["probably", "most", "likely", "maybe", "possibly", "pe
 _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
 
 
+def _is_verb(words: list[str], k: int) -> bool:
+    """Whether ``words[k]`` is a verb that ends a subject; "left" is the side next to a place
+    word ("the top left room", "the left end")."""
+    if words[k] != "left":
+        return words[k] in _SUBJECT_VERBS
+    around = [words[k - 1] if k else "", words[k + 1] if k + 1 < len(words) else ""]
+    return not any(_kind(w) in ("S:", "D:", "T:", "L:", "E:") for w in around)
+
+
 def _strip_verb_subject(words: list[str]) -> list[str]:
     """Drop a leading subject that a verb ends before its preposition ("the dog ran into the
     bottom rooms"), when it holds no spatial term; its "not" and "maybe" stay."""
@@ -45,9 +54,10 @@ def _strip_verb_subject(words: list[str]) -> list[str]:
         (i for i, w in enumerate(words) if w in _INTO or _kind(w) == "D:"),
         None,
     )  # ("it turned up deep in the corridor": the depth opens the place)
-    if p is None or not any(w in _SUBJECT_VERBS for w in words[:p]):
+    if p is None or not any(_is_verb(words, k) for k in range(p)):
         return words
-    head = _lex(words[:p])
+    # ("Sarah left her bag in ...": the verb "left", not the side)
+    head = _lex([w for k, w in enumerate(words[:p]) if not (w == "left" and _is_verb(words, k))])
     # ("the janitor found it and put it in ...": one subject, two verbs)
     if not all(x.startswith("?") or x in (*_NEG, *_rank.LEVELS, "C:and") for x in head):
         return words
@@ -100,7 +110,9 @@ class Item:
 
 _NEG = ("N:not", "N:bare", "N:done")
 _LOCATES = ("P:near", "P:beside")
-_SCOPE_ENDS = ("C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:alt", "N:avoid")
+_SCOPE_ENDS = frozenset(
+    ["C:stop", "C:but", "C:except", "C:then", "C:more", "C:maybe", "C:less", "C:alt", "N:avoid"]
+)
 
 
 def _spatial(symbols: list[str]) -> bool:

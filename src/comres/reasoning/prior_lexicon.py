@@ -173,7 +173,9 @@ _add(
     "searched|checked|explored|visited|cleared|already searched|already checked|"
     "already covered|already explored|already visited|already looked in|already looked at|"
     "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
-    "has been searched|have been searched|been searched|been checked",
+    "has been searched|have been searched|been searched|been checked|been through|"
+    "gone through|already been through|already gone through|been over|gone over|swept|"
+    "been swept|was swept|were swept",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -274,6 +276,12 @@ _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
+# "swept by two robots": who did it, not "near"
+_add(
+    (), _combos("by", "|the|two|three|a|our|both|my|your", "robots|robot|team|us|me|someone|staff")
+)
+# "I was wrong about the top rooms": what was said of them is taken back
+_add(("N:not",), "wrong about|mistaken about")
 _add((), "continue with|carry on with|go on with|start over|start again|over again")
 # "don't waste time on the top rooms": rule them out
 _add(("N:avoid",), _combos("not", "waste|spend", "|any|your|our", "time", "on|in|with"))

@@ -14,7 +14,8 @@ __all__ = ["depth_clash", "describe", "group_name"]
 
 def group_name(likely: list[str], ruled: list[str]) -> str:
     """A group's region name that shows where each "not" stops: "rooms, not near the
-    entrance", "neither top rooms nor corridor"."""
+    entrance", "neither top rooms nor corridor" (a place ruled out twice is named once)."""
+    ruled = list(dict.fromkeys(ruled))
     if not ruled:
         return " and ".join(likely)
     if not likely:

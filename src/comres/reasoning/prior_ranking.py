@@ -30,7 +30,7 @@ __all__ = [
 
 #: connectives that open an alternative: the next place to look ("then"), a hedged one
 #: ("maybe"), a likelier one ("but more likely"), or one that says how likely it is itself
-RANKED = ("C:then", "C:more", "C:maybe", "C:alt")
+RANKED = ("C:then", "C:more", "C:maybe", "C:less", "C:alt")
 #: how likely an alternative says it is: "maybe" below a plain one, "probably" above
 LEVELS = {"M:hedge": -1, "M:less": -1, "M:likely": 1}
 _BREAKS = ("C:and", "C:same", "C:but", "C:stop", "C:comma")
@@ -52,7 +52,9 @@ def mark_alternatives(symbols: list[str]) -> list[str]:
         # Probably the bottom rooms": an aside between the two)
         before = next((p for p in reversed(parts[: n + 1]) if says_where(p)), [])
         after = parts[n + 1]
-        if after[:1] in (["M:hedge"], ["M:less"]):
+        if after[:1] == ["M:less"]:
+            out[k] = "C:less"  # below the one before it, however likely that one is
+        elif after[:1] == ["M:hedge"]:
             out[k] = "C:maybe"
         elif out[k] == "C:but" and after[:1] == ["M:likely"]:
             out[k] = "C:more"  # "maybe near the entrance, but more likely deep in ..."
@@ -112,8 +114,9 @@ def next_alt(connective: str, before: Alt) -> Alt:
     """The alternative ``connective`` opens after ``before`` (the last one with items); a
     "but more likely" one's level is settled later (:func:`settle_levels`)."""
     seq = before.seq + (connective == "C:then")
-    said = connective in ("C:maybe", "C:more")
-    return Alt(seq=seq, level=-1 if connective == "C:maybe" else 0, said=said, opener=connective)
+    said = connective in ("C:maybe", "C:more", "C:less")
+    level = -1 if connective in ("C:maybe", "C:less") else 0
+    return Alt(seq=seq, level=level, said=said, opener=connective)
 
 
 def settle_levels(alts: list[Alt]) -> None:
@@ -135,6 +138,8 @@ def settle_levels(alts: list[Alt]) -> None:
         head = run[0]
         if head.opener == "C:more":  # "probably X, but likelier Y": above X, whatever X says
             head.level = max(1, previous + 1)
+        elif head.opener == "C:less":  # "maybe X, less likely Y": below X
+            head.level = min(-1, previous - 1)
         # (a hedge after any place, or a word closing the list, is the list's; "probably"
         # after a place inside it is that place's own: "the bottom rooms (most likely) or ...")
         said_after = [a.trail for a in run if a.trail < 0 or (a.trail and a is run[-1])]

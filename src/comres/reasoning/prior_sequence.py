@@ -44,19 +44,45 @@ _RETRACTIONS = (
     ("i", "was", "wrong"),
     ("forget", "that"),
     ("ignore", "that"),
+    ("or", "rather"),  # "the top rooms, or rather the bottom rooms"
+    ("i", "mean"),  # "near the entrance, sorry, I mean the far end"
 )
 
 
 def _after_retraction(words: list[str]) -> list[str]:
-    """``words`` after the last phrase that takes back what was said before it."""
+    """``words`` after the last phrase that takes back what was said before it; a correction
+    that names no region type keeps the side and type said before it ("the bottom rooms near
+    the entrance, sorry, I mean near the far end": the bottom rooms near the far end)."""
+    words = _joined_wrong_about(words)
     cut = 0
     for k in range(len(words)):
         for p in _RETRACTIONS:
-            if tuple(words[k : k + len(p)]) == p:
+            # ("I was wrong about the top rooms": about them only, the lexicon's "not")
+            if tuple(words[k : k + len(p)]) == p and words[k + len(p) : k + len(p) + 1] != [
+                "about"
+            ]:
                 cut = max(cut, k + len(p))
+    start = cut
     while cut and cut < len(words) and words[cut] in (",", ".", ";"):
         cut += 1
-    return words[cut:]
+    after = words[cut:]
+    if not start or any(_kind(w) == "T:" for w in after):
+        return after
+    kept = [w for w in words[:start] if _kind(w) in ("S:", "T:")]
+    return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
+
+
+def _joined_wrong_about(words: list[str]) -> list[str]:
+    """ "I was wrong earlier about ...": "wrong about" (the words between it go)."""
+    out = list(words)
+    for k in range(len(out) - 1, -1, -1):
+        if out[k] in ("wrong", "mistaken"):
+            j = k + 1
+            while j < len(out) and out[j] in ("earlier", "before", "then", "there"):
+                j += 1
+            if out[j : j + 1] == ["about"]:
+                del out[k + 1 : j]
+    return out
 
 
 _NUMBER_WORDS = {"one": "first", "two": "second", "three": "third", "four": "fourth"}
@@ -296,6 +322,9 @@ def _before_first(sentence: list[str]) -> list[str] | None:
 
 
 _EMPHASIS = frozenset(["especially", "particularly", "mostly", "mainly", "chiefly"])
+#: likelihood words that narrow the same way after a comma ("the bottom rooms, probably near
+#: the far end": the far ones first, the others after them)
+_LIKELY_EMPHASIS = (("most", "likely"), ("more", "likely"), ("most", "probably"), ("probably",))
 
 
 def _emphasis(sentence: list[str]) -> list[str] | None:
@@ -303,15 +332,17 @@ def _emphasis(sentence: list[str]) -> list[str] | None:
     region of its own, after one that names a region type, narrows that place ranked above
     the rest of it, as a hedged depth does ("the corridor, maybe the end")."""
     for k, w in enumerate(sentence):
-        if w not in _EMPHASIS or not k or sentence[k - 1] != ",":
+        likely = next((p for p in _LIKELY_EMPHASIS if tuple(sentence[k : k + len(p)]) == p), None)
+        n = len(likely) if likely else 1
+        if (w not in _EMPHASIS and not likely) or not k or sentence[k - 1] != ",":
             continue
-        end = next((j for j in range(k + 1, len(sentence)) if sentence[j] in _SEPARATORS), None)
-        clause = sentence[k + 1 : len(sentence) if end is None else end]
+        end = next((j for j in range(k + n, len(sentence)) if sentence[j] in _SEPARATORS), None)
+        clause = sentence[k + n : len(sentence) if end is None else end]
         if any(_kind(x) == "T:" for x in clause) or not any(_is_place(x) for x in clause):
             continue
         if not any(_kind(x) == "T:" for x in sentence[:k]):
             continue
-        return [*sentence[:k], "maybe", *sentence[k + 1 :]]
+        return [*sentence[:k], "maybe", *sentence[k + n :]]
     return None
 
 

@@ -28,7 +28,12 @@ def tokens(text: str) -> list[str]:
     text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
     text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
     text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
+    # "Is it in the top rooms? No. ...": the answer is the question's "not"
+    text = re.sub(r"\?+\s*(no|nope)\s*(?=[.,;!]|$)", r" \1", text)  # (not "? No idea.")
     text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
+    # "Dr. Chen's sample case - in the bottom rooms": a spaced dash as a colon (an aside
+    # before it that names no place ends there)
+    text = re.sub(r"\s[-\u2013\u2014]+\s", " : ", text)
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
     cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
