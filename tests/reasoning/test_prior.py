@@ -791,6 +791,27 @@ def test_corrections_and_asides_around_the_places(text: str, means: tuple[float,
     assert got == pytest.approx(means, abs=0.02), got
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the top rooms, but only the ones near the far end",
+        "the top rooms but the ones near the far end",
+    ],
+)
+def test_a_but_that_narrows_the_place_before_it_is_a_comma(text: str) -> None:
+    g = grounded(text)
+    assert mean_in(g.weights, slice(17, 26), slice(62, 70)) == 1.0
+    assert mean_in(g.weights, slice(17, 26), slice(2, 40)) == 0.0
+    assert mean_in(g.weights, *BOTTOM_ROOMS) == 0.0
+
+
+def test_start_with_a_part_of_the_place_before_it_ranks_that_part_first() -> None:
+    g = grounded("Please search the bottom rooms. Start with the ones closest to the entrance.")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == pytest.approx(0.5)
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0
+
+
 def test_swept_by_a_team_is_searched_not_near_it() -> None:
     g = grounded("The corridor was swept by two robots, check the rooms")
     assert g.warnings == []

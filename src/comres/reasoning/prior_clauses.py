@@ -18,7 +18,7 @@ from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
-__all__ = ["clause_breaks", "same_too", "shared_done"]
+__all__ = ["but_only", "clause_breaks", "same_too", "shared_done", "start_with"]
 
 #: imperative verbs that open a clause of their own ("..., check the top rooms")
 _OPENERS = frozenset(
@@ -167,4 +167,47 @@ def same_too(words: list[str]) -> list[str]:
         start = max((i for i in range(j) if out[i] in (".", ";")), default=-1) + 1
         if _rules_out(out[start:j]):
             out[j + 1 : k + len(tail)] = ["so", "are", *out[j + 1 : k]]
+    return out
+
+
+def but_only(words: list[str]) -> list[str]:
+    """ "The top rooms, but only the ones near the end": a "but" that narrows the place before
+    it is a comma ("the top rooms, the ones near the end"; the "but" had made the ones near
+    the end a place beside all of the top rooms)."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        nxt = words[k + 1 : k + 3]
+        if w == "but" and (nxt[:1] in (["only"], ["just"]) or nxt == ["the", "ones"]):
+            if out[-1:] != [","]:
+                out.append(",")
+            continue
+        out.append(w)
+    return out
+
+
+def start_with(words: list[str]) -> list[str]:
+    """ "The bottom rooms. Start with the ones closest to the entrance.": "the bottom rooms,
+    the ones closest to the entrance first" (a refinement said first narrows the place ranked
+    above the rest of it); only a clause that names no region type of its own but "ones",
+    after a sentence that names one."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        w = words[k]
+        if (
+            w in ("start", "begin")
+            and words[k + 1 : k + 2] == ["with"]
+            and out[-1:] in ([","], ["."])
+        ):
+            end = next((j for j in range(k + 2, len(words)) if words[j] in ".;"), len(words))
+            clause = words[k + 2 : end]
+            start = max((i for i in range(len(out) - 1) if out[i] in ".;"), default=-1) + 1
+            typed = [_kind(x) == "T:" and x != "ones" for x in clause]
+            if clause and not any(typed) and any(_kind(x) == "T:" for x in out[start:]):
+                out[-1] = ","
+                out += [*clause, "first"]
+                k = end
+                continue
+        out.append(w)
+        k += 1
     return out

@@ -12,7 +12,13 @@ from dataclasses import dataclass, replace
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
 from comres.reasoning import prior_ranking as _rank
-from comres.reasoning.prior_clauses import clause_breaks, same_too, shared_done
+from comres.reasoning.prior_clauses import (
+    but_only,
+    clause_breaks,
+    same_too,
+    shared_done,
+    start_with,
+)
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
@@ -470,7 +476,10 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     an alternative that "but more likely" brings in ranks above the one before it)."""
     words: list[str] = []
     sentence: list[str] = []
-    for w in [*shared_done(clause_breaks(order_words(same_too(_tokens(text))))), "."]:
+    for w in [
+        *shared_done(clause_breaks(order_words(same_too(but_only(start_with(_tokens(text))))))),
+        ".",
+    ]:
         if w in (".", ";"):
             words += [*_strip_subject(sentence), w]
             sentence = []

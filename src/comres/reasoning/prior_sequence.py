@@ -276,7 +276,11 @@ def _late_first(sentence: list[str]) -> list[str] | None:
         return None  # "if it's not in X, check Y first": the condition orders it
     spans = _clauses(sentence)
     for n, (a, b) in enumerate(spans):
-        closes = sentence[b - 1] == "first" and b - a >= 2 and _is_place(sentence[b - 2])
+        closes = (
+            sentence[b - 1] == "first"
+            and b - a >= 2
+            and (_is_place(sentence[b - 2]) or _kind(sentence[b - 2]) == "L:")
+        )  # ("the ones near the entrance first")
         # "the bottom rooms, but first the corridor" ("first choice ..." is a likelihood)
         opens = sentence[a] == "first" and _opens_place(sentence[a + 1 : a + 4])
         # the clause names a region of its own: "the corridor, the far end first" and "the
