@@ -812,6 +812,11 @@ def test_start_with_a_part_of_the_place_before_it_ranks_that_part_first() -> Non
     assert mean_in(g.weights, *TOP_ROOMS) == 0.0
 
 
+@pytest.mark.parametrize("text", ["or if not 1) and move on to", "and move to ; ? -- the far end"])
+def test_a_clause_break_at_a_sentence_start_does_not_crash(text: str) -> None:
+    assert ground_prior(text, GT, STARTS).weights.shape == (H, W)  # (a fuzzer found these)
+
+
 def test_swept_by_a_team_is_searched_not_near_it() -> None:
     g = grounded("The corridor was swept by two robots, check the rooms")
     assert g.warnings == []

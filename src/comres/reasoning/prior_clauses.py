@@ -45,7 +45,7 @@ def _opens_clause(words: list[str], k: int) -> bool:
 
 def _rules_out(words: list[str]) -> bool:
     """Whether ``words`` hold a word that rules out (a single word or a phrase of two)."""
-    pairs = zip(words, [*words[1:], ""], strict=True)
+    pairs = zip(words, [*words[1:], ""][: len(words)], strict=True)  # (none for no words)
     return any(
         (_PHRASES.get((a,)) or ("",))[0] in _NEGATIONS
         or (_PHRASES.get((a, b)) or ("",))[0] in _NEGATIONS
