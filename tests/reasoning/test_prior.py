@@ -812,6 +812,20 @@ def test_start_with_a_part_of_the_place_before_it_ranks_that_part_first() -> Non
     assert mean_in(g.weights, *TOP_ROOMS) == 0.0
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the corridor and the top rooms are clear",
+        "the red mug is on the south side of the dead ends",
+        "my keys are in the bottom rooms",
+    ],
+)
+def test_a_leading_please_changes_nothing(text: str) -> None:
+    plain, polite = grounded(text), grounded("Please, " + text)  # (a fuzzer found these)
+    assert np.array_equal(plain.weights, polite.weights)
+    assert plain.source == polite.source == "text"
+
+
 @pytest.mark.parametrize("text", ["or if not 1) and move on to", "and move to ; ? -- the far end"])
 def test_a_clause_break_at_a_sentence_start_does_not_crash(text: str) -> None:
     assert ground_prior(text, GT, STARTS).weights.shape == (H, W)  # (a fuzzer found these)

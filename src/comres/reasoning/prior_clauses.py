@@ -128,6 +128,10 @@ def shared_done(words: list[str]) -> list[str]:
 
 
 def _share_in_sentence(words: list[str]) -> list[str]:
+    # ("Please, the corridor and ...": words that say nothing before a comma are no place)
+    comma = words.index(",") if "," in words else 0
+    if comma and not _lex(words[:comma]):
+        return [*words[: comma + 1], *_share_in_sentence(words[comma + 1 :])]
     for j in range(1, len(words)):
         n = _done_phrase(words, j)
         if not n:

@@ -78,6 +78,10 @@ def _strip_subject(words: list[str]) -> list[str]:
     no spatial term."""
     if words[:1] and words[0] in _CONDITIONS:
         return words  # "if it is not in ...": a condition, not a subject
+    # ("Please, the red mug is ...": words that say nothing before a comma go first)
+    comma = words.index(",") if "," in words else 0
+    if comma and not _lex(words[:comma]):
+        words = words[comma + 1 :]
     return _strip_verb_subject(_strip_anchor_subject(words))
 
 
@@ -388,19 +392,25 @@ def _resolve_ones(groups: list[list[Item]]) -> None:
                     likely = anything
 
 
+_HOST_REACH = 6
+
+
 def _locator_host(items: list[Item], syms: list[str]) -> int | None:
     """The index of the corridor item that a locator ``syms`` after refining depths says
     which stretch of ("in the corridor, toward the far end, next to the bottom rooms"), or
     None: the items after it must be plain refinements that name no region type."""
-    for k in range(len(items) - 2, -1, -1):
-        between = items[k + 1 :]
-        if not all(
-            it.refines and not it.negated and not any(x.startswith("T:") for x in it.symbols)
-            for it in between
-        ):
+    between: list[str] = []  # the symbols of items[k + 1 :], grown one item at a time
+    # (a few refinements back at most: a list of hundreds stays linear)
+    for k in range(len(items) - 2, max(-1, len(items) - 2 - _HOST_REACH), -1):
+        it = items[k + 1]
+        if not it.refines or it.negated or any(x.startswith("T:") for x in it.symbols):
             return None
-        joined = items[k].symbols + [x for it in between for x in it.symbols] + syms
-        if not items[k].negated and _locator(joined) is not None:
+        between = it.symbols + between
+        host = items[k]
+        # (only an item with the corridor can host: a long list stays linear per call)
+        if host.negated or "T:corridor" not in host.symbols:
+            continue
+        if _locator(host.symbols + between + syms) is not None:
             return k
     return None
 

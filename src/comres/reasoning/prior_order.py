@@ -198,10 +198,13 @@ def _resolve_pronouns(words: list[str]) -> list[str]:
     for k, w in enumerate(words):
         prev = words[k - 1] if k else ""
         pointer = prev in _POINTERS or (prev == "to" and k > 1 and words[k - 2] in _TO_POINTERS)
+        if w not in ("it", "them", "those") or not pointer:
+            out.append(w)
+            continue
         # ("the top rooms, the end of them" narrows the top rooms: "them" stays a filler)
         cut = max((i for i, x in enumerate(out) if x in _SEGMENT_ENDS), default=-1)
         typed = any(_kind(x) == "T:" for x in out[cut + 1 :])
-        place = _antecedent(out) if w in ("it", "them", "those") and pointer and typed else None
+        place = _antecedent(out) if typed else None
         out += ["the", *place] if place else [w]
     return out
 

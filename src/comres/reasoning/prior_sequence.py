@@ -220,8 +220,8 @@ def _ordinal_openers(sentence: list[str], after_place: bool = False) -> list[str
     changed = False
     skip = False
     for k, w in enumerate(sentence):
-        said = [x for x in out if x not in ("my", "our")]  # "my second guess"
-        prev = said[-1] if said else "."
+        # the last word said ("my second guess": "my" is none)
+        prev = next((x for x in reversed(out) if x not in ("my", "our")), ".")
         if skip:
             skip = False
             continue
@@ -241,7 +241,10 @@ def _ordinal_openers(sentence: list[str], after_place: bool = False) -> list[str
         if (
             w in _ORDINALS
             and prev in (",", "and", "then", ".")
-            and (any(_is_place(x) for x in out) or (after_place and not said))
+            and (
+                any(_is_place(x) for x in out)
+                or (after_place and all(x in ("my", "our") for x in out))
+            )
             and _opens_place(sentence[k + 1 + noun : k + 4 + noun])
             and not _one_room(sentence[k + 1 + noun : k + 4 + noun])
         ):
