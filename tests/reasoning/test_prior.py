@@ -821,6 +821,9 @@ def test_start_with_a_part_of_the_place_before_it_ranks_that_part_first() -> Non
     ],
 )
 def test_a_leading_please_changes_nothing(text: str) -> None:
+    # (and so does a typo in a word that says nothing, with a note of how it was read)
+    g = grounded(text.replace(" in ", " probly in ") + " pls")
+    assert g.source == "text" and any("as 'please'" in w for w in g.warnings), g.warnings
     plain, polite = grounded(text), grounded("Please, " + text)  # (a fuzzer found these)
     assert np.array_equal(plain.weights, polite.weights)
     assert plain.source == polite.source == "text"
@@ -829,6 +832,53 @@ def test_a_leading_please_changes_nothing(text: str) -> None:
 @pytest.mark.parametrize("text", ["or if not 1) and move on to", "and move to ; ? -- the far end"])
 def test_a_clause_break_at_a_sentence_start_does_not_crash(text: str) -> None:
     assert ground_prior(text, GT, STARTS).weights.shape == (H, W)  # (a fuzzer found these)
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("the objcet is probly in the top rooms", "'objcet' as 'object', 'probly' as 'probably'"),
+        ("defintely the corridor, somwhere deep", "'defintely' as 'definitely'"),
+        ("I beleive its in the bottom rooms", "'beleive' as 'believe'"),
+        ("dont check the corridor, check the top rooms", "'dont' as 'do not'"),
+    ],
+)
+def test_a_typo_in_a_word_that_names_no_place_is_read_and_said(text: str, read: str) -> None:
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    assert any(read in w for w in g.warnings), g.warnings
+
+
+@pytest.mark.parametrize(
+    "text", ["the bottm rooms", "its definitely not in the coridor", "in the spill room"]
+)
+def test_a_typo_in_a_place_word_or_a_short_word_is_not_guessed(text: str) -> None:
+    assert grounded(text).source == "rejected"
+
+
+def test_dont_without_its_apostrophe_still_rules_out() -> None:
+    g = grounded("dont check the corridor, check the top rooms")
+    assert mean_in(g.weights, *CORRIDOR) == 0.0 and mean_in(g.weights, *TOP_ROOMS) == 1.0
+
+
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        ("It's likelier in the top rooms than in the bottom rooms.", (1.0, 0.5, 0.0)),
+        ("it is less likely in the top rooms than in the bottom rooms", (0.5, 1.0, 0.0)),
+        ("the corridor or the top rooms, both equally likely", (1.0, 0.0, 1.0)),
+        ("the thing is in the corridor or in a south room, 50/50", (0.0, 1.0, 1.0)),
+        ("the bottom rooms are locked, so it must be in a top room or the corridor", (1, 0, 1)),
+        ("the mug is locked in a top room", (1.0, 0.0, 0.0)),
+        ("the bottom rooms, and the top rooms are out of the question", (0.0, 1.0, 0.0)),
+        ("Top rooms (the ones nearest the lobby) are my first guess", (0.34, 0.0, 0.0)),
+    ],
+)
+def test_comparatives_and_words_that_say_how_likely(text: str, means: tuple[float, ...]) -> None:
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
 
 
 def test_swept_by_a_team_is_searched_not_near_it() -> None:
@@ -876,8 +926,10 @@ def test_a_corridor_locator_after_a_refining_depth_still_says_which_stretch() ->
 
 
 def test_an_aside_in_a_ranked_prior_is_dropped_with_a_warning() -> None:
-    g = grounded("Bottom rooms first. Top rooms next. Thanks!")
-    assert g.warnings == ["cannot ground 'thanks'; that part is ignored"]
+    g = grounded("Bottom rooms first. Top rooms next. Good luck!")
+    assert g.warnings == ["cannot ground 'good, luck'; that part is ignored"]
+    # ("Thanks!", "Hey," are words that say nothing, as "please")
+    assert grounded("Hey, bottom rooms first. Top rooms next. Thanks!").warnings == []
     # ... but an alternative that is only an unknown place still rejects the prior
     assert grounded("the top rooms or the kitchen").source == "rejected"
 

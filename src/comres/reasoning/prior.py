@@ -73,6 +73,7 @@ from comres.reasoning.prior_grammar import Item, parse_ranked_groups, resolve_it
 from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
 from comres.reasoning.prior_names import depth_clash, describe, group_name
 from comres.reasoning.prior_ranking import PLACE_KINDS as _PLACE_KINDS
+from comres.reasoning.prior_spelling import respell
 from comres.world.cells import Position
 
 __all__ = [
@@ -176,9 +177,9 @@ def _uniform(
 
 
 def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
-    warnings: list[str] = []
+    read, warnings = respell(text)  # ("probly": "probably", said in a warning)
     unknown: list[str] = []  # the words of the items that could not be grounded
-    groups, ranks = parse_ranked_groups(text)
+    groups, ranks = parse_ranked_groups(read)
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
     field_ranks: list[int] = []

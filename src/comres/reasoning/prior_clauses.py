@@ -18,7 +18,7 @@ from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
-__all__ = ["but_only", "clause_breaks", "same_too", "shared_done", "start_with"]
+__all__ = ["but_only", "clause_breaks", "comparatives", "same_too", "shared_done", "start_with"]
 
 #: imperative verbs that open a clause of their own ("..., check the top rooms")
 _OPENERS = frozenset(
@@ -215,3 +215,36 @@ def start_with(words: list[str]) -> list[str]:
         out.append(w)
         k += 1
     return out
+
+
+_MORE = (("more", "likely"), ("likelier",), ("more", "probable"), ("likely", "more"))
+_LESS = (("less", "likely"), ("less", "probable"))
+
+
+def comparatives(words: list[str]) -> list[str]:
+    """ "It's likelier in the top rooms than in the bottom rooms": the first place, then the
+    second ("than" after a place as "then"); "less likely in X than in Y" is Y, then X
+    ("but more likely" Y). Only where the comparative and a place come before the "than" in
+    its sentence ("more likely than" right after a place is the lexicon's)."""
+    out = list(words)
+    for k, w in enumerate(out):
+        if w != "than" or not k:
+            continue
+        start = max((i for i in range(k) if out[i] in (".", ";")), default=-1) + 1
+        before = out[start:k]
+        spans = [
+            (i, len(p))
+            for i in range(len(before))
+            for p in (*_MORE, *_LESS)
+            if tuple(before[i : i + len(p)]) == p
+        ]
+        if not spans:
+            continue
+        i, n = spans[-1]
+        between = before[i + n :]
+        if not any(_kind(x) in _PLACE for x in between):
+            continue  # "more likely than the corridor": the lexicon's "C:then"
+        less = tuple(before[i : i + n]) in _LESS
+        out[start + i : start + i + n] = [""] * n  # the comparative goes (said by "than")
+        out[k] = "but more likely" if less else "then"
+    return [x for w in out for x in w.split()]

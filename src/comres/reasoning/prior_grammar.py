@@ -11,14 +11,8 @@ from dataclasses import dataclass, replace
 
 __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 
+from comres.reasoning import prior_clauses as _clauses
 from comres.reasoning import prior_ranking as _rank
-from comres.reasoning.prior_clauses import (
-    but_only,
-    clause_breaks,
-    same_too,
-    shared_done,
-    start_with,
-)
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
@@ -480,16 +474,24 @@ def parse_groups(text: str) -> list[list[Item]]:
     return parse_ranked_groups(text)[0]
 
 
+def _words(text: str) -> list[str]:
+    """The word passes, in order: tokens, the clause rewrites that the order words must see
+    (:mod:`comres.reasoning.prior_clauses`), the order words, then the clause passes that
+    read the sentences they leave."""
+    words = _tokens(text)
+    for before in (_clauses.comparatives, _clauses.start_with, _clauses.but_only):
+        words = before(words)
+    words = order_words(_clauses.same_too(words))
+    return _clauses.shared_done(_clauses.clause_breaks(words))
+
+
 def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     """:func:`parse_groups` with each group's rank: 0 the most likely, 1 the one to look at
     next ("the bottom rooms, then the top rooms"), and so on (ranks 0, 1, ... with no gaps;
     an alternative that "but more likely" brings in ranks above the one before it)."""
     words: list[str] = []
     sentence: list[str] = []
-    for w in [
-        *shared_done(clause_breaks(order_words(same_too(but_only(start_with(_tokens(text))))))),
-        ".",
-    ]:
+    for w in [*_words(text), "."]:
         if w in (".", ";"):
             words += [*_strip_subject(sentence), w]
             sentence = []

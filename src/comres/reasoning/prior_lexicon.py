@@ -56,7 +56,7 @@ _add(
 _add(
     ("P:near",),
     "near|nearby|close to|next to|near to|by|around|closest to|right next to|right by|in front of|"
-    "right near|right beside|against|up against",
+    "right near|right beside|against|up against|nearest|nearest to|nearer to|closer to",
 )
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
@@ -276,6 +276,21 @@ _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
+# "the top rooms are out of the question", "... are locked": not there ("locked in a top
+# room" is where it is)
+_add(
+    ("N:not",),
+    "out of the question|out of bounds|off limits|impossible|not possible|ruled out|"
+    "is locked|are locked|was locked|were locked",
+)
+_add((), "locked in|locked up in|locked away in|is locked in|are locked in|was locked in")
+# "both equally likely", "50/50", "no preference": no ranking, no place
+_add(
+    (),
+    "both equally likely|equally likely|no preference|either is fine|either way|50 50|"
+    "fifty fifty|same chance|same odds|hey|hi|hello|hiya|thanks|thank you|cheers|guys|folks|"
+    "everyone|team|ok|okay|good morning|anyway|anyhow|regardless",
+)
 # "swept by two robots": who did it, not "near"
 _add(
     (), _combos("by", "|the|two|three|a|our|both|my|your", "robots|robot|team|us|me|someone|staff")

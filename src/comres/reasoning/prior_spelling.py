@@ -1,0 +1,90 @@
+"""Typos in the words of a prior that say nothing of where: "probly", "beleive", "pls".
+
+A word the lexicon does not know is read as a filler or likelihood word when it is one edit
+(a letter added, dropped, changed, or two swapped) from exactly one of them, both are at
+least six letters long (five letters are too often a real word: "spill" is no "still"), and
+it is not one edit from any word that names a place ("bottm" stays unknown: a place is never
+guessed); a few short forms ("pls", "prob", "dont") are listed. The prior says what it read
+("read 'probly' as 'probably'"), so nothing changes silently.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
+from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+
+__all__ = ["respell"]
+
+#: short forms and typos too short for the edit rule
+_SHORT = {
+    "pls": "please", "plz": "please", "prob": "probably", "probs": "probably",
+    "prolly": "probably", "probly": "probably", "probaly": "probably", "def": "definitely",
+    "defo": "definitely", "deffo": "definitely", "hav": "have", "u": "you", "ur": "your",
+    "im": "i", "ive": "i have", "id": "i would", "dont": "do not", "doesnt": "does not",
+    "didnt": "did not", "isnt": "is not", "arent": "are not", "wasnt": "was not",
+    "werent": "were not", "cant": "can not", "couldnt": "could not", "shouldnt": "should not",
+    "wouldnt": "would not", "wont": "will not", "theres": "there is",
+    "mayb": "maybe", "mabye": "maybe", "maby": "maybe", "thx": "thanks", "shure": "sure",
+    "mybe": "maybe", "proly": "probably", "likly": "likely", "lkely": "likely",
+}  # fmt: skip
+_PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
+_KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS
+#: single words a typo may be read as: fillers and likelihood or negation words
+_TARGETS = tuple(
+    sorted(
+        {w for w in _FILLERS if (_PHRASES.get((w,)) or ("",))[0][:2] not in _PLACE}
+        | {k[0] for k, v in _PHRASES.items() if len(k) == 1 and v and v[0][:2] in ("M:", "N:")}
+    )
+)
+_PLACE_WORDS = tuple(
+    sorted({k[0] for k, v in _PHRASES.items() if len(k) == 1 and v and v[0][:2] in _PLACE})
+)
+
+
+def _one_edit(a: str, b: str) -> bool:
+    """Whether ``a`` and ``b`` differ by one insertion, deletion, change or swap."""
+    if a == b or abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        if len(diff) == 1:
+            return True
+        i = diff[0]
+        return len(diff) == 2 and diff[1] == i + 1 and a[i] == b[i + 1] and a[i + 1] == b[i]
+    short, long_ = (a, b) if len(a) < len(b) else (b, a)
+    i = next((i for i in range(len(short)) if short[i] != long_[i]), len(short))
+    return short[i:] == long_[i + 1 :]
+
+
+@lru_cache(maxsize=4096)
+def _reading(word: str) -> str | None:
+    if word in _KNOWN or not word.isalpha():
+        return None
+    if word in _SHORT:
+        return _SHORT[word]
+    if len(word) < 6 or any(_one_edit(word, p) for p in _PLACE_WORDS):
+        return None  # (five letters are too often a real word: "spill" is no "still")
+    near = [t for t in _TARGETS if len(t) >= 6 and _one_edit(word, t)]
+    return near[0] if len(near) == 1 else None
+
+
+def respell(text: str) -> tuple[str, list[str]]:
+    """``text`` with its typos read (see the module), and a note of what was read, if any."""
+    read: dict[str, str] = {}
+
+    def one(match: re.Match[str]) -> str:
+        word = match.group(0)
+        new = _reading(word.lower())
+        if new is None:
+            return word
+        read[word.lower()] = new
+        return new
+
+    out = re.sub(r"(?<!['\u2019])\b[A-Za-z]+\b(?!['\u2019])", one, text)
+    if not read:
+        return text, []
+    said = ", ".join(f"{k!r} as {v!r}" for k, v in read.items())
+    return out, [f"read {said}"]
