@@ -881,6 +881,20 @@ def test_comparatives_and_words_that_say_how_likely(text: str, means: tuple[floa
     assert got == pytest.approx(means, abs=0.02), got
 
 
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the rooms at the end of the corridor, north or south",
+        "the far rooms, either north or south",
+    ],
+)
+def test_sides_after_a_place_are_each_a_side_of_it(text: str) -> None:
+    g = grounded(text)
+    for rows in (slice(17, 26), slice(34, 43)):
+        assert mean_in(g.weights, rows, slice(62, 70)) == 1.0
+        assert mean_in(g.weights, rows, slice(2, 20)) == 0.0
+
+
 def test_swept_by_a_team_is_searched_not_near_it() -> None:
     g = grounded("The corridor was swept by two robots, check the rooms")
     assert g.warnings == []

@@ -18,7 +18,15 @@ from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
-__all__ = ["but_only", "clause_breaks", "comparatives", "same_too", "shared_done", "start_with"]
+__all__ = [
+    "but_only",
+    "clause_breaks",
+    "comparatives",
+    "same_too",
+    "shared_done",
+    "start_with",
+    "trailing_sides",
+]
 
 #: imperative verbs that open a clause of their own ("..., check the top rooms")
 _OPENERS = frozenset(
@@ -248,3 +256,43 @@ def comparatives(words: list[str]) -> list[str]:
         out[start + i : start + i + n] = [""] * n  # the comparative goes (said by "than")
         out[k] = "but more likely" if less else "then"
     return [x for w in out for x in w.split()]
+
+
+def trailing_sides(words: list[str]) -> list[str]:
+    """ "The rooms at the end of the corridor, north or south": each side of the place before
+    the comma ("the rooms at the end north or the rooms at the end south"; the bare sides had
+    been alternatives of their own, every north and south room). Only single side words
+    after a place that names a region type and no side."""
+    out: list[str] = []
+    sentence: list[str] = []
+    for w in [*words, None]:
+        if w in (".", ";", None):
+            out += _sides_in_sentence(sentence)
+            if w is not None:
+                out.append(w)
+            sentence = []
+        else:
+            sentence.append(w)
+    return out
+
+
+def _sides_in_sentence(words: list[str]) -> list[str]:
+    if "," not in words:
+        return words
+    comma = len(words) - 1 - words[::-1].index(",")
+    place, tail = words[:comma], [w for w in words[comma + 1 :] if w not in ("either", "side")]
+    sides = tail[0::2]
+    joins = tail[1::2]
+    if (
+        len(sides) < 2
+        or any(j != "or" for j in joins)
+        or len(tail) % 2 == 0
+        or not all(_kind(x) == "S:" for x in sides)
+        or not any(_kind(x) == "T:" for x in place)
+        or any(_kind(x) == "S:" for x in place)
+    ):
+        return words
+    out: list[str] = []
+    for side in sides:
+        out += [*(["or"] if out else []), side, *place]
+    return out

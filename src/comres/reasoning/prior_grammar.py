@@ -479,7 +479,12 @@ def _words(text: str) -> list[str]:
     (:mod:`comres.reasoning.prior_clauses`), the order words, then the clause passes that
     read the sentences they leave."""
     words = _tokens(text)
-    for before in (_clauses.comparatives, _clauses.start_with, _clauses.but_only):
+    for before in (
+        _clauses.comparatives,
+        _clauses.start_with,
+        _clauses.but_only,
+        _clauses.trailing_sides,
+    ):
         words = before(words)
     words = order_words(_clauses.same_too(words))
     return _clauses.shared_done(_clauses.clause_breaks(words))
