@@ -39,6 +39,15 @@ def mean_in(w: np.ndarray, rows: slice, cols: slice) -> float:
     return float(w[rows, cols].mean())
 
 
+def assert_part_means(text: str, means: tuple[float, ...]) -> None:
+    """``text`` is understood, with these mean weights in the top rooms, the bottom rooms and
+    the corridor (within 0.02)."""
+    g = grounded(text)
+    assert g.source == "text", g.warnings
+    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
+    assert got == pytest.approx(means, abs=0.02), got
+
+
 def grounded(text: str, grid: np.ndarray = GT):
     g = ground_prior(text, grid, STARTS)
     assert g.weights.shape == (H, W)
@@ -728,10 +737,7 @@ def test_a_trailing_depth_is_not_shared_with_a_place_that_says_its_own(text: str
     ],
 )
 def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...]) -> None:
-    g = grounded(text)
-    assert g.source == "text", g.warnings
-    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
-    assert got == pytest.approx(means, abs=0.02), got
+    assert_part_means(text, means)
 
 
 @pytest.mark.parametrize(
@@ -761,10 +767,7 @@ def test_a_narrative_prior_keeps_its_places(text: str, means: tuple[float, ...])
     ],
 )
 def test_what_a_ruling_out_or_searched_is_said_of(text: str, means: tuple[float, ...]) -> None:
-    g = grounded(text)
-    assert g.source == "text", g.warnings
-    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
-    assert got == pytest.approx(means, abs=0.02), got
+    assert_part_means(text, means)
 
 
 @pytest.mark.parametrize(
@@ -785,10 +788,7 @@ def test_what_a_ruling_out_or_searched_is_said_of(text: str, means: tuple[float,
     ],
 )
 def test_corrections_and_asides_around_the_places(text: str, means: tuple[float, ...]) -> None:
-    g = grounded(text)
-    assert g.source == "text", g.warnings
-    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
-    assert got == pytest.approx(means, abs=0.02), got
+    assert_part_means(text, means)
 
 
 @pytest.mark.parametrize(
@@ -875,10 +875,7 @@ def test_dont_without_its_apostrophe_still_rules_out() -> None:
     ],
 )
 def test_comparatives_and_words_that_say_how_likely(text: str, means: tuple[float, ...]) -> None:
-    g = grounded(text)
-    assert g.source == "text", g.warnings
-    got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
-    assert got == pytest.approx(means, abs=0.02), got
+    assert_part_means(text, means)
 
 
 @pytest.mark.parametrize(

@@ -14,6 +14,8 @@ the order words (:func:`comres.reasoning.prior_order.order_words`) and before th
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
@@ -117,22 +119,27 @@ def _bare_place(conjunct: list[str]) -> bool:
     return bool(symbols) and all(x[:2] in _PLACE for x in symbols)
 
 
-def shared_done(words: list[str]) -> list[str]:
-    """A plural "searched" after a list of places is each one's: "the corridor and the top
-    rooms have been searched" is "the corridor have been searched and the top rooms have been
-    searched" (it had been said of the top rooms alone). Only a list that opens its sentence
-    and names places and nothing else."""
+def _by_sentence(words: list[str], rewrite: Callable[[list[str]], list[str]]) -> list[str]:
+    """``rewrite`` applied to each sentence of ``words`` (their "." and ";" kept)."""
     out: list[str] = []
     sentence: list[str] = []
     for w in [*words, None]:
         if w in (".", ";", None):
-            out += _share_in_sentence(sentence)
+            out += rewrite(sentence)
             if w is not None:
                 out.append(w)
             sentence = []
         else:
             sentence.append(w)
     return out
+
+
+def shared_done(words: list[str]) -> list[str]:
+    """A plural "searched" after a list of places is each one's: "the corridor and the top
+    rooms have been searched" is "the corridor have been searched and the top rooms have been
+    searched" (it had been said of the top rooms alone). Only a list that opens its sentence
+    and names places and nothing else."""
+    return _by_sentence(words, _share_in_sentence)
 
 
 def _share_in_sentence(words: list[str]) -> list[str]:
@@ -263,17 +270,7 @@ def trailing_sides(words: list[str]) -> list[str]:
     the comma ("the rooms at the end north or the rooms at the end south"; the bare sides had
     been alternatives of their own, every north and south room). Only single side words
     after a place that names a region type and no side."""
-    out: list[str] = []
-    sentence: list[str] = []
-    for w in [*words, None]:
-        if w in (".", ";", None):
-            out += _sides_in_sentence(sentence)
-            if w is not None:
-                out.append(w)
-            sentence = []
-        else:
-            sentence.append(w)
-    return out
+    return _by_sentence(words, _sides_in_sentence)
 
 
 def _sides_in_sentence(words: list[str]) -> list[str]:
