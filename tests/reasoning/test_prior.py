@@ -892,6 +892,30 @@ def test_sides_after_a_place_are_each_a_side_of_it(text: str) -> None:
         assert mean_in(g.weights, rows, slice(2, 20)) == 0.0
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # "so far" is until now, not the far end; "my top guess" is no side
+        ("Nobody has found anything in the top rooms so far.", (0.0, 1.0, 1.0)),
+        ("Searched so far: corridor, north offices.", (0.0, 1.0, 0.0)),
+        ("the bottom rooms are my top guess, then the corridor", (0.0, 1.0, 0.5)),
+        # "probably not" rules out (it does not rank the "not" above the rest)
+        ("Definitely not the hall. Probably not the top rooms either.", (0.0, 1.0, 0.0)),
+        # "nothing is stored in X", and who searched before a "searched" that lists places
+        ("nothing is stored in the corridor, so look in the top rooms", (1.0, 0.0, 0.0)),
+        ("Priya already looked through the bottom rooms and the hallway.", (1.0, 0.0, 0.0)),
+    ],
+)
+def test_searched_wordings_from_a_held_out_audit(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_likely_after_a_comma_hedges_the_ones_it_narrows_to() -> None:
+    g = grounded("south offices, likely the ones near the entrance")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == pytest.approx(0.5)
+
+
 def test_swept_by_a_team_is_searched_not_near_it() -> None:
     g = grounded("The corridor was swept by two robots, check the rooms")
     assert g.warnings == []

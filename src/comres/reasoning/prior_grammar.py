@@ -14,6 +14,8 @@ __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 from comres.reasoning import prior_clauses as _clauses
 from comres.reasoning import prior_ranking as _rank
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
+from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
+from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
 from comres.reasoning.prior_lexicon import lex as _lex
@@ -76,7 +78,22 @@ def _strip_subject(words: list[str]) -> list[str]:
     comma = words.index(",") if "," in words else 0
     if comma and not _lex(words[:comma]):
         words = words[comma + 1 :]
-    return _strip_verb_subject(_strip_anchor_subject(words))
+    return _strip_verb_subject(_strip_anchor_subject(_strip_done_subject(words)))
+
+
+def _strip_done_subject(words: list[str]) -> list[str]:
+    """ "Priya already looked through the bottom rooms and the hallway": who searched goes,
+    so that the "searched" opens what it lists (unknown words, and fillers, before it)."""
+    unknown = False
+    for i in range(len(words)):
+        keys = [tuple(words[i : i + n]) for n in range(_MAX_PHRASE, 0, -1)]
+        known = next((_PHRASES[k] for k in keys if k in _PHRASES), None)
+        if known is not None and known[:1] == ("N:done",):
+            return words[i:] if i and unknown else words
+        if known or (known is None and words[i] not in _FILLERS and not words[i].isalpha()):
+            return words
+        unknown = unknown or (known is None and words[i] not in _FILLERS)
+    return words
 
 
 def _strip_anchor_subject(words: list[str]) -> list[str]:

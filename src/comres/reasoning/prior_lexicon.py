@@ -164,7 +164,7 @@ _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the room
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
 _add(("N:bare",), "not|never|no")  # a plain "not" opening the prior negates a whole "or" list
 _add(("N:not",), "outside|outside of|nowhere in|unlikely|not likely|hardly|doubt|doubtful")
-_add(("N:bare",), "nobody|noone")
+_add(("N:bare",), "nobody|noone|nothing")  # "nothing is stored in the corridor"
 # a place already searched is ruled out: "we already checked the corridor", "the top rooms are
 # empty" ("N:done": it does not undo a "nothing in" or "avoid" before it); "check the
 # corridor last" says the same (_drop_order_words)
@@ -175,7 +175,7 @@ _add(
     "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
     "has been searched|have been searched|been searched|been checked|been through|"
     "gone through|already been through|already gone through|been over|gone over|swept|"
-    "been swept|was swept|were swept",
+    "been swept|was swept|were swept|looked through|already looked through",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -291,6 +291,11 @@ _add(
     "fifty fifty|same chance|same odds|hey|hi|hello|hiya|thanks|thank you|cheers|guys|folks|"
     "everyone|team|ok|okay|good morning|anyway|anyhow|regardless",
 )
+# "nothing in the top rooms so far": until now, not the far end; "my top guess" no side
+_add((), "so far|thus far|up to now|until now|as of now|for now|as yet|so far so good")
+_add(("M:likely",), "best guess|my best guess|best pick|best choice|best candidate|best suspect")
+# "probably not the top rooms either": ruled out (the hedge does not rank it)
+_add(("N:bare",), "probably not|likely not|most likely not|most probably not|very likely not")
 # "swept by two robots": who did it, not "near"
 _add(
     (), _combos("by", "|the|two|three|a|our|both|my|your", "robots|robot|team|us|me|someone|staff")

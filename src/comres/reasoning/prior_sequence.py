@@ -331,7 +331,12 @@ def _before_first(sentence: list[str]) -> list[str] | None:
 _EMPHASIS = frozenset(["especially", "particularly", "mostly", "mainly", "chiefly"])
 #: likelihood words that narrow the same way after a comma ("the bottom rooms, probably near
 #: the far end": the far ones first, the others after them)
-_LIKELY_EMPHASIS = (("most", "likely"), ("more", "likely"), ("most", "probably"), ("probably",))
+_LIKELY_EMPHASIS = (
+    ("most", "likely"),
+    ("more", "likely"),
+    ("most", "probably"),
+    ("probably",),
+)
 
 
 def _emphasis(sentence: list[str]) -> list[str] | None:

@@ -31,6 +31,10 @@ def tokens(text: str) -> list[str]:
     # "Is it in the top rooms? No. ...": the answer is the question's "not"
     text = re.sub(r"\?+\s*(no|nope)\s*(?=[.,;!]|$)", r" \1", text)  # (not "? No idea.")
     text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
+    # "my top guess" is no side; "south offices, likely the near ones" is a hedge, as
+    # "probably" (a bare "likely" elsewhere is a filler: the paper's "is likely located")
+    text = re.sub(r"\btop (guess|bet|pick|choice|candidate|suspect)\b", r"best \1", text)
+    text = re.sub(r",\s*likely\b", ", probably", text)
     # "Dr. Chen's sample case - in the bottom rooms": a spaced dash as a colon (an aside
     # before it that names no place ends there)
     text = re.sub(r"\s[-\u2013\u2014]+\s", " : ", text)
@@ -92,7 +96,8 @@ def _colons(words: list[str]) -> list[str]:
             del out[start + 1 :]  # "left: the bottom rooms" (a status list: what is left)
             out.append(".")
             continue
-        if head and _kind(head[-1]) == "N:":
+        symbols = _lex(head)  # ("searched so far:": "so far" says no depth)
+        if symbols and symbols[-1][:2] == "N:":
             # "checked: the corridor, the top rooms": what it lists is searched (its commas
             # an "and"); the label's other words are an aside ("Status - checked: ...")
             keep = [w for w in head if _kind(w) == "N:"]
@@ -100,7 +105,7 @@ def _colons(words: list[str]) -> list[str]:
             out[start + 1 :] = [*rest, ".", *keep] if rest else keep
             labels.append(len(out))
             continue
-        said = any(_kind(x) in ("S:", "D:", "T:", "L:") for x in head)
+        said = any(x[:2] in ("S:", "D:", "T:", "L:") for x in symbols)
         if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
             out.append(".")
     for k in labels:
