@@ -910,6 +910,40 @@ def test_searched_wordings_from_a_held_out_audit(text: str, means: tuple[float, 
     assert_part_means(text, means)
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # lists' own headings, closing ranks, orders said as "when you're done with"
+        ("Plan A: the north offices. Plan B: the hallway.", (1.0, 0.0, 0.5)),
+        ("Order of search: corridor, bottom rooms, top rooms.", (0.25, 0.5, 1.0)),
+        ("If I had to bet: the north rooms. Outside chance: the hall.", (1.0, 0.0, 0.5)),
+        ("Search the lower offices, and if time allows the upper offices", (0.5, 1.0, 0.0)),
+        ("Start in the north offices; the south offices come second.", (1.0, 0.5, 0.0)),
+        ("When you're done with the top rooms, do the bottom rooms.", (1.0, 0.5, 0.0)),
+        ("The bottom rooms are a better bet than the top rooms.", (0.5, 1.0, 0.0)),
+        # corrections, answers, "no way", "done"
+        ("north rooms, my mistake, south rooms", (0.0, 1.0, 0.0)),
+        ("Is it in the corridor? No. The top rooms? Also no. So bottom rooms.", (0, 1, 0)),
+        ("Theres no way its in the corridor, check the rooms", (1.0, 1.0, 0.0)),
+        ("Top rooms: done. Corridor: done.", (0.0, 1.0, 0.0)),
+        ("Why not check the upper offices?", (1.0, 0.0, 0.0)),
+    ],
+)
+def test_rankings_and_rulings_from_a_held_out_audit(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_near_before_a_side_and_a_type_opening_a_place_is_the_near_ones() -> None:
+    g = grounded("Deep top rooms or near bottom rooms.")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 0.0
+    # ... an ellipsis is a comma, and a condition opened by "should" reads its emptiness
+    g = grounded("top rooms... the ones near the middle... I think")
+    assert mean_in(g.weights, slice(17, 26), slice(2, 11)) == 0.0
+    g = grounded("Should the north rooms turn out empty, look deep in the corridor.")
+    assert mean_in(g.weights, *TOP_ROOMS) == 1.0
+
+
 def test_likely_after_a_comma_hedges_the_ones_it_narrows_to() -> None:
     g = grounded("south offices, likely the ones near the entrance")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0

@@ -21,6 +21,7 @@ from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
 __all__ = [
+    "adjective_near",
     "but_only",
     "clause_breaks",
     "comparatives",
@@ -292,4 +293,28 @@ def _sides_in_sentence(words: list[str]) -> list[str]:
     out: list[str] = []
     for side in sides:
         out += [*(["or"] if out else []), side, *place]
+    return out
+
+
+_ITEM_STARTS = frozenset(["", "or", "and", ",", ".", ";", "then", "either", "not"])
+
+
+def adjective_near(words: list[str]) -> list[str]:
+    """ "Deep top rooms or near bottom rooms": "near" that opens a place before a side and a
+    region type is the near ones ("the near bottom rooms"), not "near the bottom rooms"
+    (the corridor next to them); "the corridor near bottom rooms" keeps the preposition."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        prev = words[k - 1] if k else ""
+        nxt = words[k + 1 : k + 3]
+        if (
+            w == "near"
+            and prev in _ITEM_STARTS
+            and len(nxt) == 2
+            and _kind(nxt[0]) == "S:"
+            and _kind(nxt[1]) == "T:"
+        ):
+            out += ["the", "near"]
+            continue
+        out.append(w)
     return out

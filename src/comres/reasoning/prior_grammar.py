@@ -501,6 +501,7 @@ def _words(text: str) -> list[str]:
         _clauses.start_with,
         _clauses.but_only,
         _clauses.trailing_sides,
+        _clauses.adjective_near,
     ):
         words = before(words)
     words = order_words(_clauses.same_too(words))

@@ -91,6 +91,7 @@ for _side, _words in (
 ):
     _add((f"E:{_side}",), _combos("|far|very|extreme", _words, "end"))
 _add(("D:mid",), "middle|center|centre|central|mid|halfway|half way|midway|midpoint")
+_add(("D:mid",), "halfway mark|the halfway mark|halfway point|half way point|midway point")
 _add(("D:mid",), "neither end|neither of the ends|at neither end|not at either end")
 # "from the entrance to the far end": every depth, so no depth term
 _add(
@@ -175,7 +176,8 @@ _add(
     "looked in|looked there|is clear|are clear|is empty|are empty|was empty|were empty|"
     "has been searched|have been searched|been searched|been checked|been through|"
     "gone through|already been through|already gone through|been over|gone over|swept|"
-    "been swept|was swept|were swept|looked through|already looked through",
+    "been swept|was swept|were swept|looked through|already looked through|done|is done|"
+    "are done|finished|completed",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -213,7 +215,12 @@ _add(
     "and lastly|only then|move on to|and move on to|moving on to|move to|and move to",
 )
 # "the bottom rooms are more likely than the top rooms": the first, then the second
-_add(("C:then",), "more likely than|likelier than|more probable than|rather than")
+_add(
+    ("C:then",),
+    "more likely than|likelier than|more probable than|rather than|a better bet than|"
+    "better bet than|a safer bet than|if time allows|if time permits|time permitting|"
+    "if there is time|if you have time",
+)
 # "check the bottom rooms. if not there, try the top rooms": a second place to look
 _add(("C:then",), _combos("if", "|it|it is|that", "not", "there|found|found there|in there"))
 _add(("C:then",), "if not ,|if not then|or if not|or if not ,|, if not ,")
@@ -241,7 +248,7 @@ _add(
     "leaning towards|leaning toward|lean towards|lean toward|top pick|top choice|top candidate|"
     "first choice|first guess|my first guess",
 )
-_add(("M:less",), "a long shot|long shot|an outside bet")
+_add(("M:less",), "a long shot|long shot|an outside bet|outside chance|an outside chance")
 # "high probability: the bottom rooms. low probability: the corridor."
 _add(("M:likely",), "high probability|high priority|top priority|high chance|highest priority")
 _add(("M:less",), "low probability|low priority|lower priority|low chance|lowest priority")
@@ -280,7 +287,7 @@ _add((), "last time|this time|next time|the last time|every time|each time")
 # room" is where it is)
 _add(
     ("N:not",),
-    "out of the question|out of bounds|off limits|impossible|not possible|ruled out|"
+    "out of the question|out of bounds|off limits|impossible|not possible|ruled out|no way|"
     "is locked|are locked|was locked|were locked",
 )
 _add((), "locked in|locked up in|locked away in|is locked in|are locked in|was locked in")
@@ -289,7 +296,9 @@ _add(
     (),
     "both equally likely|equally likely|no preference|either is fine|either way|50 50|"
     "fifty fifty|same chance|same odds|hey|hi|hello|hiya|thanks|thank you|cheers|guys|folks|"
-    "everyone|team|ok|okay|good morning|anyway|anyhow|regardless",
+    "everyone|team|ok|okay|good morning|anyway|anyhow|regardless|way|both|twice|"
+    "what about|how about|why not|why do not you|why do not we|if i had to bet|"
+    "if i had to guess|if you ask me|my money is on|put my money on|i would put my money on",
 )
 # "nothing in the top rooms so far": until now, not the far end; "my top guess" no side
 _add((), "so far|thus far|up to now|until now|as of now|for now|as yet|so far so good")

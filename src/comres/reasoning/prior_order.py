@@ -271,7 +271,7 @@ def _empty_conditions(words: list[str]) -> list[str]:
         opens = not out or out[-1] in _CLAUSE_ENDS
         if opens and words[k : k + 2] == ["in", "case"]:
             words = [*words[:k], "if", *words[k + 2 :]]  # (read on as an "if")
-        if opens and words[k] == "if":
+        if opens and words[k] in ("if", "should"):  # ("should the top rooms turn out empty")
             stop = next(
                 (j for j in range(k + 1, len(words)) if words[j] in (",", ".", ";", "then")),
                 len(words),

@@ -46,6 +46,9 @@ _RETRACTIONS = (
     ("ignore", "that"),
     ("or", "rather"),  # "the top rooms, or rather the bottom rooms"
     ("i", "mean"),  # "near the entrance, sorry, I mean the far end"
+    ("my", "mistake"),
+    ("my", "bad"),
+    ("oops",),
 )
 
 

@@ -29,12 +29,27 @@ def tokens(text: str) -> list[str]:
     text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
     text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
     # "Is it in the top rooms? No. ...": the answer is the question's "not"
-    text = re.sub(r"\?+\s*(no|nope)\s*(?=[.,;!]|$)", r" \1", text)  # (not "? No idea.")
+    text = re.sub(r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1", text)  # (not "No idea")
+    text = re.sub(r"\.{2,}|\u2026", " , ", text)  # "top rooms... the ones near the middle"
     text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
     # "my top guess" is no side; "south offices, likely the near ones" is a hedge, as
     # "probably" (a bare "likely" elsewhere is a filler: the paper's "is likely located")
     text = re.sub(r"\btop (guess|bet|pick|choice|candidate|suspect)\b", r"best \1", text)
     text = re.sub(r",\s*likely\b", ", probably", text)
+    # "when you're done with the top rooms, do the bottom rooms": after checking them
+    text = re.sub(
+        r"\b(?:when|once|after)\s+(?:you|we)?\s*(?:'re|'ve|are|have)?\s*(?:done|finished)"
+        r"\s+(?:with\s+)?",
+        "after ",
+        text,
+    )
+    # "Plan A: ...", "Order of search: ...": a list's own heading
+    text = re.sub(r"\bplan ([abc])\s*:", lambda m: f"option {'abc'.index(m.group(1)) + 1}:", text)
+    text = re.sub(
+        r"\b(?:order of search|search order|order of priority|priority order)\b", "in order", text
+    )
+    # "the south offices come second": a closing "next"
+    text = re.sub(r"\bcomes? (?:second|next|after that|later)\b", "next", text)
     # "Dr. Chen's sample case - in the bottom rooms": a spaced dash as a colon (an aside
     # before it that names no place ends there)
     text = re.sub(r"\s[-\u2013\u2014]+\s", " : ", text)
