@@ -933,6 +933,48 @@ def test_rankings_and_rulings_from_a_held_out_audit(text: str, means: tuple[floa
     assert_part_means(text, means)
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        ("The north offices can be excluded.", (0.0, 1.0, 1.0)),  # (no typo of "exclude")
+        ("Robots, stay out of the south rooms and search the north ones.", (1.0, 0.0, 0.0)),
+        ("Should nothing turn up in the north offices, the south offices are next.", (1, 0.5, 0)),
+        ("Priority: the top rooms. Secondary: the rest of the rooms.", (1.0, 0.5, 0.0)),
+        ("Top rooms? Bottom rooms? I'd go with bottom.", (0.5, 1.0, 0.0)),
+        ("near the entrance, in the corridor or the rooms", (0.35, 0.35, 0.33)),
+    ],
+)
+def test_wordings_from_an_eighth_audit(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+@pytest.mark.parametrize(
+    ("text", "searched"),
+    [
+        ("I went through the rooms at the far end already", True),
+        ("the dog went through the corridor into the top rooms", False),
+    ],
+)
+def test_went_through_is_searched_only_when_said_of_a_searcher(text: str, searched: bool) -> None:
+    assert any(r.excluded for r in grounded(text).regions) == searched
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "In the corridor, likely toward the entrance.",
+        "Top rooms, especially those close to the entrance.",
+        "the top rooms, perhaps the ones near the entrance",
+    ],
+)
+def test_a_hedged_locator_narrows_ranked_above_the_rest(text: str) -> None:
+    g = grounded(text)
+    near, far = slice(0, 12), slice(62, 80)
+    rows = slice(28, 32) if "corridor" in text else slice(17, 26)
+    assert mean_in(g.weights, rows, near) == pytest.approx(1.0)
+    assert mean_in(g.weights, rows, far) == pytest.approx(0.5)
+
+
 def test_near_before_a_side_and_a_type_opening_a_place_is_the_near_ones() -> None:
     g = grounded("Deep top rooms or near bottom rooms.")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0

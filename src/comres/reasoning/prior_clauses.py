@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
@@ -55,13 +54,8 @@ def _opens_clause(words: list[str], k: int) -> bool:
 
 
 def _rules_out(words: list[str]) -> bool:
-    """Whether ``words`` hold a word that rules out (a single word or a phrase of two)."""
-    pairs = zip(words, [*words[1:], ""][: len(words)], strict=True)  # (none for no words)
-    return any(
-        (_PHRASES.get((a,)) or ("",))[0] in _NEGATIONS
-        or (_PHRASES.get((a, b)) or ("",))[0] in _NEGATIONS
-        for a, b in pairs
-    )
+    """Whether ``words`` hold a word or phrase that rules out ("avoid", "stay out of")."""
+    return any(x in _NEGATIONS for x in _lex(words))
 
 
 def clause_breaks(words: list[str]) -> list[str]:
@@ -73,6 +67,16 @@ def clause_breaks(words: list[str]) -> list[str]:
     for k, w in enumerate(words):
         if w in (".", ";"):
             start = len(out) + 1
+        elif (
+            w in ("it", "its")
+            and out[start:]
+            and _kind(out[-1]) in ("S:", "T:", "D:", "L:")
+            and _rules_out(out[start:])
+        ):
+            # "not in the rooms it's in the corridor": a new clause with no comma
+            out += [".", w]
+            start = len(out) - 1
+            continue
         elif w in ("and", ",") and _opens_clause(words, k + 1) and _rules_out(out[start:]):
             if w == "and" and out and out[-1] == ",":
                 out.pop()  # ", and check ..."

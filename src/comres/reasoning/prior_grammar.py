@@ -58,6 +58,8 @@ def _strip_verb_subject(words: list[str]) -> list[str]:
     )  # ("it turned up deep in the corridor": the depth opens the place)
     if p is None or not any(_is_verb(words, k) for k in range(p)):
         return words
+    if any(_PHRASES.get(tuple(words[p - 1 : p + n])) == ("N:done",) for n in (1, 2)):
+        return words  # ("I went through the far rooms": "went through" is searched)
     # ("Sarah left her bag in ...": the verb "left", not the side)
     head = _lex([w for k, w in enumerate(words[:p]) if not (w == "left" and _is_verb(words, k))])
     # ("the janitor found it and put it in ...": one subject, two verbs)
@@ -333,6 +335,24 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     # "away from the entrance, in the top or the bottom rooms": every alternative's too
     while len(groups[0]) > 1 and groups[0][0].negated:
         head.append(groups[0].pop(0))
+    # "near the entrance, in the corridor or the rooms": a depth alone before a list of
+    # region types is every alternative's (it had been an alternative of its own)
+    first = groups[0][0]
+    if (
+        len(groups) > 2
+        and len(set(ranks)) == 1  # (not "near the entrance, then ...": that is an order)
+        and len(groups[0]) == 1
+        and not first.negated
+        and first.symbols
+        and all(x[:2] in ("D:", "L:", "P:") for x in first.symbols)
+        and all(
+            any(x.startswith("T:") for it in g for x in it.symbols)
+            and not any(x[:2] in ("D:", "L:") for it in g for x in it.symbols)
+            for g in groups[1:]
+        )
+    ):
+        head.append(groups.pop(0)[0])
+        ranks = _rank.dense_ranks(ranks[1:])
     _share_frame(groups)
     return [head + g + tail for g in groups], _rank.dense_ranks(ranks)
 

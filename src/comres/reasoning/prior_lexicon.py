@@ -249,6 +249,7 @@ _add(
     "first choice|first guess|my first guess",
 )
 _add(("M:less",), "a long shot|long shot|an outside bet|outside chance|an outside chance")
+_add(("M:likely",), "go with|would go with|go for|would go for|i would go with|i would go for")
 # "high probability: the bottom rooms. low probability: the corridor."
 _add(("M:likely",), "high probability|high priority|top priority|high chance|highest priority")
 _add(("M:less",), "low probability|low priority|lower priority|low chance|lowest priority")
@@ -288,6 +289,7 @@ _add((), "last time|this time|next time|the last time|every time|each time")
 _add(
     ("N:not",),
     "out of the question|out of bounds|off limits|impossible|not possible|ruled out|no way|"
+    "excluded|can be excluded|is excluded|are excluded|can be ruled out|can be skipped|"
     "is locked|are locked|was locked|were locked",
 )
 _add((), "locked in|locked up in|locked away in|is locked in|are locked in|was locked in")

@@ -9,7 +9,7 @@ hedged depth. :mod:`comres.reasoning.prior` turns the ranks into weights (``RANK
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -165,12 +165,17 @@ def refine_hedged(alts: list[Alt]) -> list[Alt]:
         if (
             alt.opener == "C:maybe"
             and typed
-            and not any(x.startswith("T:") for x in syms)
+            # ("the bottom rooms, perhaps the ones near the end": "ones" are those rooms;
+            # "..., maybe the upper ones" names rooms of its own)
+            and not any(x.startswith("T:") and x != "T:ones" for x in syms)
+            and not ("T:ones" in syms and any(x.startswith("S:") for x in syms))
             and not any(it.negated for it in alt.items)
         ):
+            own = [
+                replace(it, symbols=[x for x in it.symbols if x != "T:ones"]) for it in alt.items
+            ]
             out += [
-                Alt(items=a.items + alt.items, seq=alt.seq, level=a.level + 1, said=True)
-                for a in typed
+                Alt(items=a.items + own, seq=alt.seq, level=a.level + 1, said=True) for a in typed
             ]
             run_start = len(out)
             continue

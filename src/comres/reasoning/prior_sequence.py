@@ -353,7 +353,9 @@ def _emphasis(sentence: list[str]) -> list[str] | None:
             continue
         end = next((j for j in range(k + n, len(sentence)) if sentence[j] in _SEPARATORS), None)
         clause = sentence[k + n : len(sentence) if end is None else end]
-        if any(_kind(x) == "T:" for x in clause) or not any(_is_place(x) for x in clause):
+        # ("the top rooms, especially those close to the entrance": the entrance a place)
+        places = any(_is_place(x) or _kind(x) == "L:" for x in clause)
+        if any(_kind(x) == "T:" for x in clause) or not places:
             continue
         if not any(_kind(x) == "T:" for x in sentence[:k]):
             continue

@@ -33,11 +33,12 @@ _SHORT = {
 }  # fmt: skip
 _PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS
-#: single words a typo may be read as: fillers and likelihood or negation words
+#: single words a typo may be read as: fillers and likelihood words (a "not" is never guessed:
+#: where it stands says what it rules out, "excluded" is no "exclude")
 _TARGETS = tuple(
     sorted(
         {w for w in _FILLERS if (_PHRASES.get((w,)) or ("",))[0][:2] not in _PLACE}
-        | {k[0] for k, v in _PHRASES.items() if len(k) == 1 and v and v[0][:2] in ("M:", "N:")}
+        | {k[0] for k, v in _PHRASES.items() if len(k) == 1 and v and v[0][:2] == "M:"}
     )
 )
 _PLACE_WORDS = tuple(

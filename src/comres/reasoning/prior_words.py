@@ -43,6 +43,25 @@ def tokens(text: str) -> list[str]:
         "after ",
         text,
     )
+    # "should nothing turn up in X, ...": "if there is nothing in X" (a condition)
+    text = re.sub(
+        r"\b(?:if|should)\s+nothing\s+(?:turns?|shows?)\s+up\s+in\b", "if there is nothing in", text
+    )
+    # "I went through the far rooms": searched ("the dog went through the corridor" passed it)
+    text = re.sub(
+        r"\b(i|we|they|you|someone|somebody)\s+(?:already\s+)?(?:went|walked)\s+through\b",
+        r"\1 searched",
+        text,
+    )
+    # "Top rooms? Bottom rooms? I'd go with bottom.": the bottom ones
+    text = re.sub(
+        r"\b(go (?:with|for)|bet on) (?:the )?(top|bottom|upper|lower|north|south|left|right)"
+        r"(?=\s*(?:[.,;!?]|$))",
+        r"\1 the \2 ones",
+        text,
+    )
+    text = re.sub(r"\bsecondary\s*:", "second:", text)  # "Priority: ... Secondary: ..."
+    text = re.sub(r"\b(?:the )?rest of\b", " ", text)  # "the rest of the top rooms"
     # "Plan A: ...", "Order of search: ...": a list's own heading
     text = re.sub(r"\bplan ([abc])\s*:", lambda m: f"option {'abc'.index(m.group(1)) + 1}:", text)
     text = re.sub(
