@@ -949,6 +949,19 @@ def test_wordings_from_an_eighth_audit(text: str, means: tuple[float, ...]) -> N
 
 
 @pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        ("If the bottom rooms are clear, move to the top rooms.", (0.5, 1.0, 0.0)),
+        ("Go for the bottom rooms first and leave the top rooms for last.", (0.5, 1.0, 0.0)),
+        ("Best guess: the north offices. Fallback: the corridor.", (1.0, 0.0, 0.5)),
+        ("the top row of rooms", (1.0, 0.0, 0.0)),
+    ],
+)
+def test_orders_and_rows_from_an_eighth_audit(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+@pytest.mark.parametrize(
     ("text", "searched"),
     [
         ("I went through the rooms at the far end already", True),

@@ -298,7 +298,9 @@ def _empty_places(words: list[str]) -> list[str] | None:
             parts[-1].append(w)
     said: list[str] = []
     for n, part in enumerate(parts):
-        empty = next((j for j, w in enumerate(part) if w in ("empty", "nothing")), None)
+        empty = next(
+            (j for j, w in enumerate(part) if w in ("empty", "nothing", "clear", "cleared")), None
+        )  # ("if the bottom rooms are clear, ...": searched and found empty)
         subject = part if empty is None else part[:empty]
         if (
             (empty is None and n == len(parts) - 1)  # the last part says "empty"

@@ -60,7 +60,13 @@ def tokens(text: str) -> list[str]:
         r"\1 the \2 ones",
         text,
     )
-    text = re.sub(r"\bsecondary\s*:", "second:", text)  # "Priority: ... Secondary: ..."
+    text = re.sub(r"\bsecondary\s*:", "second:", text)
+    # "leave the top rooms for last", "Fallback: the corridor": the next place to look
+    text = re.sub(r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1", text)
+    text = re.sub(r"\b(?:fallback|back-up|backup|plan b)\s*:", " then ", text)
+    text = re.sub(
+        r"\brows? of (rooms|offices)\b", r"\1", text
+    )  # "the top row of rooms"  # "Priority: ... Secondary: ..."
     text = re.sub(r"\b(?:the )?rest of\b", " ", text)  # "the rest of the top rooms"
     # "Plan A: ...", "Order of search: ...": a list's own heading
     text = re.sub(r"\bplan ([abc])\s*:", lambda m: f"option {'abc'.index(m.group(1)) + 1}:", text)
