@@ -962,6 +962,41 @@ def test_orders_and_rows_from_an_eighth_audit(text: str, means: tuple[float, ...
 
 
 @pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # reports, instructions and an experiment's config around the place
+        ("So the guy at reception said it's in one of the offices below the corridor.", (0, 1, 0)),
+        ("Focus your search on the lower rooms.", (0.0, 1.0, 0.0)),
+        ("Might be worth looking in the top rooms", (1.0, 0.0, 0.0)),
+        ("Make sure to check the corridor", (0.0, 0.0, 1.0)),
+        ("prior = top rooms", (1.0, 0.0, 0.0)),
+        ("For the baseline, use a prior over the whole corridor.", (0.0, 0.0, 1.0)),
+        ("Per Dr. Okafor's notes, the sample was stored in a south office.", (0.0, 1.0, 0.0)),
+        ("um it's uh in the bottom rooms yeah", (0.0, 1.0, 0.0)),
+        ("I'm fairly confident it's in the bottom rooms", (0.0, 1.0, 0.0)),
+        # searched, or not there
+        ("The south rooms are out.", (1.0, 0.0, 1.0)),
+        ("Sam did the south offices this morning.", (1.0, 0.0, 1.0)),
+        ("Clear the corridor, then the top rooms.", (0.5, 0.0, 1.0)),
+        ("the top rooms are out of the question", (0.0, 1.0, 1.0)),
+        ("The bottom rooms seem more promising than the corridor.", (0.0, 1.0, 0.5)),
+    ],
+)
+def test_reports_and_instructions_around_the_place(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_a_later_bare_depth_is_the_depth_of_the_place_before_it() -> None:
+    g = grounded("Start with the bottom rooms near the entrance and then work your way deeper.")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == pytest.approx(0.5)
+    assert mean_in(g.weights, *TOP_ROOMS) == 0.0
+    # ... and verbs said of robots stay verbs of no subject ("parked at the entrance")
+    g = grounded("the robots are parked at the entrance; it's in the bottom rooms")
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
+
+
+@pytest.mark.parametrize(
     ("text", "searched"),
     [
         ("I went through the rooms at the far end already", True),

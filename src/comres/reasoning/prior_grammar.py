@@ -35,6 +35,7 @@ _SUBJECT_VERBS = frozenset(
     | {"stashed", "forgot", "lying", "fell", "crawled", "flew", "escaped", "left", "lay", "lies"}
     | {"hide", "turned", "mounted", "installed", "found", "dumped", "tossed", "thrown", "threw"}
     | {"slid", "misplaced", "forgotten", "abandoned", "dropped", "moved", "rolled", "carried"}
+    | {"landed", "crashed"}
 )
 _HEDGE_WORDS = frozenset(["probably", "most", "likely", "maybe", "possibly", "perhaps", "also"])
 _INTO = _PREPOSITIONS | {"into", "under", "within", "down", "toward", "towards", "through"}
@@ -80,7 +81,27 @@ def _strip_subject(words: list[str]) -> list[str]:
     comma = words.index(",") if "," in words else 0
     if comma and not _lex(words[:comma]):
         words = words[comma + 1 :]
+    words = _strip_report(words)
     return _strip_verb_subject(_strip_anchor_subject(_strip_done_subject(words)))
+
+
+_REPORTS = frozenset(
+    {"said", "says", "thinks", "mentioned", "reckons", "claims", "swears", "believes"}
+    | {"suspects", "told", "tells", "reported", "noted", "wrote", "insists"}
+)
+
+
+def _strip_report(words: list[str]) -> list[str]:
+    """ "The guy at reception said it's in ...", "Per Dr. Okafor's notes, ...": who said it
+    goes (words that name no place before a reporting verb, or a leading "per" / "according
+    to" up to its comma)."""
+    if (words[:1] == ["per"] or words[:2] == ["according", "to"]) and "," in words:
+        return words[words.index(",") + 1 :]
+    k = next((i for i, w in enumerate(words) if w in _REPORTS), None)
+    if k and not any(x[:2] in _rank.PLACE_KINDS or x[:2] == "N:" for x in _lex(words[:k])):
+        rest = words[k + 1 :]
+        return rest[1:] if rest[:1] in (["me"], ["us"], ["that"]) else rest
+    return words
 
 
 def _strip_done_subject(words: list[str]) -> list[str]:
@@ -544,7 +565,24 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     if groups:
         _resolve_ones(groups)
         _resolve_there(groups)
+        _later_depth(groups, ranks)
     return groups, ranks
+
+
+def _later_depth(groups: list[list[Item]], ranks: list[int]) -> None:
+    """ "The bottom rooms near the entrance, then work your way deeper": a later alternative
+    that is a bare depth is the depth of the place before it (its side and region type;
+    in place). It had been that depth on every side."""
+    for i in range(1, len(groups)):
+        syms = [x for it in groups[i] for x in it.symbols]
+        if ranks[i] <= ranks[i - 1] or any(x[:2] in ("S:", "T:", "L:") for x in syms):
+            continue
+        if not any(x.startswith("D:") for x in syms) or any(it.negated for it in groups[i]):
+            continue
+        before = next((it for it in groups[i - 1] if not it.negated and _spatial(it.symbols)), None)
+        if before is not None and any(x.startswith("T:") for x in before.symbols):
+            frame = [x for x in before.symbols if x[:2] in ("S:", "T:")]
+            groups[i][0].symbols = frame + groups[i][0].symbols
 
 
 def _resolve_there(groups: list[list[Item]]) -> None:

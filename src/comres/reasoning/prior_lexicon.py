@@ -177,7 +177,7 @@ _add(
     "has been searched|have been searched|been searched|been checked|been through|"
     "gone through|already been through|already gone through|been over|gone over|swept|"
     "been swept|was swept|were swept|looked through|already looked through|done|is done|"
-    "are done|finished|completed",
+    "are done|finished|completed|already looked|looked",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -219,6 +219,7 @@ _add(
     ("C:then",),
     "more likely than|likelier than|more probable than|rather than|a better bet than|"
     "better bet than|a safer bet than|if time allows|if time permits|time permitting|"
+    "more promising than|seem more promising than|seems more promising than|"
     "if there is time|if you have time",
 )
 # "check the bottom rooms. if not there, try the top rooms": a second place to look
@@ -250,6 +251,7 @@ _add(
 )
 _add(("M:less",), "a long shot|long shot|an outside bet|outside chance|an outside chance")
 _add(("M:likely",), "go with|would go with|go for|would go for|i would go with|i would go for")
+_add(("M:likely",), "my hunch is|hunch|my gut says|gut feeling|my gut feeling is")
 # "high probability: the bottom rooms. low probability: the corridor."
 _add(("M:likely",), "high probability|high priority|top priority|high chance|highest priority")
 _add(("M:less",), "low probability|low priority|lower priority|low chance|lowest priority")
@@ -290,6 +292,7 @@ _add(
     ("N:not",),
     "out of the question|out of bounds|off limits|impossible|not possible|ruled out|no way|"
     "excluded|can be excluded|is excluded|are excluded|can be ruled out|can be skipped|"
+    "are out|is out|are out of the question|is out of the question|"
     "is locked|are locked|was locked|were locked",
 )
 _add((), "locked in|locked up in|locked away in|is locked in|are locked in|was locked in")
@@ -300,7 +303,18 @@ _add(
     "fifty fifty|same chance|same odds|hey|hi|hello|hiya|thanks|thank you|cheers|guys|folks|"
     "everyone|team|ok|okay|good morning|anyway|anyhow|regardless|way|both|twice|"
     "what about|how about|why not|why do not you|why do not we|if i had to bet|"
-    "if i had to guess|if you ask me|my money is on|put my money on|i would put my money on",
+    "if i had to guess|if you ask me|my money is on|put my money on|i would put my money on|"
+    # instructions and reports around the place: "focus your search on", "the guy at
+    # reception said", "might be worth looking in", "make sure to check"
+    "um|umm|uh|uhh|er|erm|yeah|yep|your|every|worth|worth looking|worth a look|"
+    "worth checking|make sure to|make sure you|be sure to|have you tried|did you try|"
+    "did anyone check|has anyone checked|send everyone to|send the robots to|send them to|"
+    "stay in|coming from|is coming from|work your way|fairly confident|pretty confident|"
+    "quite confident|confident|says|said|thinks|mentioned|reckons|claims|swears|told me|"
+    "tells me|according to|midday|noon|midnight|lunchtime|possible locations|possible spots|"
+    "candidate locations|likely spots|likely locations|guessing|absolutely|he|she|him|"
+    "here|last night|who was here|who was here last night|roughly|approximately|concentrate|"
+    "concentrate on|heads up|just a heads up",
 )
 # "nothing in the top rooms so far": until now, not the far end; "my top guess" no side
 _add((), "so far|thus far|up to now|until now|as of now|for now|as yet|so far so good")

@@ -47,6 +47,8 @@ _RETRACTIONS = (
     ("or", "rather"),  # "the top rooms, or rather the bottom rooms"
     ("i", "mean"),  # "near the entrance, sorry, I mean the far end"
     ("my", "mistake"),
+    ("no", ",", "sorry"),
+    ("no", "sorry"),
     ("my", "bad"),
     ("oops",),
 )

@@ -29,7 +29,8 @@ _SHORT = {
     "wouldnt": "would not", "wont": "will not", "theres": "there is",
     "mayb": "maybe", "mabye": "maybe", "maby": "maybe", "thx": "thanks", "shure": "sure",
     "mybe": "maybe", "prety": "pretty", "chek": "check", "chekc": "check", "serach": "search",
-    "proly": "probably", "likly": "likely", "lkely": "likely",
+    "proly": "probably", "frist": "first", "teh": "the", "hte": "the", "adn": "and",
+    "likly": "likely", "lkely": "likely",
 }  # fmt: skip
 _PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS

@@ -61,6 +61,19 @@ def tokens(text: str) -> list[str]:
         text,
     )
     text = re.sub(r"\bsecondary\s*:", "second:", text)
+    text = re.sub(r"\b(dr|mr|mrs|ms|prof|st)\.", r"\1", text)  # "Dr. Okafor": no sentence end
+    # an experiment's config around the place: "prior = top rooms", "set the prior to ..."
+    text = re.sub(
+        r"\b(?:(?:set|use)\s+)?(?:the\s+|a\s+)?prior(?:\s+text)?\s*(?:=|:|is|to|over)\s*",
+        " ",
+        text,
+    )
+    text = re.sub(r"\buniform over\b", " ", text)
+    text = re.sub(r"(^|[.;!?]\s*)clear\b", r"\1check", text)  # "Clear the corridor, then ..."
+    text = re.sub(r"\bdid (the|all the|both)\b", r"searched \1", text)  # "Sam did the offices"
+    text = re.sub(
+        r"\b(middle|center|centre|north|south|east|west|deep|far|near|central)-?ish\b", r"\1", text
+    )
     # "leave the top rooms for last", "Fallback: the corridor": the next place to look
     text = re.sub(r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1", text)
     text = re.sub(r"\b(?:fallback|back-up|backup|plan b)\s*:", " then ", text)
@@ -126,7 +139,7 @@ def _colons(words: list[str]) -> list[str]:
     list's own words ("in order:", "second guess:") it goes."""
     out: list[str] = []
     labels: list[int] = []  # where a "searched" label's list starts
-    for w in words:
+    for k, w in enumerate(words):
         if w != ":":
             out.append(w)
             continue
@@ -148,6 +161,10 @@ def _colons(words: list[str]) -> list[str]:
         said = any(x[:2] in ("S:", "D:", "T:", "L:") for x in symbols)
         if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
             out.append(".")
+        elif said and _kind(words[k + 1] if k + 1 < len(words) else "") != "N:":
+            # "the south offices - my hunch is the ones at the back": a comma ("Top rooms:
+            # done." keeps its "done" with the place)
+            out.append(",")
     for k in labels:
         end = next((i for i in range(k, len(out)) if out[i] in (".", ";")), len(out))
         out[k:end] = ["and" if w == "," else w for w in out[k:end]]
