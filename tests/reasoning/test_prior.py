@@ -986,6 +986,14 @@ def test_reports_and_instructions_around_the_place(text: str, means: tuple[float
     assert_part_means(text, means)
 
 
+def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> None:
+    listed = grounded("Possible spots: deep corridor, deep bottom rooms.")
+    assert mean_in(listed.weights, slice(28, 32), slice(62, 80)) == 1.0
+    assert mean_in(listed.weights, slice(34, 43), slice(62, 70)) == 1.0
+    paper = grounded(PAPER)  # "deep in the corridor and within the bottom rooms": the rooms
+    assert mean_in(paper.weights, slice(28, 32), slice(62, 80)) == 0.0
+
+
 def test_a_later_bare_depth_is_the_depth_of_the_place_before_it() -> None:
     g = grounded("Start with the bottom rooms near the entrance and then work your way deeper.")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0

@@ -7,6 +7,7 @@ asides and colons read (:mod:`comres.reasoning.prior_grammar` parses what comes 
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
@@ -28,69 +29,8 @@ def tokens(text: str) -> list[str]:
     text = re.sub(r"\b(\d{1,2})(?:\)|:|\s*[-\u2013](?=\s))", r"\1 .", text)
     text = re.sub(r"(?:\(|\b)([a-d])\)", r" \1 .", text)  # "(a) the bottom rooms, (b) ..."
     text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
-    # "Is it in the top rooms? No. ...": the answer is the question's "not"
-    text = re.sub(r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1", text)  # (not "No idea")
-    text = re.sub(r"\.{2,}|\u2026", " , ", text)  # "top rooms... the ones near the middle"
-    text = re.sub(r"[!?]+", " . ", text)  # "The cat got out again!! She ...": sentence ends
-    # "my top guess" is no side; "south offices, likely the near ones" is a hedge, as
-    # "probably" (a bare "likely" elsewhere is a filler: the paper's "is likely located")
-    text = re.sub(r"\btop (guess|bet|pick|choice|candidate|suspect)\b", r"best \1", text)
-    text = re.sub(r",\s*likely\b", ", probably", text)
-    # "when you're done with the top rooms, do the bottom rooms": after checking them
-    text = re.sub(
-        r"\b(?:when|once|after)\s+(?:you|we)?\s*(?:'re|'ve|are|have)?\s*(?:done|finished)"
-        r"\s+(?:with\s+)?",
-        "after ",
-        text,
-    )
-    # "should nothing turn up in X, ...": "if there is nothing in X" (a condition)
-    text = re.sub(
-        r"\b(?:if|should)\s+nothing\s+(?:turns?|shows?)\s+up\s+in\b", "if there is nothing in", text
-    )
-    # "I went through the far rooms": searched ("the dog went through the corridor" passed it)
-    text = re.sub(
-        r"\b(i|we|they|you|someone|somebody)\s+(?:already\s+)?(?:went|walked)\s+through\b",
-        r"\1 searched",
-        text,
-    )
-    # "Top rooms? Bottom rooms? I'd go with bottom.": the bottom ones
-    text = re.sub(
-        r"\b(go (?:with|for)|bet on) (?:the )?(top|bottom|upper|lower|north|south|left|right)"
-        r"(?=\s*(?:[.,;!?]|$))",
-        r"\1 the \2 ones",
-        text,
-    )
-    text = re.sub(r"\bsecondary\s*:", "second:", text)
-    text = re.sub(r"\b(dr|mr|mrs|ms|prof|st)\.", r"\1", text)  # "Dr. Okafor": no sentence end
-    # an experiment's config around the place: "prior = top rooms", "set the prior to ..."
-    text = re.sub(
-        r"\b(?:(?:set|use)\s+)?(?:the\s+|a\s+)?prior(?:\s+text)?\s*(?:=|:|is|to|over)\s*",
-        " ",
-        text,
-    )
-    text = re.sub(r"\buniform over\b", " ", text)
-    text = re.sub(r"(^|[.;!?]\s*)clear\b", r"\1check", text)  # "Clear the corridor, then ..."
-    text = re.sub(r"\bdid (the|all the|both)\b", r"searched \1", text)  # "Sam did the offices"
-    text = re.sub(
-        r"\b(middle|center|centre|north|south|east|west|deep|far|near|central)-?ish\b", r"\1", text
-    )
-    # "leave the top rooms for last", "Fallback: the corridor": the next place to look
-    text = re.sub(r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1", text)
-    text = re.sub(r"\b(?:fallback|back-up|backup|plan b)\s*:", " then ", text)
-    text = re.sub(
-        r"\brows? of (rooms|offices)\b", r"\1", text
-    )  # "the top row of rooms"  # "Priority: ... Secondary: ..."
-    text = re.sub(r"\b(?:the )?rest of\b", " ", text)  # "the rest of the top rooms"
-    # "Plan A: ...", "Order of search: ...": a list's own heading
-    text = re.sub(r"\bplan ([abc])\s*:", lambda m: f"option {'abc'.index(m.group(1)) + 1}:", text)
-    text = re.sub(
-        r"\b(?:order of search|search order|order of priority|priority order)\b", "in order", text
-    )
-    # "the south offices come second": a closing "next"
-    text = re.sub(r"\bcomes? (?:second|next|after that|later)\b", "next", text)
-    # "Dr. Chen's sample case - in the bottom rooms": a spaced dash as a colon (an aside
-    # before it that names no place ends there)
-    text = re.sub(r"\s[-\u2013\u2014]+\s", " : ", text)
+    for pattern, replacement in _REWRITES:
+        text = pattern.sub(replacement, text)
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
     cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
@@ -108,8 +48,66 @@ def tokens(text: str) -> list[str]:
     return _colons(out)
 
 
-#: words that end a list's own heading before a colon ("in order:", "second guess:", "high
-#: probability:", "priority two:"), where the colon goes rather than ending a sentence
+def _plan(match: re.Match[str]) -> str:
+    return f"option {'abc'.index(match.group(1)) + 1}:"
+
+
+_SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
+#: rewrites of the raw text, in order (each with what it reads)
+_REWRITES: list[tuple[re.Pattern[str], Any]] = [
+    (re.compile(p), r)
+    for p, r in [
+        # "Is it in the top rooms? No. ...": the answer is the question's "not" ("? No idea."
+        # is no answer)
+        (r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1"),
+        (r"\.{2,}|\u2026", " , "),  # "top rooms... the ones near the middle": a comma
+        (r"[!?]+", " . "),  # "The cat got out again!! She ...": the sentence ends
+        # "my top guess" is no side; "south offices, likely the near ones" is a hedge, as
+        # "probably" (a bare "likely" elsewhere is a filler: the paper's "is likely located")
+        (r"\btop (guess|bet|pick|choice|candidate|suspect)\b", r"best \1"),
+        (r",\s*likely\b", ", probably"),
+        # "when you're done with the top rooms, do the bottom rooms": after checking them
+        (
+            r"\b(?:when|once|after)\s+(?:you|we)?\s*(?:'re|'ve|are|have)?\s*(?:done|finished)"
+            r"\s+(?:with\s+)?",
+            "after ",
+        ),
+        # "should nothing turn up in X, ...": "if there is nothing in X" (a condition)
+        (r"\b(?:if|should)\s+nothing\s+(?:turns?|shows?)\s+up\s+in\b", "if there is nothing in"),
+        # "I went through the far rooms": searched ("the dog went through the corridor": passed)
+        (
+            r"\b(i|we|they|you|someone|somebody)\s+(?:already\s+)?(?:went|walked)\s+through\b",
+            r"\1 searched",
+        ),
+        # "Top rooms? Bottom rooms? I'd go with bottom.": the bottom ones
+        (rf"\b(go (?:with|for)|bet on) (?:the )?{_SIDE}(?=\s*(?:[.,;!?]|$))", r"\1 the \2 ones"),
+        (r"\bsecondary\s*:", "second:"),  # "Priority: ... Secondary: ..."
+        (r"\b(dr|mr|mrs|ms|prof|st)\.", r"\1"),  # "Dr. Okafor": no sentence end
+        # an experiment's config around the place: "prior = top rooms", "set the prior to"
+        (r"\b(?:(?:set|use)\s+)?(?:the\s+|a\s+)?prior(?:\s+text)?\s*(?:=|:|is|to|over)\s*", " "),
+        (r"\buniform over\b", " "),
+        (r"(^|[.;!?]\s*)clear\b", r"\1check"),  # "Clear the corridor, then ..."
+        (r"\bdid (the|all the|both)\b", r"searched \1"),  # "Sam did the south offices"
+        (r"\b(middle|center|centre|north|south|east|west|deep|far|near|central)-?ish\b", r"\1"),
+        # "leave the top rooms for last", "Fallback: the corridor": the next place to look
+        (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
+        (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
+        (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
+        (r"\b(?:the )?rest of\b", " "),  # "Secondary: the rest of the top rooms"
+        # "deep corridor, deep bottom rooms": the deep corridor is a place of its own (a depth
+        # "in the corridor" only frames the rooms named beside it, as in the paper's prior)
+        (r"\b(deep|far|middle|central|near|nearby|front)\s+(corridor|hallway|hall)\b", r"\2 \1"),
+        # "Plan A: ...", "Order of search: ...": a list's own heading
+        (r"\bplan ([abc])\s*:", _plan),
+        (r"\b(?:order of search|search order|order of priority|priority order)\b", "in order"),
+        (r"\bcomes? (?:second|next|after that|later)\b", "next"),  # "... come second"
+        # "Dr. Chen's sample case - in the bottom rooms": a spaced dash as a colon (an aside
+        # before it that names no place ends there)
+        (r"\s[-\u2013\u2014]+\s", " : "),
+    ]
+]
+
+
 def _parenthetical(match: re.Match[str]) -> str:
     """A bracketed aside that says nothing of where or how likely ("(don't ask)") loses its
     "not", which would negate the place around it (its other words are dropped with a
@@ -124,6 +122,8 @@ def _parenthetical(match: re.Match[str]) -> str:
 
 _ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
 
+#: words that end a list's own heading before a colon ("in order:", "second guess:", "high
+#: probability:", "priority two:"), where the colon goes rather than ending a sentence
 _LIST_WORDS = frozenset(
     {"order", "first", "firstly", "second", "secondly", "third", "thirdly", "guess", "choice"}
     | {"probability", "priority", "chance", "likelihood", "option", "one", "two", "three"}
