@@ -818,6 +818,7 @@ def test_start_with_a_part_of_the_place_before_it_ranks_that_part_first() -> Non
         "the corridor and the top rooms are clear",
         "the red mug is on the south side of the dead ends",
         "my keys are in the bottom rooms",
+        "unless it is in the hall, definitely the bottom rooms",
     ],
 )
 def test_a_leading_please_changes_nothing(text: str) -> None:

@@ -75,12 +75,12 @@ def _strip_verb_subject(words: list[str]) -> list[str]:
 def _strip_subject(words: list[str]) -> list[str]:
     """Drop a leading subject ("the red mug is ...", "the dog ran into ...") when it holds
     no spatial term."""
-    if words[:1] and words[0] in _CONDITIONS:
-        return words  # "if it is not in ...": a condition, not a subject
     # ("Please, the red mug is ...": words that say nothing before a comma go first)
     comma = words.index(",") if "," in words else 0
     if comma and not _lex(words[:comma]):
         words = words[comma + 1 :]
+    if words[:1] and words[0] in _CONDITIONS:
+        return words  # "if it is not in ...": a condition, not a subject
     words = _strip_report(words)
     return _strip_verb_subject(_strip_anchor_subject(_strip_done_subject(words)))
 
