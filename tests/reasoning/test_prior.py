@@ -995,6 +995,28 @@ def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> 
     assert mean_in(paper.weights, slice(28, 32), slice(62, 80)) == 0.0
 
 
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        ("the bottom rooms, she is usually right", (0.0, 1.0, 0.0)),  # no east side
+        ("top rooms: yes. bottom rooms: no. corridor: maybe.", (1.0, 0.0, 0.5)),
+        ("Please, when done with the top rooms, do the bottom rooms.", (1.0, 0.5, 0.0)),
+        ("my money's on the corridor", (0.0, 0.0, 1.0)),
+    ],
+)
+def test_wordings_from_a_ninth_audit(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_a_sentence_of_ones_narrows_the_place_before_it() -> None:
+    g = grounded("Bottom rooms. The far ones.")
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+    # ... and "the rest of them" after a ruling-out is not read (said in a warning)
+    g = grounded("not the rooms near the entrance, the rest of them")
+    assert any("rest" in w for w in g.warnings), g.warnings
+
+
 def test_a_later_bare_depth_is_the_depth_of_the_place_before_it() -> None:
     g = grounded("Start with the bottom rooms near the entrance and then work your way deeper.")
     assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 1.0

@@ -24,6 +24,8 @@ __all__ = [
     "but_only",
     "clause_breaks",
     "comparatives",
+    "ones_sentence",
+    "polite_prefix",
     "same_too",
     "shared_done",
     "start_with",
@@ -148,10 +150,6 @@ def shared_done(words: list[str]) -> list[str]:
 
 
 def _share_in_sentence(words: list[str]) -> list[str]:
-    # ("Please, the corridor and ...": words that say nothing before a comma are no place)
-    comma = words.index(",") if "," in words else 0
-    if comma and not _lex(words[:comma]):
-        return [*words[: comma + 1], *_share_in_sentence(words[comma + 1 :])]
     for j in range(1, len(words)):
         n = _done_phrase(words, j)
         if not n:
@@ -321,4 +319,30 @@ def adjective_near(words: list[str]) -> list[str]:
             out += ["the", "near"]
             continue
         out.append(w)
+    return out
+
+
+def polite_prefix(words: list[str]) -> list[str]:
+    """ "Please, when done with the top rooms, do the bottom rooms": words that say nothing
+    before a sentence's first comma go, so that what opens the sentence opens it."""
+    return _by_sentence(words, _without_prefix)
+
+
+def _without_prefix(words: list[str]) -> list[str]:
+    comma = words.index(",") if "," in words else 0
+    return words[comma + 1 :] if comma and not _lex(words[:comma]) else words
+
+
+def ones_sentence(words: list[str]) -> list[str]:
+    """ "Bottom rooms. The far ones.": a sentence that only narrows the place before it to
+    "the ... ones" refines it, as after a comma (it had been a place of its own beside it)."""
+    out = list(words)
+    ends = [k for k, w in enumerate(out) if w in (".", ";")]
+    for n, k in enumerate(ends):
+        start = ends[n - 1] + 1 if n else 0
+        stop = ends[n + 1] if n + 1 < len(ends) else len(out)
+        before, after = out[start:k], out[k + 1 : stop]
+        own = [w for w in after if _kind(w) in ("S:", "T:") and w != "ones"]
+        if "ones" in after and not own and any(_kind(w) == "T:" for w in before):
+            out[k] = ","
     return out

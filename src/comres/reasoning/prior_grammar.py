@@ -75,10 +75,6 @@ def _strip_verb_subject(words: list[str]) -> list[str]:
 def _strip_subject(words: list[str]) -> list[str]:
     """Drop a leading subject ("the red mug is ...", "the dog ran into ...") when it holds
     no spatial term."""
-    # ("Please, the red mug is ...": words that say nothing before a comma go first)
-    comma = words.index(",") if "," in words else 0
-    if comma and not _lex(words[:comma]):
-        words = words[comma + 1 :]
     if words[:1] and words[0] in _CONDITIONS:
         return words  # "if it is not in ...": a condition, not a subject
     words = _strip_report(words)
@@ -538,11 +534,13 @@ def _words(text: str) -> list[str]:
     read the sentences they leave."""
     words = _tokens(text)
     for before in (
+        _clauses.polite_prefix,
         _clauses.comparatives,
         _clauses.start_with,
         _clauses.but_only,
         _clauses.trailing_sides,
         _clauses.adjective_near,
+        _clauses.ones_sentence,
     ):
         words = before(words)
     words = order_words(_clauses.same_too(words))

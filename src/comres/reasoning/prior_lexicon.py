@@ -314,7 +314,9 @@ _add(
     "tells me|according to|midday|noon|midnight|lunchtime|possible locations|possible spots|"
     "candidate locations|likely spots|likely locations|guessing|absolutely|he|she|him|"
     "here|last night|who was here|who was here last night|roughly|approximately|concentrate|"
-    "concentrate on|heads up|just a heads up",
+    "concentrate on|heads up|just a heads up|yes|is right|is usually right|usually right|"
+    "are right|was right|be right|all right|alright|right away|right now|that is right|"
+    "my money on",
 )
 # "nothing in the top rooms so far": until now, not the far end; "my top guess" no side
 _add((), "so far|thus far|up to now|until now|as of now|for now|as yet|so far so good")

@@ -30,7 +30,7 @@ _SHORT = {
     "mayb": "maybe", "mabye": "maybe", "maby": "maybe", "thx": "thanks", "shure": "sure",
     "mybe": "maybe", "prety": "pretty", "chek": "check", "chekc": "check", "serach": "search",
     "proly": "probably", "frist": "first", "teh": "the", "hte": "the", "adn": "and",
-    "likly": "likely", "lkely": "likely",
+    "likly": "likely", "lkely": "likely", "serched": "searched", "seached": "searched",
 }  # fmt: skip
 _PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS

@@ -93,7 +93,9 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
         (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
         (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
-        (r"\b(?:the )?rest of\b", " "),  # "Secondary: the rest of the top rooms"
+        # "Secondary: the rest of the top rooms" ("the rest of them" stays: what is left of a
+        # place ruled out is not read)
+        (r"\b(?:the )?rest of (?=the (?:\w+ )?(?:rooms|offices|corridor|hallway))", " "),
         # "deep corridor, deep bottom rooms": the deep corridor is a place of its own (a depth
         # "in the corridor" only frames the rooms named beside it, as in the paper's prior)
         (r"\b(deep|far|middle|central|near|nearby|front)\s+(corridor|hallway|hall)\b", r"\2 \1"),
@@ -161,9 +163,9 @@ def _colons(words: list[str]) -> list[str]:
         said = any(x[:2] in ("S:", "D:", "T:", "L:") for x in symbols)
         if head and not said and head[-1] not in _LIST_WORDS and not head[-1].isdigit():
             out.append(".")
-        elif said and _kind(words[k + 1] if k + 1 < len(words) else "") != "N:":
+        elif said and _kind(words[k + 1] if k + 1 < len(words) else "") not in ("N:", "M:"):
             # "the south offices - my hunch is the ones at the back": a comma ("Top rooms:
-            # done." keeps its "done" with the place)
+            # done.", "corridor: maybe." keep their word with the place)
             out.append(",")
     for k in labels:
         end = next((i for i in range(k, len(out)) if out[i] in (".", ";")), len(out))
