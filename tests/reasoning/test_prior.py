@@ -1001,6 +1001,8 @@ def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> 
         ("the bottom rooms, she is usually right", (0.0, 1.0, 0.0)),  # no east side
         ("top rooms: yes. bottom rooms: no. corridor: maybe.", (1.0, 0.0, 0.5)),
         ("Please, when done with the top rooms, do the bottom rooms.", (1.0, 0.5, 0.0)),
+        ("Ok, so, please, clear the corridor, then the top rooms", (0.5, 0.0, 1.0)),
+        ("  Clear the corridor, then the top rooms", (0.5, 0.0, 1.0)),
         ("my money's on the corridor", (0.0, 0.0, 1.0)),
     ],
 )

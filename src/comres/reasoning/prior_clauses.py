@@ -329,8 +329,9 @@ def polite_prefix(words: list[str]) -> list[str]:
 
 
 def _without_prefix(words: list[str]) -> list[str]:
-    comma = words.index(",") if "," in words else 0
-    return words[comma + 1 :] if comma and not _lex(words[:comma]) else words
+    while "," in words and words.index(",") and not _lex(words[: words.index(",")]):
+        words = words[words.index(",") + 1 :]  # ("Ok, so, ...": each one)
+    return words
 
 
 def ones_sentence(words: list[str]) -> list[str]:
