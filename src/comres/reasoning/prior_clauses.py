@@ -324,14 +324,16 @@ def adjective_near(words: list[str]) -> list[str]:
 
 def polite_prefix(words: list[str]) -> list[str]:
     """ "Please, when done with the top rooms, do the bottom rooms": words that say nothing
-    before a sentence's first comma go, so that what opens the sentence opens it."""
+    before a sentence's first comma go, so that what opens the sentence opens it; a "clear"
+    that opens it is the verb ("Clear the corridor, then the top rooms")."""
     return _by_sentence(words, _without_prefix)
 
 
 def _without_prefix(words: list[str]) -> list[str]:
     while "," in words and words.index(",") and not _lex(words[: words.index(",")]):
         words = words[words.index(",") + 1 :]  # ("Ok, so, ...": each one)
-    return words
+    # ("Clear the corridor, then ...": the verb, not "the corridor is clear")
+    return ["check", *words[1:]] if words[:1] == ["clear"] else words
 
 
 def ones_sentence(words: list[str]) -> list[str]:

@@ -86,7 +86,6 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # an experiment's config around the place: "prior = top rooms", "set the prior to"
         (r"\b(?:(?:set|use)\s+)?(?:the\s+|a\s+)?prior(?:\s+text)?\s*(?:=|:|is|to|over)\s*", " "),
         (r"\buniform over\b", " "),
-        (r"(^\s*(?:please\s*,?\s*)?|[.;!?]\s*)clear\b", r"\1check"),  # "Clear the corridor, ..."
         (r"\bdid (the|all the|both)\b", r"searched \1"),  # "Sam did the south offices"
         (r"\b(middle|center|centre|north|south|east|west|deep|far|near|central)-?ish\b", r"\1"),
         # "leave the top rooms for last", "Fallback: the corridor": the next place to look
