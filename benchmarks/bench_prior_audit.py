@@ -36,6 +36,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests" / "reasoning"))
+sys.path.insert(0, str(HERE / "prior_audit"))  # (the case files share _cases.py)
 
 from test_prior import STARTS, building  # noqa: E402
 

@@ -1,31 +1,10 @@
 # ruff: noqa
-"""Audit 6: ~150 new prior texts with expectations written BEFORE running.
+"""Audit 6: 185 prior texts (read while the rules were written), expectations written before running.
 
-Each case: text, and per part T (top rooms), B (bottom rooms), C (corridor) one of
-  - a number v: the mean over the whole part must be v (+-0.1)
-  - (profile, hot, cold): the part's rooms / corridor bands of that depth profile must be
-    `hot`, those of the opposite depth `cold` (None: not judged); rooms/bands in a ramp's
-    transition zone are not judged (see PROFILES in run.py)
-  - a dict {room index 0..5: v} (rooms) or {(col0, col1): v} (corridor bands)
-  - None: not judged.
-Rooms are indexed 0..5 by depth (cols 2, 14, 26, 38, 50, 62); the entrance is at col 2.
+The case format: ``_cases.py``. Run: ``python benchmarks/bench_prior_audit.py``.
 """
 
-
-def case(text, T=None, B=None, C=None, note=""):
-    return dict(text=text, T=T, B=B, C=C, note=note)
-
-
-D = "deep"
-E = "end"
-L = "last"
-N = "near"
-M = "mid"
-AW = "away"
-NE = "notend"
-NH = "nearhalf"
-CO = "corners"
-DE = "dead"
+from _cases import AW, CO, D, DE, E, L, M, N, NE, NH, case  # noqa: F401
 
 CASES = [
     # ---- terse / ordinary -------------------------------------------------------------

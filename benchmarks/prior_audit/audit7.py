@@ -1,28 +1,11 @@
 # ruff: noqa
-"""Audit 7: ~150 new prior texts, expectations written BEFORE running.
+"""Audit 7: 188 new prior texts (held out until commit 9daaf26), expectations written before running.
 
-Each case: text, and per part T (top rooms), B (bottom rooms), C (corridor) one of
-  - a number v: the mean over the whole part must be v (+-0.1)
-  - (profile, hot, cold): the rooms / corridor bands of that depth profile must be `hot`,
-    those of the opposite depth `cold` (None: not judged); see PROFILES in run.py
-  - a dict {room index 0..5: v} (rooms) or {(col0, col1): v} (corridor bands)
-  - None: not judged.
-Rooms are indexed 0..5 by depth (cols 2, 14, 26, 38, 50, 62); the entrance is at col 2.
+The case format: ``_cases.py``. Run: ``python benchmarks/bench_prior_audit.py``.
 """
 
+from _cases import AW, CO, D, DE, E, L, M, N, NE, NH, case  # noqa: F401
 
-def case(text, T=None, B=None, C=None, note=""):
-    return dict(text=text, T=T, B=B, C=C, note=note)
-
-
-D = "deep"
-E = "end"
-L = "last"
-N = "near"
-M = "mid"
-AW = "away"
-NE = "notend"
-NH = "nearhalf"
 FAR = {0: 0, 4: 1, 5: 1}  # "far from the entrance": deep or not-near agree here
 NOTNEAR = {0: 0, 3: 1, 4: 1, 5: 1}
 
