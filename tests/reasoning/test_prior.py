@@ -1004,10 +1004,18 @@ def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> 
         ("Ok, so, please, clear the corridor, then the top rooms", (0.5, 0.0, 1.0)),
         ("  Clear the corridor, then the top rooms", (0.5, 0.0, 1.0)),
         ("my money's on the corridor", (0.0, 0.0, 1.0)),
+        ("The drone landed in the corridor, quite far from the start.", (0.0, 0.0, 0.69)),
     ],
 )
 def test_wordings_from_a_ninth_audit(text: str, means: tuple[float, ...]) -> None:
     assert_part_means(text, means)
+
+
+def test_a_fraction_of_the_way_down_is_a_side_of_the_middle() -> None:
+    g = grounded("Last known position: corridor, about two thirds of the way down.")
+    assert g.warnings == []
+    assert mean_in(g.weights, slice(28, 32), slice(0, 30)) == 0.0
+    assert mean_in(g.weights, slice(28, 32), slice(60, 80)) == 1.0
 
 
 def test_a_sentence_of_ones_narrows_the_place_before_it() -> None:

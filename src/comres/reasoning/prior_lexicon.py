@@ -314,7 +314,8 @@ _add(
     "tells me|according to|midday|noon|midnight|lunchtime|possible locations|possible spots|"
     "candidate locations|likely spots|likely locations|guessing|absolutely|he|she|him|"
     "here|last night|who was here|who was here last night|roughly|approximately|concentrate|"
-    "concentrate on|heads up|just a heads up|yes|is right|is usually right|usually right|"
+    "concentrate on|heads up|just a heads up|yes|is right|is usually right|usually right|quite|"
+    "last known position|known position|last known location|position|location|"
     "are right|was right|be right|all right|alright|right away|right now|that is right|"
     "my money on",
 )

@@ -92,6 +92,12 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
         (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
         (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
+        # "about two thirds of the way down": past the middle (a third: before it)
+        (
+            r"\b(?:two thirds|2/3|three quarters|3/4) of the way(?: down| along| in)?\b",
+            "past the middle",
+        ),
+        (r"\b(?:one|a) third of the way(?: down| along| in)?\b", "before the middle"),
         # "Secondary: the rest of the top rooms" ("the rest of them" stays: what is left of a
         # place ruled out is not read)
         (r"\b(?:the )?rest of (?=the (?:\w+ )?(?:rooms|offices|corridor|hallway))", " "),
