@@ -1005,6 +1005,9 @@ def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> 
         ("  Clear the corridor, then the top rooms", (0.5, 0.0, 1.0)),
         ("my money's on the corridor", (0.0, 0.0, 1.0)),
         ("The drone landed in the corridor, quite far from the start.", (0.0, 0.0, 0.69)),
+        ("I'd prioritise the corridor over the top rooms.", (0.5, 0.0, 1.0)),
+        ("prefer the bottom rooms over the top rooms", (0.5, 1.0, 0.0)),
+        ("the rooms over the corridor", (1.0, 0.0, 0.0)),  # no such verb: above it
     ],
 )
 def test_wordings_from_a_ninth_audit(text: str, means: tuple[float, ...]) -> None:

@@ -92,6 +92,9 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
         (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
         (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
+        # "I'd prioritise the corridor over the rooms": a ranking ("the rooms over the
+        # corridor", with no such verb, are above it: the top rooms)
+        (r"\b(?:prioriti[sz]e|prefer|favou?r)\b([^.;]*?)\bover\b", r"\1 then"),
         # "about two thirds of the way down": past the middle (a third: before it)
         (
             r"\b(?:two thirds|2/3|three quarters|3/4) of the way(?: down| along| in)?\b",
