@@ -1008,10 +1008,22 @@ def test_a_deep_corridor_is_a_place_of_its_own_unlike_deep_in_the_corridor() -> 
         ("I'd prioritise the corridor over the top rooms.", (0.5, 0.0, 1.0)),
         ("prefer the bottom rooms over the top rooms", (0.5, 1.0, 0.0)),
         ("the rooms over the corridor", (1.0, 0.0, 0.0)),  # no such verb: above it
+        ("north rooms, sorry, south rooms", (0.0, 1.0, 0.0)),
+        ("put most weight on the south rooms and a bit on the corridor", (0.0, 1.0, 0.5)),
+        ("not the corridor; rooms only, preferably the top ones", (1.0, 0.5, 0.0)),
     ],
 )
 def test_wordings_from_a_ninth_audit(text: str, means: tuple[float, ...]) -> None:
     assert_part_means(text, means)
+
+
+def test_make_that_corrects_and_a_leading_depth_is_every_alternatives() -> None:
+    g = grounded("Bottom rooms near the entrance. Actually, make that near the far end.")
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+    g = grounded("At the far end, either in the corridor or in a bottom room.")
+    assert mean_in(g.weights, slice(34, 43), slice(2, 11)) == 0.0
+    assert mean_in(g.weights, slice(34, 43), slice(62, 70)) == 1.0
 
 
 def test_a_fraction_of_the_way_down_is_a_side_of_the_middle() -> None:

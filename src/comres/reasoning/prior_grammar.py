@@ -352,24 +352,28 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     # "away from the entrance, in the top or the bottom rooms": every alternative's too
     while len(groups[0]) > 1 and groups[0][0].negated:
         head.append(groups[0].pop(0))
-    # "near the entrance, in the corridor or the rooms": a depth alone before a list of
-    # region types is every alternative's (it had been an alternative of its own)
+    # "near the entrance, in the corridor or the rooms", "at the far end, either in the
+    # corridor or in a bottom room": a depth alone before a list of region types is every
+    # alternative's (it had been an alternative of its own, or the first one's)
     first = groups[0][0]
+    alone = len(groups) > 2 and len(groups[0]) == 1
     if (
-        len(groups) > 2
+        (alone or (len(groups) > 1 and len(groups[0]) > 1))
         and len(set(ranks)) == 1  # (not "near the entrance, then ...": that is an order)
-        and len(groups[0]) == 1
         and not first.negated
         and first.symbols
         and all(x[:2] in ("D:", "L:", "P:") for x in first.symbols)
         and all(
             any(x.startswith("T:") for it in g for x in it.symbols)
             and not any(x[:2] in ("D:", "L:") for it in g for x in it.symbols)
-            for g in groups[1:]
+            for g in (groups[1:] if alone else [groups[0][1:], *groups[1:]])
         )
     ):
-        head.append(groups.pop(0)[0])
-        ranks = _rank.dense_ranks(ranks[1:])
+        if alone:
+            head.append(groups.pop(0)[0])
+            ranks = _rank.dense_ranks(ranks[1:])
+        else:
+            head.append(groups[0].pop(0))
     _share_frame(groups)
     return [head + g + tail for g in groups], _rank.dense_ranks(ranks)
 

@@ -252,6 +252,8 @@ _add(
 _add(("M:less",), "a long shot|long shot|an outside bet|outside chance|an outside chance")
 _add(("M:likely",), "go with|would go with|go for|would go for|i would go with|i would go for")
 _add(("M:likely",), "my hunch is|hunch|my gut says|gut feeling|my gut feeling is")
+_add(("M:likely",), "preferably|ideally|most weight on|more weight on|the most weight on")
+_add(("M:less",), "a bit on|a little on|a bit of weight on|a little weight on|less weight on")
 # "high probability: the bottom rooms. low probability: the corridor."
 _add(("M:likely",), "high probability|high priority|top priority|high chance|highest priority")
 _add(("M:less",), "low probability|low priority|lower priority|low chance|lowest priority")

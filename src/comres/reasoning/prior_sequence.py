@@ -47,6 +47,7 @@ _RETRACTIONS = (
     ("or", "rather"),  # "the top rooms, or rather the bottom rooms"
     ("i", "mean"),  # "near the entrance, sorry, I mean the far end"
     ("my", "mistake"),
+    ("make", "that"),  # "Bottom rooms near the entrance. Actually, make that near the far end."
     ("no", ",", "sorry"),
     ("no", "sorry"),
     ("my", "bad"),
@@ -67,6 +68,13 @@ def _after_retraction(words: list[str]) -> list[str]:
                 "about"
             ]:
                 cut = max(cut, k + len(p))
+        # "north rooms, sorry, south rooms": a "sorry" between two places takes back the first
+        if (
+            k
+            and words[k : k + 2] == ["sorry", ","]
+            and any(_is_place(w) for w in words[k + 2 : k + 6])
+        ):
+            cut = max(cut, k + 2)
     start = cut
     while cut and cut < len(words) and words[cut] in (",", ".", ";"):
         cut += 1
