@@ -72,7 +72,7 @@ from comres.reasoning.prior_files import check_region_entry, heatmap_field, heat
 from comres.reasoning.prior_grammar import Item, parse_ranked_groups, resolve_item
 from comres.reasoning.prior_layout import Layout, infer_layout, pool_field, positive_field
 from comres.reasoning.prior_names import depth_clash, describe, group_name
-from comres.reasoning.prior_ranking import PLACE_KINDS as _PLACE_KINDS
+from comres.reasoning.prior_ranking import says_where
 from comres.reasoning.prior_spelling import respell
 from comres.world.cells import Position
 
@@ -190,9 +190,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         names: list[str] = []
         ruled: list[str] = []  # the names of the group's negated items
         resolved: list[tuple[Item, list[str]]] = []  # the items understood, with their terms
-        understood = sum(not resolve_item(it)[1] for it in group)
-        for item in group:
-            terms, problems = resolve_item(item)
+        resolutions = [resolve_item(it) for it in group]  # (terms, problems) of each item
+        understood = sum(not problems for _, problems in resolutions)
+        for item, (terms, problems) in zip(group, resolutions, strict=True):
             if problems:
                 what = ", ".join(dict.fromkeys(problems))
                 # "or maybe not": a "not" of nothing
@@ -204,7 +204,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 # a part with no place word at all beside an understood one ("Bottom rooms
                 # first. Top rooms next. Thanks!") is no alternative's place: it is dropped,
                 # as in a prior without alternatives
-                aside = understood and not any(s[:2] in _PLACE_KINDS for s in item.symbols)
+                aside = understood and not says_where(item.symbols)
                 if len(groups) > 1 and not aside:
                     return (
                         None,

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
@@ -45,8 +46,6 @@ _HEDGE_VERBS = frozenset(
     {"think", "guess", "believe", "reckon", "suppose", "bet", "mean", "hope", "feel", "expect"}
 )
 _NEGATIONS = ("N:avoid", "N:done", "N:not", "N:bare")
-#: the kinds of symbols that say where
-_PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
 
 
 def _opens_clause(words: list[str], k: int) -> bool:

@@ -17,6 +17,7 @@ from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE_KINDS
 from comres.reasoning.prior_lexicon import PREPOSITIONS as _PREPOSITIONS
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
@@ -94,7 +95,7 @@ def _strip_report(words: list[str]) -> list[str]:
     if (words[:1] == ["per"] or words[:2] == ["according", "to"]) and "," in words:
         return words[words.index(",") + 1 :]
     k = next((i for i, w in enumerate(words) if w in _REPORTS), None)
-    if k and not any(x[:2] in _rank.PLACE_KINDS or x[:2] == "N:" for x in _lex(words[:k])):
+    if k and not any(x[:2] in _PLACE_KINDS or x[:2] == "N:" for x in _lex(words[:k])):
         rest = words[k + 1 :]
         return rest[1:] if rest[:1] in (["me"], ["us"], ["that"]) else rest
     return words

@@ -8,7 +8,19 @@ documented in :mod:`comres.reasoning.prior`.
 
 from __future__ import annotations
 
-__all__ = ["ANCHORS", "FILLERS", "MAX_PHRASE", "PHRASES", "PREPOSITIONS", "lex", "word_kind"]
+__all__ = [
+    "ANCHORS",
+    "FILLERS",
+    "MAX_PHRASE",
+    "PHRASES",
+    "PLACE_KINDS",
+    "PREPOSITIONS",
+    "lex",
+    "word_kind",
+]
+
+#: the kinds of symbols that say where (a part with none of them is an aside: "Thanks!")
+PLACE_KINDS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:"])
 
 _PHRASES: dict[tuple[str, ...], tuple[str, ...]] = {}
 

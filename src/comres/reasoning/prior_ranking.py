@@ -12,12 +12,13 @@ import itertools
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
+from comres.reasoning.prior_lexicon import PLACE_KINDS
+
 if TYPE_CHECKING:
     from comres.reasoning.prior_grammar import Item
 
 __all__ = [
     "LEVELS",
-    "PLACE_KINDS",
     "RANKED",
     "Alt",
     "dense_ranks",
@@ -71,10 +72,6 @@ def mark_alternatives(symbols: list[str]) -> list[str]:
 def says_where(part: list[str]) -> bool:
     """Whether symbols ``part`` name a place (of any kind)."""
     return any(x[:2] in PLACE_KINDS for x in part)
-
-
-#: symbol kinds that say where (a part with none is an aside: "Hmm.", "Thanks!")
-PLACE_KINDS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:"])
 
 
 def _level_after_place(part: list[str]) -> bool:

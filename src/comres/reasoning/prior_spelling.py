@@ -15,6 +15,7 @@ from functools import lru_cache
 
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
 
 __all__ = ["respell"]
 
@@ -32,7 +33,6 @@ _SHORT = {
     "proly": "probably", "frist": "first", "teh": "the", "hte": "the", "adn": "and",
     "likly": "likely", "lkely": "likely", "serched": "searched", "seached": "searched",
 }  # fmt: skip
-_PLACE = ("S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "F:")
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS
 #: single words a typo may be read as: fillers and likelihood words (a "not" is never guessed:
 #: where it stands says what it rules out, "excluded" is no "exclude")
