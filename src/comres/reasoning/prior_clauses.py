@@ -1,15 +1,15 @@
-"""Clauses inside a sentence, word by word: what a ruling-out or a "searched" is said of.
+"""Clauses inside a sentence, word by word: what a ruling-out, a "searched" or a hedge is
+said of.
 
-Two passes of the prior grammar (:mod:`comres.reasoning.prior_grammar`) over the words, after
-the order words (:func:`comres.reasoning.prior_order.order_words`) and before the lexicon:
-
-- :func:`clause_breaks`: a verb or a new subject after "and" or a comma ends what a "not",
-  "avoid" or "we checked" before it rules out ("skip the corridor and check the top rooms",
-  "we checked the corridor, it is in the bottom rooms").
-- :func:`same_too` (before the order words): "... and the top rooms too" after a clause that
-  rules out says the same of them ("so are", the lexicon's "C:same").
-- :func:`shared_done`: a list of places that a plural "searched" closes is searched as a whole
-  ("the corridor and the top rooms have been searched").
+The word passes of the prior grammar (:func:`comres.reasoning.prior_grammar._words` runs
+them in order) between the tokenizer and the lexicon. Before the order words
+(:func:`comres.reasoning.prior_order.order_words`): :func:`polite_prefix`,
+:func:`comparatives`, :func:`start_with`, :func:`but_only`, :func:`trailing_sides`,
+:func:`adjective_near`, :func:`ones_sentence` and :func:`same_too`; after them, on the
+sentences they leave: :func:`clause_breaks` (a verb or a new subject ends what an "avoid"
+or "we checked" lists: "skip the corridor and check the top rooms") and :func:`shared_done`
+(a plural "searched" closes a whole list: "the corridor and the top rooms have been
+searched"). :func:`by_sentence` applies a rewrite to each sentence.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from comres.reasoning.prior_lexicon import word_kind as _kind
 __all__ = [
     "adjective_near",
     "but_only",
+    "by_sentence",
     "clause_breaks",
     "comparatives",
     "ones_sentence",
@@ -89,7 +90,8 @@ def clause_breaks(words: list[str]) -> list[str]:
 
 
 #: the verb of a plural "searched": "are clear", "have been searched", "were both checked"
-_PLURAL = {("are",), ("were",), ("have", "been"), ("have", "both", "been"), ("have", "all", "been")}
+#: (longest first)
+_PLURAL = (("have", "both", "been"), ("have", "all", "been"), ("have", "been"), ("are",), ("were",))
 _DONE = frozenset(
     {"searched", "checked", "explored", "visited", "cleared", "clear", "empty", "done"}
     | {"covered", "ruled", "unlikely"}
@@ -99,7 +101,7 @@ _DETERMINERS = frozenset(["the", "a", "an", "both", "all", "our", "this", "that"
 
 def _done_phrase(words: list[str], j: int) -> int:
     """The length of a plural "searched" at ``words[j]`` (0 if none)."""
-    for verb in sorted(_PLURAL, key=len, reverse=True):
+    for verb in _PLURAL:
         n = len(verb)
         if tuple(words[j : j + n]) != verb:
             continue
@@ -125,7 +127,7 @@ def _bare_place(conjunct: list[str]) -> bool:
     return bool(symbols) and all(x[:2] in _PLACE for x in symbols)
 
 
-def _by_sentence(words: list[str], rewrite: Callable[[list[str]], list[str]]) -> list[str]:
+def by_sentence(words: list[str], rewrite: Callable[[list[str]], list[str]]) -> list[str]:
     """``rewrite`` applied to each sentence of ``words`` (their "." and ";" kept)."""
     out: list[str] = []
     sentence: list[str] = []
@@ -145,7 +147,7 @@ def shared_done(words: list[str]) -> list[str]:
     rooms have been searched" is "the corridor have been searched and the top rooms have been
     searched" (it had been said of the top rooms alone). Only a list that opens its sentence
     and names places and nothing else."""
-    return _by_sentence(words, _share_in_sentence)
+    return by_sentence(words, _share_in_sentence)
 
 
 def _share_in_sentence(words: list[str]) -> list[str]:
@@ -272,7 +274,7 @@ def trailing_sides(words: list[str]) -> list[str]:
     the comma ("the rooms at the end north or the rooms at the end south"; the bare sides had
     been alternatives of their own, every north and south room). Only single side words
     after a place that names a region type and no side."""
-    return _by_sentence(words, _sides_in_sentence)
+    return by_sentence(words, _sides_in_sentence)
 
 
 def _sides_in_sentence(words: list[str]) -> list[str]:
@@ -325,7 +327,7 @@ def polite_prefix(words: list[str]) -> list[str]:
     """ "Please, when done with the top rooms, do the bottom rooms": words that say nothing
     before a sentence's first comma go, so that what opens the sentence opens it; a "clear"
     that opens it is the verb ("Clear the corridor, then the top rooms")."""
-    return _by_sentence(words, _without_prefix)
+    return by_sentence(words, _without_prefix)
 
 
 def _without_prefix(words: list[str]) -> list[str]:

@@ -556,15 +556,7 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     """:func:`parse_groups` with each group's rank: 0 the most likely, 1 the one to look at
     next ("the bottom rooms, then the top rooms"), and so on (ranks 0, 1, ... with no gaps;
     an alternative that "but more likely" brings in ranks above the one before it)."""
-    words: list[str] = []
-    sentence: list[str] = []
-    for w in [*_words(text), "."]:
-        if w in (".", ";"):
-            words += [*_strip_subject(sentence), w]
-            sentence = []
-        else:
-            sentence.append(w)
-    groups, ranks = _split(_lex(words[:-1]))
+    groups, ranks = _split(_lex(_clauses.by_sentence(_words(text), _strip_subject)))
     if groups:
         _resolve_ones(groups)
         _resolve_there(groups)
