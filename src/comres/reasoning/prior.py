@@ -64,6 +64,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Any, Literal, cast
 
 import numpy as np
@@ -176,10 +177,20 @@ def _uniform(
     return GroundedPrior(np.ones(shape, np.float32), (), "", warnings, source, lay)
 
 
-def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
-    read, warnings = respell(text)  # ("probly": "probably", said in a warning)
-    unknown: list[str] = []  # the words of the items that could not be grounded
+@lru_cache(maxsize=256)
+def _parsed(text: str) -> tuple[tuple[str, ...], tuple[tuple[Item, ...], ...], tuple[int, ...]]:
+    """``text`` respelled and parsed: the notes of what was respelled, the "or" groups and
+    their ranks. The same prior is grounded anew on every coordination step's map, so its
+    words are read once (the items are shared: read them, never change them)."""
+    read, notes = respell(text)
     groups, ranks = parse_ranked_groups(read)
+    return tuple(notes), tuple(tuple(g) for g in groups), tuple(ranks)
+
+
+def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorRegion], list[str]]:
+    notes, groups, ranks = _parsed(text)
+    warnings = list(notes)  # ("read 'probly' as 'probably'")
+    unknown: list[str] = []  # the words of the items that could not be grounded
     fields: list[np.ndarray] = []
     regions: list[PriorRegion] = []
     field_ranks: list[int] = []
