@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE_KINDS
 from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
@@ -130,7 +131,8 @@ def _parenthetical(match: re.Match[str]) -> str:
     return " " + " ".join(w for w in words if _kind(w) != "N:") + " "
 
 
-_ASIDE_KEEPS = frozenset(["S:", "D:", "T:", "L:", "E:", "P:", "R:", "H:", "M:", "C:"])
+#: what a bracketed aside keeps its "not" for: a place, a likelihood or a connective
+_ASIDE_KEEPS = _PLACE_KINDS | {"M:", "C:"}
 
 #: words that end a list's own heading before a colon ("in order:", "second guess:", "high
 #: probability:", "priority two:"), where the colon goes rather than ending a sentence
