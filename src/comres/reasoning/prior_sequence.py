@@ -75,6 +75,7 @@ def _after_retraction(words: list[str]) -> list[str]:
             and any(_is_place(w) for w in words[k + 2 : k + 6])
         ):
             cut = max(cut, k + 2)
+        cut = max(cut, _spoken_correction(words, k))
     start = cut
     while cut and cut < len(words) and words[cut] in (",", ".", ";"):
         cut += 1
@@ -83,6 +84,43 @@ def _after_retraction(words: list[str]) -> list[str]:
         return after
     kept = [w for w in words[:start] if _kind(w) in ("S:", "T:")]
     return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
+
+
+#: sounds a speaker makes before a correction: "the top rooms uh no the bottom rooms"
+_HESITATIONS = frozenset(["uh", "um", "er", "erm", "oh", "ah", "hmm"])
+
+
+def _spoken_correction(words: list[str], k: int) -> int:
+    """Where a correction spoken without commas at ``words[k]`` ends (0: none there). After a
+    place, "no" before "the" / "not" / a hesitation, or after a hesitation ("top rooms uh no
+    bottom rooms"), and "sorry" before a place, take back what came before; "no not the top
+    rooms the bottom rooms" takes back up to its second place ("top rooms, no bottom rooms"
+    says the bottom rooms are ruled out and stays as it is)."""
+    before = words[max(0, k - 3) : k]
+    if not any(_names_place(w) for w in before) or before[-1:] == [","]:
+        return 0
+    after = words[k + 1 : k + 6]
+    if words[k] == "sorry" and any(_names_place(w) for w in after):
+        return k + 1
+    if words[k] != "no" or not any(_names_place(w) for w in after):
+        return 0
+    nxt = words[k + 1] if k + 1 < len(words) else ""
+    if not (nxt in ("the", "not", *_HESITATIONS) or before[-1] in _HESITATIONS):
+        return 0
+    if nxt != "not":
+        return k + 1
+    j = k + 2  # "no not the top rooms": the phrase it repeats, then the place it means
+    while j < len(words) and words[j] in ("the", "in", "at"):
+        j += 1
+    while j < len(words) and (_names_place(words[j]) or words[j] in ("there", "that", "one")):
+        j += 1
+    rest = words[j : j + 3]
+    return j if rest and (_names_place(rest[0]) or rest[0] == "the") else k + 1
+
+
+def _names_place(word: str) -> bool:
+    """Whether ``word`` alone is a place or a landmark ("entrance")."""
+    return _kind(word) in ("S:", "D:", "T:", "L:")
 
 
 def _joined_wrong_about(words: list[str]) -> list[str]:

@@ -96,6 +96,11 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "I'd prioritise the corridor over the rooms": a ranking ("the rooms over the
         # corridor", with no such verb, are above it: the top rooms)
         (r"\b(?:prioriti[sz]e|prefer|favou?r)\b([^.;]*?)\bover\b", r"\1 then"),
+        # "South rooms over north rooms": a side's rooms over another side's, a ranking too
+        (
+            rf"\b{_SIDE}(?:ern)?\s+(rooms|offices|ones|side)\s+over\s+(?=(?:the\s+)?{_SIDE}(?:ern)?\b)",
+            r"\1 \2 then ",
+        ),
         # "about two thirds of the way down": past the middle (a third: before it)
         (
             r"\b(?:two thirds|2/3|three quarters|3/4) of the way(?: down| along| in)?\b",
