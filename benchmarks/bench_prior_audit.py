@@ -111,7 +111,9 @@ def classify(case: dict[str, Any], warn_ok: dict[str, bool], grid: np.ndarray) -
     g = ground_prior(case["text"], grid, STARTS)
     checks = [c for p in "TBC" for c in judge(g.weights, p, case[p])]
     bad = [c for c in checks if abs(c[1] - c[2]) > TOLERANCE + 1e-6]
-    if g.source != "text":
+    if case["note"] == "reject":  # nobody could say where: a rejection is the right answer
+        cls = "A" if g.source != "text" else ("E" if g.warnings else "D")
+    elif g.source != "text":
         cls = "C"
     elif bad:
         cls = "E" if g.warnings else "D"
@@ -129,7 +131,7 @@ def classify(case: dict[str, Any], warn_ok: dict[str, bool], grid: np.ndarray) -
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--audits", default="6,7,8,9")
+    ap.add_argument("--audits", default="6,7,8,9,10")
     ap.add_argument("--show", default="", help="classes whose texts to print, e.g. D,E")
     ap.add_argument("--json", default=None, help="write every case's class here")
     args = ap.parse_args(argv)
