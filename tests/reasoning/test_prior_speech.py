@@ -20,6 +20,18 @@ from comres.reasoning.prior import ground_prior
         # a plain "no" before a place is its "not" ("no bottom rooms")
         ("top rooms, no bottom rooms", (1.0, 0.0, 0.0)),
         ("top rooms no bottom rooms", (1.0, 0.0, 0.0)),
+        ("the south rooms, er, no, the north rooms", (1.0, 0.0, 0.0)),
+        ("top rooms, no, bottom rooms", (0.0, 1.0, 0.0)),
+        ("search the top rooms wait not the top rooms the corridor", (0.0, 0.0, 1.0)),
+        ("It's in the top rooms - sorry, I meant bottom.", (0.0, 1.0, 0.0)),
+        ("I said bottom rooms earlier but it's actually the top rooms.", (1.0, 0.0, 0.0)),
+        (
+            "Check the north offices. Update: Dana says it's in the south offices instead.",
+            (0, 1, 0),
+        ),
+        ("The top rooms are actually the likeliest, then the corridor", (1.0, 0.0, 0.5)),
+        # "instead of" ranks as "rather than" does
+        ("Check the corridor instead of the rooms", (0.5, 0.5, 1.0)),
         # "over" between two sides' rooms ranks them; between rooms and the corridor it is above
         ("South rooms over north rooms", (0.5, 1.0, 0.0)),
         ("top rooms over the bottom rooms", (1.0, 0.5, 0.0)),
@@ -37,3 +49,51 @@ def test_a_spoken_correction_of_a_depth_keeps_the_rooms_said_before_it() -> None
     assert float(w[34:43, 62:71].mean()) > 0.9  # the deepest bottom room
     assert float(w[34:43, 2:11].mean()) == 0.0  # the bottom room at the entrance
     assert float(w[17:26, :].max()) == 0.0  # no top room
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "bottom rooms near the entrance uh no near the far end",
+        "bottom rooms near the entrance oh actually the far end",
+        "the far end rooms on the north side, sorry, south side",
+        "the rooms at the far end, no I got it backwards, the ones near the entrance",
+    ],
+)
+def test_a_correction_keeps_what_it_does_not_name(text: str) -> None:
+    """A correction of the depth keeps the rooms; of the side, the depth; of the depth of
+    "the ones", the rooms said before."""
+    g = ground_prior(text, GT, STARTS)
+    assert g.source == "text" and not g.warnings
+    w = g.weights
+    near = "backwards" in text
+    bottom = w[34:43, 62:71] if not near else w[34:43, 2:11]  # the room it means
+    assert float(bottom.mean()) > 0.9
+    other = w[34:43, 2:11] if not near else w[34:43, 62:71]
+    assert float(other.mean()) == 0.0
+    assert float(w[28:32, :].max()) == 0.0  # never the corridor
+    if not near:
+        assert float(w[17:26, :].max()) == 0.0  # no top room
+
+
+@pytest.mark.parametrize(
+    ("text", "hot", "cold"),
+    [
+        # a region before a list of depths is each one's, with a comma or with "either"
+        ("the top rooms, near the entrance or deep", [(17, 2), (17, 62)], [(34, 2), (34, 62)]),
+        ("the top rooms either near the entrance or deep", [(17, 2), (17, 62)], [(34, 62)]),
+        ("the bottom rooms either at the far end or the middle", [(34, 62), (34, 26)], [(17, 62)]),
+        # and a depth before a list of regions, "either" with no comma too
+        (
+            "near the entrance either in the corridor or in the rooms",
+            [(28, 2), (17, 2)],
+            [(17, 62)],
+        ),
+    ],
+)
+def test_a_part_said_once_is_every_alternatives(text: str, hot: list, cold: list) -> None:
+    w = ground_prior(text, GT, STARTS).weights
+    for r, c in hot:
+        assert float(w[r : r + 4, c : c + 9].mean()) > 0.6, (r, c)
+    for r, c in cold:
+        assert float(w[r : r + 4, c : c + 9].mean()) < 0.15, (r, c)

@@ -229,7 +229,7 @@ _add(
 # "the bottom rooms are more likely than the top rooms": the first, then the second
 _add(
     ("C:then",),
-    "more likely than|likelier than|more probable than|rather than|a better bet than|"
+    "more likely than|likelier than|more probable than|rather than|instead of|a better bet than|"
     "better bet than|a safer bet than|if time allows|if time permits|time permitting|"
     "more promising than|seem more promising than|seems more promising than|"
     "if there is time|if you have time",

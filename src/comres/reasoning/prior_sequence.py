@@ -52,6 +52,11 @@ _RETRACTIONS = (
     ("no", "sorry"),
     ("my", "bad"),
     ("oops",),
+    ("got", "it", "backwards"),  # "the far end, no I got it backwards, the near end"
+    ("got", "that", "backwards"),
+    ("had", "it", "backwards"),
+    ("the", "other", "way", "round"),
+    ("the", "other", "way", "around"),
 )
 
 
@@ -75,14 +80,19 @@ def _after_retraction(words: list[str]) -> list[str]:
             and any(_is_place(w) for w in words[k + 2 : k + 6])
         ):
             cut = max(cut, k + 2)
-        cut = max(cut, _spoken_correction(words, k))
+        cut = max(cut, _spoken_correction(words, k), _said_but(words, k))
     start = cut
     while cut and cut < len(words) and words[cut] in (",", ".", ";"):
         cut += 1
     after = words[cut:]
-    if not start or any(_kind(w) == "T:" for w in after):
+    if not start or any(_kind(w) == "T:" and w not in ("ones", "one") for w in after):
         return after
-    kept = [w for w in words[:start] if _kind(w) in ("S:", "T:")]
+    # a correction that names a side replaces the side and keeps the depth: "the far rooms on
+    # the top side, sorry, bottom side"; "the ones" are the rooms said before
+    sided = any(_kind(w) == "S:" for w in after)
+    deep = any(_kind(w) == "D:" for w in after)
+    kinds = {"T:"} | ({"D:"} if sided and not deep else {"S:"} if not sided else set())
+    kept = [w for w in words[:start] if _kind(w) in kinds]
     return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
 
 
@@ -92,21 +102,37 @@ _HESITATIONS = frozenset(["uh", "um", "er", "erm", "oh", "ah", "hmm"])
 
 def _spoken_correction(words: list[str], k: int) -> int:
     """Where a correction spoken without commas at ``words[k]`` ends (0: none there). After a
-    place, "no" before "the" / "not" / a hesitation, or after a hesitation ("top rooms uh no
-    bottom rooms"), and "sorry" before a place, take back what came before; "no not the top
-    rooms the bottom rooms" takes back up to its second place ("top rooms, no bottom rooms"
-    says the bottom rooms are ruled out and stays as it is)."""
-    before = words[max(0, k - 3) : k]
-    if not any(_names_place(w) for w in before) or before[-1:] == [","]:
-        return 0
+    place, "no" before "the" / "not" / a hesitation, after a hesitation ("top rooms uh no
+    bottom rooms") or between commas ("top rooms, no, bottom rooms"), "sorry" and "wait"
+    before a place, and "actually" between two places take back what came before; "no not
+    (or "wait not") the top rooms the bottom rooms" takes back up to its second place ("top
+    rooms, no bottom rooms" says the bottom rooms are ruled out and stays as it is)."""
+    # (commas and hesitations between the place and the word do not count: ", er, no,")
+    j = k
+    while j and words[j - 1] in (",", *_HESITATIONS):
+        j -= 1
+    paused = j < k
+    before = words[max(0, j - 3) : j]
     after = words[k + 1 : k + 6]
-    if words[k] == "sorry" and any(_names_place(w) for w in after):
-        return k + 1
-    if words[k] != "no" or not any(_names_place(w) for w in after):
+    if not any(_names_place(w) for w in before) or not any(_names_place(w) for w in after):
         return 0
     nxt = words[k + 1] if k + 1 < len(words) else ""
-    if not (nxt in ("the", "not", *_HESITATIONS) or before[-1] in _HESITATIONS):
+    if words[k] == "sorry" or (words[k] == "wait" and nxt != "not"):
+        return k + 1  # "top rooms sorry bottom rooms"
+    if words[k] == "actually":
+        # right after a place, before another: "near the entrance oh actually the far end"
+        # ("the top rooms are actually the likeliest" says how likely they are)
+        said = j and _names_place(words[j - 1])
+        return k + 1 if said and (_names_place(nxt) or nxt in ("the", "in", "at", "near")) else 0
+    if words[k] not in ("no", "wait"):
         return 0
+    if paused and nxt == ",":
+        return k + 1  # "the south rooms, er, no, the north rooms", "top rooms, no, bottom rooms"
+    if paused and words[k - 1] == ",":
+        return 0  # "top rooms, no bottom rooms": the bottom rooms are ruled out
+    before = [*before, *words[j:k]]
+    if not (nxt in ("the", "not", *_HESITATIONS) or before[-1] in _HESITATIONS):
+        return 0  # ("wait" came here before "not" only)
     if nxt != "not":
         return k + 1
     j = k + 2  # "no not the top rooms": the phrase it repeats, then the place it means
@@ -116,6 +142,26 @@ def _spoken_correction(words: list[str], k: int) -> int:
         j += 1
     rest = words[j : j + 3]
     return j if rest and (_names_place(rest[0]) or rest[0] == "the") else k + 1
+
+
+def _said_but(words: list[str], k: int) -> int:
+    """Where a retraction that opens at ``words[k]`` ends (0: none): "I said the bottom rooms
+    earlier but it's actually the top rooms" (after its "but"), and a later sentence that
+    says "instead" ("Check the north offices. Update: it's in the south offices instead.":
+    from that sentence on)."""
+    if words[k] == "instead" and words[k + 1 : k + 2] != ["of"]:
+        opening = max((i for i in range(k) if words[i] in (".", ";")), default=-1) + 1
+        said = any(_names_place(w) for w in words[:opening])
+        return opening if said and any(_names_place(w) for w in words[opening:k]) else 0
+    if words[k] != "i" or words[k + 1 : k + 2] not in (["said"], ["thought"], ["told"]):
+        return 0
+    for j in range(k + 2, len(words)):
+        if words[j] in (".", ";"):
+            return 0
+        if words[j] == "but":
+            place_before = any(_names_place(w) for w in words[k:j])
+            return j + 1 if place_before and any(_names_place(w) for w in words[j:]) else 0
+    return 0
 
 
 def _names_place(word: str) -> bool:

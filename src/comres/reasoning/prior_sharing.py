@@ -49,7 +49,8 @@ def share_parts(groups: list[list[Item]], ranks: list[int]) -> tuple[list[list[I
         head.append(groups[0].pop(0))
     # "near the entrance, in the corridor or the rooms", "at the far end, either in the
     # corridor or in a bottom room": a depth alone before a list of region types is every
-    # alternative's (it had been an alternative of its own, or the first one's)
+    # alternative's (it had been an alternative of its own, or the first one's); so is a
+    # region alone before a list of depths ("the top rooms, near the entrance or deep")
     first = groups[0][0]
     alone = len(groups) > 2 and len(groups[0]) == 1
     if (
@@ -57,11 +58,18 @@ def share_parts(groups: list[list[Item]], ranks: list[int]) -> tuple[list[list[I
         and len(set(ranks)) == 1  # (not "near the entrance, then ...": that is an order)
         and not first.negated
         and first.symbols
-        and all(x[:2] in ("D:", "L:", "P:") for x in first.symbols)
-        and all(
-            any(x.startswith("T:") for it in g for x in it.symbols)
-            and not any(x[:2] in ("D:", "L:") for it in g for x in it.symbols)
-            for g in (groups[1:] if alone else [groups[0][1:], *groups[1:]])
+        and any(
+            all(x[:2] in own for x in first.symbols)
+            and any(x[:2] in key for x in first.symbols)
+            and all(
+                any(x[:2] in need for it in g for x in it.symbols)
+                and not any(x[:2] in banned for it in g for x in it.symbols)
+                for g in (groups[1:] if alone else [groups[0][1:], *groups[1:]])
+            )
+            for own, key, need, banned in (
+                (("D:", "L:", "P:"), ("D:", "L:", "P:"), ("T:",), ("D:", "L:")),
+                (("S:", "T:"), ("T:",), ("D:", "L:"), ("S:", "T:")),
+            )
         )
     ):
         if alone:

@@ -93,6 +93,12 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
         (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
         (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
+        # "near the entrance either in the corridor or in the rooms": the list opens there, as
+        # after a comma
+        (
+            r"(?<=[a-z])\s+either\s+(?=(?:in|at|inside|within|the|a|one|near|close|by|toward|towards|deep|far)\b)",
+            " , either ",
+        ),
         # "I'd prioritise the corridor over the rooms": a ranking ("the rooms over the
         # corridor", with no such verb, are above it: the top rooms)
         (r"\b(?:prioriti[sz]e|prefer|favou?r)\b([^.;]*?)\bover\b", r"\1 then"),
