@@ -851,9 +851,31 @@ def test_a_typo_in_a_word_that_names_no_place_is_read_and_said(text: str, read: 
 
 
 @pytest.mark.parametrize(
-    "text", ["the bottm rooms", "its definitely not in the coridor", "in the spill room"]
+    ("text", "read", "means"),
+    [
+        ("the bottm rooms", "'bottm' as 'bottom'", (0.0, 1.0, 0.0)),
+        ("its definitely not in the coridor", "'coridor' as 'corridor'", (1.0, 1.0, 0.0)),
+        ("in the corridor and the offfices", "'offfices' as 'offices'", (1.0, 1.0, 1.0)),
+        ("its in the midle of the botom rooms", "'midle' as 'middle', 'botom' as", None),
+    ],
 )
-def test_a_typo_in_a_place_word_or_a_short_word_is_not_guessed(text: str) -> None:
+def test_a_typo_in_a_long_place_noun_is_read_and_said(text: str, read: str, means) -> None:
+    g = grounded(text)
+    assert g.source == "text" and any(read in w for w in g.warnings), g.warnings
+    if means is not None:
+        assert_part_means(text, means)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "in the spill room",  # five letters: too often a real word ("spill" is no "still")
+        "the romms at the top",  # a place word of five letters is never guessed
+        "the riddle rooms",  # an English word is no typo ("riddle" is no "middle")
+        "the officer rooms",
+    ],
+)
+def test_a_typo_in_a_short_word_or_an_english_word_is_not_guessed(text: str) -> None:
     assert grounded(text).source == "rejected"
 
 
@@ -1679,8 +1701,8 @@ def test_the_far_end_of_the_rooms_is_where_they_stop():
 
 
 def test_a_dropped_part_says_it_was_ignored_and_a_rejection_names_the_words():
-    g = grounded("in the corridor and the offfices")
-    assert g.warnings == ["cannot ground 'offfices'; that part is ignored"]
+    g = grounded("in the corridor and the vending machine")
+    assert g.warnings == ["cannot ground 'vending, machine'; that part is ignored"]
     assert grounded("either the top rooms or not").warnings == [
         "a part names no place; that part is ignored"
     ]

@@ -97,3 +97,38 @@ def test_a_part_said_once_is_every_alternatives(text: str, hot: list, cold: list
         assert float(w[r : r + 4, c : c + 9].mean()) > 0.6, (r, c)
     for r, c in cold:
         assert float(w[r : r + 4, c : c + 9].mean()) < 0.15, (r, c)
+
+
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # words people use that the lexicon had not known
+        ("Bottom row of labs.", (0.0, 1.0, 0.0)),
+        ("Check the lower rooms. Backup plan: the hallway.", (0.0, 1.0, 0.5)),
+        ("Not sure, but I'm leaning toward the corridor over the rooms.", (0.5, 0.5, 1.0)),
+        ("leave out the bottom rooms", (1.0, 0.0, 1.0)),
+        ("No point checking the hallway.", (1.0, 1.0, 0.0)),
+        ("We've been in all the top rooms already, nothing there.", (0.0, 1.0, 1.0)),
+        ("Been in every room on the bottom.", (1.0, 0.0, 1.0)),
+        ("I was in the bottom rooms most of the afternoon, so it's likely there.", (0, 1, 0)),
+        ("prob the south offices idk", (0.0, 1.0, 0.0)),
+        ("dont look in the top rooms lol", (0.0, 1.0, 1.0)),
+        ("the main passage rather than the rooms", (0.5, 0.5, 1.0)),
+        ("A slight chance it's in the hallway, but mainly I'd say the north rooms.", (1, 0, 0.5)),
+        ("The corridor is a long shot; the south rooms are much more likely.", (0.0, 1.0, 0.5)),
+        ("In the rooms of up side.", (1.0, 0.0, 0.0)),
+    ],
+)
+def test_words_people_use(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_a_time_word_and_an_intensifier_are_no_place() -> None:
+    """ "last week" is no far end and "right around" no right side; "the first half" of the
+    corridor is its nearer half."""
+    found = ground_prior("They found a bag last week in the corridor by the entrance", GT, STARTS)
+    assert float(found.weights[28:32, 60:80].max()) == 0.0
+    drill = ground_prior("I dropped my badge in the hallway, right around the middle", GT, STARTS)
+    assert float(drill.weights[28:32, 30:40].mean()) == pytest.approx(1.0)
+    half = ground_prior("Corridor, first half.", GT, STARTS).weights
+    assert float(half[28:32, 0:30].mean()) > 0.95 and float(half[28:32, 50:80].max()) == 0.0

@@ -72,6 +72,9 @@ _add(
 )
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
+_add((), "right around|right about|right by|right near|right next to|right beside|right outside")
+# times: "found a similar bag last week in the corridor" ("last" is no depth there)
+_add((), _combos("last|this|next|the other|that", "week|month|year|weekend|semester|term"))
 # "the far rooms on either side": no side; "either side of the corridor" is P:beside (above)
 _add((), "either side|both sides|each side|either sides")
 _add(
@@ -125,7 +128,9 @@ _add(
         "entrance|start|beginning|near end|front",
     ),
 )
-_add(("D:near",), "first half|front half|first few|first couple of|first couple|first ones")
+_add(("D:near",), "first few|first couple of|first couple|first ones")
+# "the first half of the corridor" is the nearer half, as "the second half" is the deep one
+_add(("D:front",), "first half|front half|former half")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
 
 
@@ -171,7 +176,7 @@ _add(
     "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
     "main corridor|central corridor|long corridor|main hallway|central hallway|main hall",
 )
-_add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms")
+_add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories")
 _add(("T:corners",), "corner|corners")
 _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
@@ -195,7 +200,9 @@ _add(
 _add(
     ("N:avoid",),
     "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
-    "not bother with|no need to check|no need to search|forget|forget about|never mind",
+    "not bother with|no need to check|no need to search|forget|forget about|never mind|"
+    "leave out|no need to look in|no need to go into|no need to go to|"
+    + _combos("no point", "|in", "checking|searching|looking in|going into|going to"),
 )
 # ... but "don't forget the corridor" names it, and "I forget which room" nothing
 _add((), "do not forget|do not forget about|do not forget to check|remember|remember to check")
@@ -287,8 +294,11 @@ _add(
 _add(
     ("M:likely",),
     "probably|most likely|more likely|likelier|likeliest|most probably|most probable|"
-    "more probable|best bet|the best bet|more likely than not|bet on|would bet on",
+    "more probable|best bet|the best bet|more likely than not|bet on|would bet on|mainly|"
+    "mostly",
 )
+# chat abbreviations and "I'd say" around the place: nothing of where
+_add((), "lol|idk|srsly|tbh|btw|imo|imho|fyi|ngl|i would say|would say|i say|bit of|stretch of")
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
 _add(("C:more",), _combos("though|although|or", "more likely|most likely|probably|likelier"))

@@ -1,11 +1,15 @@
-"""Typos in the words of a prior that say nothing of where: "probly", "beleive", "pls".
+"""Typos in the words of a prior: "probly", "beleive", "pls", and "bottm", "coridor".
 
 A word the lexicon does not know is read as a filler or likelihood word when it is one edit
 (a letter added, dropped, changed, or two swapped) from exactly one of them, both are at
 least six letters long (five letters are too often a real word: "spill" is no "still"), and
-it is not one edit from any word that names a place ("bottm" stays unknown: a place is never
-guessed); a few short forms ("pls", "prob", "dont") are listed. The prior says what it read
-("read 'probly' as 'probably'"), so nothing changes silently.
+it is not one edit from any word that names a place; a few short forms ("pls", "prob",
+"dont", "b4") are listed. A word of five letters or more is read as a place word when it is
+one edit from exactly one of the place nouns and sides of six letters or more
+(``_PLACE_NOUNS``: "bottm", "coridor", "entrnce", "midle"), from no filler or likelihood
+word, and is no English word (``_REAL_WORDS``: "officer" is no "office", "riddle" no
+"middle"). The prior says what it read ("read 'bottm' as 'bottom'"), so nothing changes
+silently; a shorter place word ("nrth", "romms") is never guessed.
 """
 
 from __future__ import annotations
@@ -32,7 +36,31 @@ _SHORT = {
     "mybe": "maybe", "prety": "pretty", "chek": "check", "chekc": "check", "serach": "search",
     "proly": "probably", "frist": "first", "teh": "the", "hte": "the", "adn": "and",
     "likly": "likely", "lkely": "likely", "serched": "searched", "seached": "searched",
+    "maybee": "maybe", "thn": "then", "shud": "should", "nt": "not", "cheked": "checked",
+    "chcked": "checked", "b4": "before", "1st": "first", "2nd": "second", "3rd": "third",
+    "1s": "ones", "wud": "would", "cud": "could", "coz": "because", "cuz": "because",
 }  # fmt: skip
+#: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
+#: one, or a preposition such as "beside", is too often one edit from another word)
+_PLACE_NOUN_TEXT = (
+    "bottom middle corridor corridors hallway hallways entrance office offices center centre "
+    "corner corners northern southern eastern western passage passages chamber chambers "
+    "deepest farthest furthest nearest"
+)
+_PLACE_NOUNS = frozenset(_PLACE_NOUN_TEXT.split())
+#: English words one edit from a place noun, which are never read as it: the words of five
+#: letters or more with a frequency of 50 or more in pyspellchecker 0.9.1's English list
+#: that the lexicon does not know (generated once; pyspellchecker is no dependency)
+_REAL_WORD_TEXT = (
+    "astern biddle bottoms camber cambers canter censer centare centers centner centra "
+    "chamfer chamfers champers clamber clambers coiner coiners conner corder corer corers "
+    "corker corkers cornea corneas corned cornel cornels cornet cornets cornier coroner "
+    "coroners dearest diddle easter easters entranced entrances fiddle massage massages "
+    "meddle middles muddle neatest norther northers officer officers passade pastern piddle "
+    "renter riddle scorner scorners souther southerns southers tenter venter wester westerns "
+    "westers"
+)
+_REAL_WORDS = frozenset(_REAL_WORD_TEXT.split())
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS
 #: single words a typo may be read as: fillers and likelihood words (a "not" is never guessed:
 #: where it stands says what it rules out, "excluded" is no "exclude")
@@ -64,11 +92,19 @@ def _one_edit(a: str, b: str) -> bool:
 
 @lru_cache(maxsize=4096)
 def _reading(word: str) -> str | None:
-    if word in _KNOWN or not word.isalpha():
+    if word in _KNOWN:
         return None
     if word in _SHORT:
         return _SHORT[word]
-    if len(word) < 6 or any(_one_edit(word, p) for p in _PLACE_WORDS):
+    if not word.isalpha() or len(word) < 5:
+        return None
+    places = [p for p in _PLACE_WORDS if _one_edit(word, p)]
+    if places:
+        only = places[0] if len(places) == 1 and places[0] in _PLACE_NOUNS else None
+        if only is None or word in _REAL_WORDS or any(_one_edit(word, t) for t in _TARGETS):
+            return None
+        return only
+    if len(word) < 6:
         return None  # (five letters are too often a real word: "spill" is no "still")
     near = [t for t in _TARGETS if len(t) >= 6 and _one_edit(word, t)]
     return near[0] if len(near) == 1 else None
@@ -86,7 +122,7 @@ def respell(text: str) -> tuple[str, list[str]]:
         read[word.lower()] = new
         return new
 
-    out = re.sub(r"(?<!['\u2019])\b[A-Za-z]+\b(?!['\u2019])", one, text)
+    out = re.sub(r"(?<!['\u2019])\b[A-Za-z0-9]*[A-Za-z][A-Za-z0-9]*\b(?!['\u2019])", one, text)
     if not read:
         return text, []
     said = ", ".join(f"{k!r} as {v!r}" for k, v in read.items())

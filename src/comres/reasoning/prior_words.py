@@ -91,8 +91,28 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(middle|center|centre|north|south|east|west|deep|far|near|central)-?ish\b", r"\1"),
         # "leave the top rooms for last", "Fallback: the corridor": the next place to look
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
-        (r"\b(?:fallback|back-up|backup|plan b)\s*:", " then "),
-        (r"\brows? of (rooms|offices)\b", r"\1"),  # "the top row of rooms"
+        (r"\b(?:fallback|back-up|backup|plan b)(?:\s+plan)?\s*:", " then "),
+        (r"\brows? of (rooms|offices|labs)\b", r"\1"),  # "the top row of rooms"
+        (rf"\b{_SIDE}\s+row\b", r"\1 rooms"),  # "Bottom row, middle."
+        (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
+        (r"\bmain\s+(corridor|hallway|hall|passage|passageway)\b", r"\1"),
+        # "the end nearest the start": the near end ("the end" alone is the far end)
+        (
+            r"\b(?:the\s+)?end\s+(?:nearest|closest|nearer|closer)\s+(?:to\s+)?(?:the\s+)?"
+            r"(?:start|entrance|lobby|beginning|entry)\b",
+            "the near end",
+        ),
+        # "much more likely", "slightly likelier": how much more says no more than "more"
+        (
+            r"\b(?:much|slightly|a bit|a little|somewhat|way|far|a lot)\s+"
+            r"(?=(?:more|less)\s+likely\b|likelier\b)",
+            "",
+        ),
+        # "we've been in all the top rooms already" and "Been in every room on the bottom."
+        # are searched ("I was in the bottom rooms all day" is where it may be)
+        (r"\bbeen\s+(?:in|into|through)\b(?=[^.;]*\balready\b)", "searched"),
+        (r"\balready\s+been\s+(?:in|into)\b", "already searched"),
+        (r"(?:^|(?<=[.;]))\s*been\s+(?:in|into|through)\b", " searched"),
         # "near the entrance either in the corridor or in the rooms": the list opens there, as
         # after a comma
         (
@@ -101,7 +121,10 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         ),
         # "I'd prioritise the corridor over the rooms": a ranking ("the rooms over the
         # corridor", with no such verb, are above it: the top rooms)
-        (r"\b(?:prioriti[sz]e|prefer|favou?r)\b([^.;]*?)\bover\b", r"\1 then"),
+        (
+            r"\b(?:prioriti[sz]e|prefer|favou?r|leaning towards?|lean towards?)\b([^.;]*?)\bover\b",
+            r"\1 then",
+        ),
         # "South rooms over north rooms": a side's rooms over another side's, a ranking too
         (
             rf"\b{_SIDE}(?:ern)?\s+(rooms|offices|ones|side)\s+over\s+(?=(?:the\s+)?{_SIDE}(?:ern)?\b)",
