@@ -117,6 +117,9 @@ def test_a_part_said_once_is_every_alternatives(text: str, hot: list, cold: list
         ("A slight chance it's in the hallway, but mainly I'd say the north rooms.", (1, 0, 0.5)),
         ("The corridor is a long shot; the south rooms are much more likely.", (0.0, 1.0, 0.5)),
         ("In the rooms of up side.", (1.0, 0.0, 0.0)),
+        # a condition's "not" before its comma rules nothing out
+        ("the bottom rooms; if not, try the top rooms.", (0.5, 1.0, 0.0)),
+        ("No need to go into the corridor, it's in the top rooms.", (1.0, 0.0, 0.0)),
     ],
 )
 def test_words_people_use(text: str, means: tuple[float, ...]) -> None:

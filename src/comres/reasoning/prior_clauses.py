@@ -79,7 +79,13 @@ def clause_breaks(words: list[str]) -> list[str]:
             out += [".", w]
             start = len(out) - 1
             continue
-        elif w in ("and", ",") and _opens_clause(words, k + 1) and _rules_out(out[start:]):
+        elif (
+            w in ("and", ",")
+            and _opens_clause(words, k + 1)
+            and _rules_out(out[start:])
+            # ("if not, try the top rooms": a condition's "not" rules nothing out)
+            and not any(x in ("if", "should", "unless") for x in out[start:])
+        ):
             if w == "and" and out and out[-1] == ",":
                 out.pop()  # ", and check ..."
             out.append(".")

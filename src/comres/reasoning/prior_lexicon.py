@@ -201,7 +201,7 @@ _add(
     ("N:avoid",),
     "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
     "not bother with|no need to check|no need to search|forget|forget about|never mind|"
-    "leave out|no need to look in|no need to go into|no need to go to|"
+    "leave out|no need to look in|no need to go|no need to go into|no need to go to|"
     + _combos("no point", "|in", "checking|searching|looking in|going into|going to"),
 )
 # ... but "don't forget the corridor" names it, and "I forget which room" nothing
