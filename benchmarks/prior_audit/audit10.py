@@ -303,12 +303,9 @@ CASES = [
         B=(E, 1, 0),
         C=0.5,
     ),
+    case("Could be in the corridor, could be in a top room, no real preference.", T=1, B=0, C=1),
     case(
-        "Could be in the corridor, could be in a top room, no real preference.", T=1, B=0, C=1
-    ),
-    case(
-        "The bottom rooms, and failing that the top rooms, and only as a last resort the "
-        "corridor.",
+        "The bottom rooms, and failing that the top rooms, and only as a last resort the corridor.",
         T=0.5,
         B=1,
         C=("le", 0.4),
