@@ -135,3 +135,52 @@ def test_a_time_word_and_an_intensifier_are_no_place() -> None:
     assert float(drill.weights[28:32, 30:40].mean()) == pytest.approx(1.0)
     half = ground_prior("Corridor, first half.", GT, STARTS).weights
     assert float(half[28:32, 0:30].mean()) > 0.95 and float(half[28:32, 50:80].max()) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("text", "dropped", "means"),
+    [
+        (
+            "My cat got out of her carrier, and I saw her run straight into the bottom rooms.",
+            "'run, straight'",
+            (0.0, 1.0, 0.0),
+        ),
+        (
+            "Security footage shows the intruder dropping a backpack in the hallway.",
+            "'security, footage, intruder, dropping, backpack'",
+            (0.0, 0.0, 1.0),
+        ),
+        ("Priya was working late in one of the upper rooms.", "'working, late'", (1, 0, 0)),
+    ],
+)
+def test_a_story_before_the_place_is_dropped_and_said(text: str, dropped: str, means) -> None:
+    """The words of a story that no known verb ends go with a warning that names them; the
+    place after them is read (the whole prior had been rejected)."""
+    g = grounded_text(text)
+    assert any(dropped in w for w in g.warnings), g.warnings
+    assert_part_means(text, means)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The guard patrolled in the corridor all night and saw nothing",  # searched
+        "Dana combed through the top rooms",
+        "I'd be surprised if it was in the top rooms",
+        "the third door on the right",  # no teller: a place the lexicon does not know
+        "in the storage closet at the end",
+    ],
+)
+def test_a_story_that_may_turn_the_meaning_is_not_dropped(text: str) -> None:
+    assert ground_prior(text, GT, STARTS).source == "rejected"
+
+
+def test_what_the_robots_do_is_no_story() -> None:
+    g = ground_prior("the robots are parked at the entrance; it's in the bottom rooms", GT, STARTS)
+    assert float(g.weights[34:43, 62:71].mean()) == 1.0  # every bottom room, not the entrance's
+
+
+def grounded_text(text: str):
+    g = ground_prior(text, GT, STARTS)
+    assert g.source == "text", g.warnings
+    return g

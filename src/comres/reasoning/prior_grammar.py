@@ -24,6 +24,7 @@ from comres.reasoning.prior_lexicon import lex as _lex
 from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_order import order_words
 from comres.reasoning.prior_sharing import spatial as _spatial
+from comres.reasoning.prior_story import story_breaks
 from comres.reasoning.prior_words import tokens as _tokens
 
 _CONDITIONS = frozenset(["if", "should", "unless"])
@@ -444,7 +445,8 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     """:func:`parse_groups` with each group's rank: 0 the most likely, 1 the one to look at
     next ("the bottom rooms, then the top rooms"), and so on (ranks 0, 1, ... with no gaps;
     an alternative that "but more likely" brings in ranks above the one before it)."""
-    groups, ranks = _split(_lex(_clauses.by_sentence(_words(text), _strip_subject)))
+    # (a story that no known verb ends is ended before its place after the subjects go)
+    groups, ranks = _split(_lex(story_breaks(_clauses.by_sentence(_words(text), _strip_subject))))
     if groups:
         _sharing.resolve_ones(groups)
         _sharing.resolve_there(groups)

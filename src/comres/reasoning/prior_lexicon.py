@@ -75,6 +75,7 @@ _add((), "right at|right in|right on|right inside|all over|over by|over at|over 
 _add((), "right around|right about|right by|right near|right next to|right beside|right outside")
 # times: "found a similar bag last week in the corridor" ("last" is no depth there)
 _add((), _combos("last|this|next|the other|that", "week|month|year|weekend|semester|term"))
+_add((), "at lunch|during lunch|over lunch|lunch|breakfast|dinner|at night|all night|all day")
 # "the far rooms on either side": no side; "either side of the corridor" is P:beside (above)
 _add((), "either side|both sides|each side|either sides")
 _add(

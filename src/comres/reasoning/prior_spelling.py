@@ -6,10 +6,11 @@ least six letters long (five letters are too often a real word: "spill" is no "s
 it is not one edit from any word that names a place; a few short forms ("pls", "prob",
 "dont", "b4") are listed. A word of five letters or more is read as a place word when it is
 one edit from exactly one of the place nouns and sides of six letters or more
-(``_PLACE_NOUNS``: "bottm", "coridor", "entrnce", "midle"), from no filler or likelihood
-word, and is no English word (``_REAL_WORDS``: "officer" is no "office", "riddle" no
-"middle"). The prior says what it read ("read 'bottm' as 'bottom'"), so nothing changes
-silently; a shorter place word ("nrth", "romms") is never guessed.
+(``_PLACE_NOUNS``: "bottm", "coridor", "entrnce", "midle") and from no filler or likelihood
+word. No English word is read as another (:mod:`comres.reasoning.prior_english`: "officer"
+is no "office", "riddle" no "middle", "carrier" no "carried"). The prior says what it read
+("read 'bottm' as 'bottom'"), so nothing changes silently; a shorter place word ("nrth",
+"romms") is never guessed.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+from comres.reasoning.prior_english import REAL_WORDS as _REAL_WORDS
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
@@ -48,19 +50,6 @@ _PLACE_NOUN_TEXT = (
     "deepest farthest furthest nearest"
 )
 _PLACE_NOUNS = frozenset(_PLACE_NOUN_TEXT.split())
-#: English words one edit from a place noun, which are never read as it: the words of five
-#: letters or more with a frequency of 50 or more in pyspellchecker 0.9.1's English list
-#: that the lexicon does not know (generated once; pyspellchecker is no dependency)
-_REAL_WORD_TEXT = (
-    "astern biddle bottoms camber cambers canter censer centare centers centner centra "
-    "chamfer chamfers champers clamber clambers coiner coiners conner corder corer corers "
-    "corker corkers cornea corneas corned cornel cornels cornet cornets cornier coroner "
-    "coroners dearest diddle easter easters entranced entrances fiddle massage massages "
-    "meddle middles muddle neatest norther northers officer officers passade pastern piddle "
-    "renter riddle scorner scorners souther southerns southers tenter venter wester westerns "
-    "westers"
-)
-_REAL_WORDS = frozenset(_REAL_WORD_TEXT.split())
 _KNOWN = frozenset(w for key in _PHRASES for w in key) | _FILLERS
 #: single words a typo may be read as: fillers and likelihood words (a "not" is never guessed:
 #: where it stands says what it rules out, "excluded" is no "exclude")
@@ -96,12 +85,12 @@ def _reading(word: str) -> str | None:
         return None
     if word in _SHORT:
         return _SHORT[word]
-    if not word.isalpha() or len(word) < 5:
+    if not word.isalpha() or len(word) < 5 or word in _REAL_WORDS:
         return None
     places = [p for p in _PLACE_WORDS if _one_edit(word, p)]
     if places:
         only = places[0] if len(places) == 1 and places[0] in _PLACE_NOUNS else None
-        if only is None or word in _REAL_WORDS or any(_one_edit(word, t) for t in _TARGETS):
+        if only is None or any(_one_edit(word, t) for t in _TARGETS):
             return None
         return only
     if len(word) < 6:
