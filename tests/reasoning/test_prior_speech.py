@@ -117,6 +117,19 @@ def test_a_part_said_once_is_every_alternatives(text: str, hot: list, cold: list
         ("A slight chance it's in the hallway, but mainly I'd say the north rooms.", (1, 0, 0.5)),
         ("The corridor is a long shot; the south rooms are much more likely.", (0.0, 1.0, 0.5)),
         ("In the rooms of up side.", (1.0, 0.0, 0.0)),
+        # shares: in their order, a ranking ("or" for equal ones); one share is a likelihood
+        ("70% the top rooms, 30% the corridor", (1.0, 0.0, 0.5)),
+        ("bottom rooms 60%, corridor 40%", (0.0, 1.0, 0.5)),
+        ("50% top rooms, 50% bottom rooms", (1.0, 1.0, 0.0)),
+        ("90% in the corridor and 10% in the bottom rooms, 0% top rooms", (0.0, 0.5, 1.0)),
+        ("a 50% chance it's in the top rooms", (1.0, 0.0, 0.0)),
+        # the other side
+        ("the offices across the corridor from the top ones", (0.0, 1.0, 0.0)),
+        ("the rooms opposite the top rooms", (0.0, 1.0, 0.0)),
+        (
+            "Search the top rooms. If that turns up nothing, the corridor, then the bottom rooms.",
+            (1.0, 0.25, 0.5),
+        ),
         # a condition's "not" before its comma rules nothing out
         ("the bottom rooms; if not, try the top rooms.", (0.5, 1.0, 0.0)),
         ("No need to go into the corridor, it's in the top rooms.", (1.0, 0.0, 0.0)),

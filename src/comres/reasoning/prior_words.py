@@ -24,6 +24,7 @@ def tokens(text: str) -> list[str]:
     text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
         text = text.replace(arrow, " then ")
+    text = _percentages(text)
     # a time says nothing of where: "at 14:32", "at about 7am", "by 8 a.m."
     text = re.sub(r"\b\d{1,2}(?::\d\d)?\s*(?:[ap]\.m\.|[ap]m\b)|\b\d{1,2}:\d\d\b", " ", text)
     # "1) the bottom rooms", "1: ...", "1 - ...": as "1. the bottom rooms"
@@ -54,6 +55,9 @@ def _plan(match: re.Match[str]) -> str:
 
 
 _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
+_OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
+_OPPOSITE.update({v: k for k, v in list(_OPPOSITE.items())})
+_OPPOSITE["bottom"], _OPPOSITE["lower"] = "top", "upper"
 #: rewrites of the raw text, in order (each with what it reads)
 _REWRITES: list[tuple[re.Pattern[str], Any]] = [
     (re.compile(p), r)
@@ -96,6 +100,18 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (rf"\b{_SIDE}\s+row\b", r"\1 rooms"),  # "Bottom row, middle."
         (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
         (r"\bmain\s+(corridor|hallway|hall|passage|passageway)\b", r"\1"),
+        # "If that turns up nothing, the corridor": "if not"
+        (
+            r"\bif\s+(?:that|this|it|those|they)\s+(?:turns? up|finds?|brings? up|gives?|yields?)"
+            r"\s+nothing\b",
+            "if not",
+        ),
+        # "the offices across the corridor from the top ones", "opposite the top rooms"
+        (
+            rf"\b(?:across\s+(?:the\s+(?:corridor|hallway|hall|passage)\s+)?from|opposite(?:\s+to)?"
+            rf"|facing)\s+the\s+{_SIDE}(?:ern)?\s+(?:ones|rooms|offices|labs|side)\b",
+            lambda m: f"on the {_OPPOSITE[m.group(1)]} side",
+        ),
         # "the end nearest the start": the near end ("the end" alone is the far end)
         (
             r"\b(?:the\s+)?end\s+(?:nearest|closest|nearer|closer)\s+(?:to\s+)?(?:the\s+)?"
@@ -151,6 +167,44 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\s[-\u2013\u2014]+\s", " : "),
     ]
 ]
+
+
+_PERCENT = re.compile(r"(\d{1,3}(?:\.\d+)?)\s*(?:%|percent\b|per cent\b)")
+_LIST_JOINS = re.compile(
+    r"^[\s,;.:/]*(?:\b(?:and|or)\b)?[\s,;.:/]*|[\s,;.:/]*(?:\b(?:and|or)\b)?[\s,;.:/]*$"
+)
+
+
+_ONE_SHARE = re.compile(
+    r"(?:\b(?:an?|about|around|maybe)\s+)?(\d{1,3}(?:\.\d+)?)\s*(?:%|percent\b|per cent\b)"
+    r"(?:\s*(?:chance|probability|likelihood|sure|certain|confident)\b)?"
+)
+
+
+def _percentages(text: str) -> str:
+    """ "70% the top rooms, 30% the corridor" (or "top rooms 70%, corridor 30%"): the places
+    in the order of their shares, as a ranking ("the top rooms, then the corridor"; equal
+    shares are "or", a share of 0 is "not"); one share says how likely ("a 30% chance it's in
+    the corridor": maybe)."""
+    parts = _PERCENT.split(text)
+    if len(parts) == 3:  # "a 50% chance it's in the top rooms", "90% sure": how likely
+        return _ONE_SHARE.sub(lambda m: " probably " if float(m[1]) >= 50 else " maybe ", text)
+    if len(parts) < 5:
+        return text
+    shares = [float(x) for x in parts[1::2]]
+    texts = [_LIST_JOINS.sub("", t) for t in parts[::2]]
+    # the share says the place after it, unless the text ends right after the last share
+    after = texts[-1].strip() != ""
+    head, places = (texts[0], texts[1:]) if after else ("", texts[:-1])
+    if not all(places) or len(places) != len(shares):
+        return text
+    ranked = sorted(zip(shares, places, strict=True), key=lambda x: -x[0])
+    out = head
+    for k, (share, place) in enumerate(ranked):
+        if k:
+            out += " or " if share == ranked[k - 1][0] else " , then "
+        out += f" not {place}" if share == 0 else f" {place}"
+    return out
 
 
 def _parenthetical(match: re.Match[str]) -> str:
