@@ -32,6 +32,10 @@ from comres.reasoning.prior import ground_prior
         ("The top rooms are actually the likeliest, then the corridor", (1.0, 0.0, 0.5)),
         # "instead of" ranks as "rather than" does
         ("Check the corridor instead of the rooms", (0.5, 0.5, 1.0)),
+        (
+            "It's near the top rooms' doors. Well, not really, more like the bottom rooms.",
+            (0, 1, 0),
+        ),
         # "over" between two sides' rooms ranks them; between rooms and the corridor it is above
         ("South rooms over north rooms", (0.5, 1.0, 0.0)),
         ("top rooms over the bottom rooms", (1.0, 0.5, 0.0)),

@@ -52,6 +52,7 @@ _RETRACTIONS = (
     ("no", "sorry"),
     ("my", "bad"),
     ("oops",),
+    ("more", "like"),  # "near the entrance. Well, not really near, more like the middle"
     ("got", "it", "backwards"),  # "the far end, no I got it backwards, the near end"
     ("got", "that", "backwards"),
     ("had", "it", "backwards"),
