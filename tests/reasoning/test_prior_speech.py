@@ -201,3 +201,36 @@ def grounded_text(text: str):
     g = ground_prior(text, GT, STARTS)
     assert g.source == "text", g.warnings
     return g
+
+
+@pytest.mark.parametrize(
+    ("text", "means"),
+    [
+        # found by the held-out audit 11
+        ("The rooms. Top ones.", (1.0, 0.0, 0.0)),  # a side narrows rooms that named none
+        ("It might be in the corridor, but check the lower rooms first.", (0.0, 1.0, 0.5)),
+        ("Scratch what I said about the hallway; the south rooms.", (0.0, 1.0, 0.0)),
+        ("It was in the top rooms but someone moved it, so now the bottom rooms", (0, 1, 0)),
+        ("the sensor kit is in the hallway, unless someone moved it into a top room", (0.5, 0, 1)),
+        ("60/40 between the hallway and the top rooms", (0.5, 0.0, 1.0)),
+        ("If I had to rank them: bottom rooms, corridor, top rooms.", (0.25, 1.0, 0.5)),
+        ("bottom rooms... no wait top rooms... no actually bottom rooms, final answer", (0, 1, 0)),
+        ("Check the north labs. Never mind, it's in the corridor.", (0.0, 0.0, 1.0)),
+        ("Lower offices. Hmm, no. Upper offices, that's right.", (1.0, 0.0, 0.0)),
+        ("the classrooms up top", (1.0, 0.0, 0.0)),
+        ("Excluded: the top rooms, the corridor", (0.0, 1.0, 0.0)),  # it had been the corridor
+        ("Ruled out: the corridor and the top rooms.", (0.0, 1.0, 0.0)),
+        ("Please to search the south rooms first and after the corridor.", (0.0, 1.0, 0.5)),
+    ],
+)
+def test_phrasings_of_audit_11(text: str, means: tuple[float, ...]) -> None:
+    assert_part_means(text, means)
+
+
+def test_a_far_side_of_the_middle_and_the_lobby_end_are_depths() -> None:
+    far = ground_prior("any lab on the far side of the midpoint", GT, STARTS).weights
+    assert float(far[17:26, 2:24].max()) < 0.05 and float(far[17:26, 62:71].mean()) == 1.0
+    lobby = ground_prior("lobby end, bottom offices", GT, STARTS).weights
+    assert float(lobby[34:43, 2:11].mean()) == 1.0 and float(lobby[34:43, 50:80].max()) == 0.0
+    end = ground_prior("the end of the corridor nearest the entrance", GT, STARTS).weights
+    assert float(end[28:32, 0:10].mean()) == 1.0 and float(end[28:32, 50:80].max()) == 0.0

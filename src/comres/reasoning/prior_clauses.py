@@ -345,14 +345,18 @@ def _without_prefix(words: list[str]) -> list[str]:
 
 def ones_sentence(words: list[str]) -> list[str]:
     """ "Bottom rooms. The far ones.": a sentence that only narrows the place before it to
-    "the ... ones" refines it, as after a comma (it had been a place of its own beside it)."""
+    "the ... ones" refines it, as after a comma (it had been a place of its own beside it);
+    so does a side of rooms that named none ("The rooms. Top ones.")."""
     out = list(words)
     ends = [k for k, w in enumerate(out) if w in (".", ";")]
     for n, k in enumerate(ends):
         start = ends[n - 1] + 1 if n else 0
         stop = ends[n + 1] if n + 1 < len(ends) else len(out)
         before, after = out[start:k], out[k + 1 : stop]
-        own = [w for w in after if _kind(w) in ("S:", "T:") and w != "ones"]
+        # ("The rooms. Top ones.": a side narrows rooms that named none)
+        sided = any(_kind(w) == "S:" for w in before)
+        kinds = ("S:", "T:") if sided else ("T:",)
+        own = [w for w in after if _kind(w) in kinds and w != "ones"]
         if "ones" in after and not own and any(_kind(w) == "T:" for w in before):
             out[k] = ","
     return out

@@ -177,7 +177,11 @@ _add(
     "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
     "main corridor|central corridor|long corridor|main hallway|central hallway|main hall",
 )
-_add(("T:rooms",), "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories")
+_add(
+    ("T:rooms",),
+    "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories|classroom|"
+    "classrooms",
+)
 _add(("T:corners",), "corner|corners")
 _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
@@ -299,7 +303,11 @@ _add(
     "mostly",
 )
 # chat abbreviations and "I'd say" around the place: nothing of where
-_add((), "lol|idk|srsly|tbh|btw|imo|imho|fyi|ngl|i would say|would say|i say|bit of|stretch of")
+_add(
+    (),
+    "lol|idk|srsly|tbh|btw|imo|imho|fyi|ngl|i would say|would say|i say|bit of|stretch of|"
+    "stretch|final answer|that is right|that is it",
+)
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
 _add(("C:more",), _combos("though|although|or", "more likely|most likely|probably|likelier"))

@@ -184,7 +184,11 @@ def _antecedent(words: list[str]) -> list[str] | None:
             or (_kind(words[i]) == "L:" and i > start + 1 and words[i - 1] == "the")
         ]
         if places:
-            return words[places[0] : places[-1] + 1]
+            first = places[0]
+            # ("the near end": "near" is its adjective, no place word alone)
+            while first - 1 > start and words[first - 1] in ("near", "nearer", "other"):
+                first -= 1
+            return words[first : places[-1] + 1]
         cut = start
     return None
 

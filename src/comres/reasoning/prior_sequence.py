@@ -53,6 +53,21 @@ _RETRACTIONS = (
     ("my", "bad"),
     ("oops",),
     ("more", "like"),  # "near the entrance. Well, not really near, more like the middle"
+    ("no", "actually"),  # "... no wait top rooms... no actually bottom rooms"
+    ("no", ",", "actually"),
+    ("never", "mind", ","),  # "Check the north labs. Never mind, it's in the corridor."
+    ("never", "mind", "."),
+    ("or", "no", ","),  # "by the entrance, or no, rather by the far end"
+    ("no", ",", "rather"),
+    ("scratch", "what", "i", "said"),  # "Scratch what I said about the hallway; ..."
+    ("forget", "what", "i", "said"),
+    ("ignore", "what", "i", "said"),
+    # "It was in the top rooms but someone moved it, so now the bottom rooms"
+    ("someone", "moved", "it"),
+    ("somebody", "moved", "it"),
+    ("they", "moved", "it"),
+    ("he", "moved", "it"),
+    ("she", "moved", "it"),
     ("got", "it", "backwards"),  # "the far end, no I got it backwards, the near end"
     ("got", "that", "backwards"),
     ("had", "it", "backwards"),
@@ -69,10 +84,17 @@ def _after_retraction(words: list[str]) -> list[str]:
     cut = 0
     for k in range(len(words)):
         for p in _RETRACTIONS:
-            # ("I was wrong about the top rooms": about them only, the lexicon's "not")
-            if tuple(words[k : k + len(p)]) == p and words[k + len(p) : k + len(p) + 1] != [
-                "about"
-            ]:
+            if tuple(words[k : k + len(p)]) != p:
+                continue
+            if p[1:2] == ("moved",) and _hedged_clause(words, k):
+                continue  # "..., unless someone moved it into a top room": a second place
+            about = words[k + len(p) : k + len(p) + 1] == ["about"]
+            if about and p[-1] == "said":
+                # "scratch what I said about the hallway; ...": to the end of its clause
+                ends = (j for j in range(k + len(p), len(words)) if words[j] in (".", ";", ","))
+                cut = max(cut, next(ends, len(words)))
+            elif not about:
+                # ("I was wrong about the top rooms": about them only, the lexicon's "not")
                 cut = max(cut, k + len(p))
         # "north rooms, sorry, south rooms": a "sorry" between two places takes back the first
         if (
@@ -127,7 +149,7 @@ def _spoken_correction(words: list[str], k: int) -> int:
         return k + 1 if said and (_names_place(nxt) or nxt in ("the", "in", "at", "near")) else 0
     if words[k] not in ("no", "wait"):
         return 0
-    if paused and nxt == ",":
+    if paused and nxt in (",", "."):
         return k + 1  # "the south rooms, er, no, the north rooms", "top rooms, no, bottom rooms"
     if paused and words[k - 1] == ",":
         return 0  # "top rooms, no bottom rooms": the bottom rooms are ruled out
@@ -143,6 +165,17 @@ def _spoken_correction(words: list[str], k: int) -> int:
         j += 1
     rest = words[j : j + 3]
     return j if rest and (_names_place(rest[0]) or rest[0] == "the") else k + 1
+
+
+def _hedged_clause(words: list[str], k: int) -> bool:
+    """Whether the clause before ``words[k]`` is a condition or a hedge ("unless", "maybe")."""
+    start = max((i for i in range(k) if words[i] in (".", ";", ",")), default=-1) + 1
+    return any(w in _CONDITIONAL for w in words[start:k])
+
+
+_CONDITIONAL = frozenset(
+    {"unless", "if", "maybe", "perhaps", "possibly", "could", "might", "may", "unclear"}
+)
 
 
 def _said_but(words: list[str], k: int) -> int:
@@ -404,7 +437,8 @@ def _late_first(sentence: list[str]) -> list[str] | None:
         cut = spans[n - 1][1]  # the joiner before the clause goes with it
         rest = sentence[:cut] + sentence[b:]
         clause = sentence[a + 1 : b] if opens else sentence[a : b - 1]
-        return [*clause, "then", *rest]
+        # (a comma keeps "then" from the clause's words: "at the back" is no "back then")
+        return [*clause, ",", "then", *rest]
     return None
 
 

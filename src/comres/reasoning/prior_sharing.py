@@ -129,7 +129,8 @@ def resolve_ones(groups: list[list[Item]]) -> None:
                 before = group[at - 1] if at else None
                 if (
                     item.refines
-                    and not sided
+                    # (a side narrows rooms that named none: "the rooms, the top ones")
+                    and not (sided and before is not None and _sided(before))
                     and not item.negated
                     and before is not None
                     and not before.negated
@@ -145,6 +146,10 @@ def resolve_ones(groups: list[list[Item]]) -> None:
                 anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
                 if not item.negated:
                     likely = anything
+
+
+def _sided(item: Item) -> bool:
+    return any(x.startswith("S:") for x in item.symbols)
 
 
 def later_depth(groups: list[list[Item]], ranks: list[int]) -> None:

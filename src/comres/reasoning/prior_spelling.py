@@ -42,7 +42,7 @@ _SHORT = {
     "chcked": "checked", "b4": "before", "1st": "first", "2nd": "second", "3rd": "third",
     "1s": "ones", "wud": "would", "cud": "could", "coz": "because", "cuz": "because",
     "neer": "near", "romm": "room", "rooom": "room", "coridoor": "corridor",
-    "enterence": "entrance", "hallwy": "hallway",
+    "enterence": "entrance", "hallwy": "hallway", "da": "the", "tpo": "top", "bottem": "bottom",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)

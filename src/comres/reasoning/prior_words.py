@@ -99,6 +99,34 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\brows? of (rooms|offices|labs)\b", r"\1"),  # "the top row of rooms"
         (rf"\b{_SIDE}\s+row\b", r"\1 rooms"),  # "Bottom row, middle."
         (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
+        (r"\bdown side\b", "bottom side"),
+        (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
+        # "If I had to rank them: X, Y, Z": in that order
+        (r"\b(?:if i had to\s+)?rank(?:ed|ing)?(?:\s+them)?\s*:", " . in order : "),
+        (r"\bfirst and after\b", "first then"),  # "the south rooms first and after the corridor"
+        # "in the hallway, unless someone moved it into a top room": a second place
+        (
+            r",?\s*unless\s+(?:someone|somebody|they|he|she|it)\s+(?:moved|took|carried|put|was"
+            r"\s+moved)\s+(?:it\s+)?(?:into|to|in)\b",
+            " , maybe in ",
+        ),
+        (r"\btheir(?=\s*(?:[.,;!?]|$))", "there"),  # "or the rooms their"
+        # "the far side of the midpoint": past the middle ("the near side of it": before)
+        (
+            r"\b(?:the\s+)?(?:far|other|farther)\s+side\s+of\s+the\s+(?:middle|midpoint|center"
+            r"|centre|halfway point|halfway mark)\b",
+            "past the middle",
+        ),
+        (
+            r"\b(?:the\s+)?(?:near|nearer|this)\s+side\s+of\s+the\s+(?:middle|midpoint|center"
+            r"|centre|halfway point|halfway mark)\b",
+            "before the middle",
+        ),
+        # "lobby end, bottom offices": the entrance's end
+        (
+            r"\b(?:the\s+)?(?:lobby|entrance|entry|front|start|starting|near)\s+end\b",
+            "the near end",
+        ),
         (r"\bmain\s+(corridor|hallway|hall|passage|passageway)\b", r"\1"),
         # "If that turns up nothing, the corridor": "if not"
         (
@@ -112,11 +140,13 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             rf"|facing)\s+the\s+{_SIDE}(?:ern)?\s+(?:ones|rooms|offices|labs|side)\b",
             lambda m: f"on the {_OPPOSITE[m.group(1)]} side",
         ),
-        # "the end nearest the start": the near end ("the end" alone is the far end)
+        # "the end (of the corridor) nearest the start": the near end ("the end" alone is the
+        # far end)
         (
-            r"\b(?:the\s+)?end\s+(?:nearest|closest|nearer|closer)\s+(?:to\s+)?(?:the\s+)?"
-            r"(?:start|entrance|lobby|beginning|entry)\b",
-            "the near end",
+            r"\b(?:the\s+)?end\s+(of\s+the\s+(?:corridor|hallway|hall|passage)\s+)?(?:nearest"
+            r"|closest|nearer|closer)\s+(?:to\s+)?(?:the\s+)?(?:start|entrance|lobby|beginning"
+            r"|entry)\b",
+            r"the near end \1",
         ),
         # "much more likely", "slightly likelier": how much more says no more than "more"
         (
@@ -175,6 +205,15 @@ _LIST_JOINS = re.compile(
 )
 
 
+#: "60/40 between the hallway and the top rooms": shares of two places
+_SLASH_SHARES = re.compile(r"\b(\d{1,2})\s*/\s*(\d{1,2})\s+between\s+([^.;]+?)\s+and\s+([^.;,]+)")
+
+
+def _split_shares(match: re.Match[str]) -> str:
+    a, b, first, second = match.groups()
+    return f"{a}% {first}, {b}% {second}"
+
+
 _ONE_SHARE = re.compile(
     r"(?:\b(?:an?|about|around|maybe)\s+)?(\d{1,3}(?:\.\d+)?)\s*(?:%|percent\b|per cent\b)"
     r"(?:\s*(?:chance|probability|likelihood|sure|certain|confident)\b)?"
@@ -186,7 +225,7 @@ def _percentages(text: str) -> str:
     in the order of their shares, as a ranking ("the top rooms, then the corridor"; equal
     shares are "or", a share of 0 is "not"); one share says how likely ("a 30% chance it's in
     the corridor": maybe)."""
-    parts = _PERCENT.split(text)
+    parts = _PERCENT.split(_SLASH_SHARES.sub(_split_shares, text))
     if len(parts) == 3:  # "a 50% chance it's in the top rooms", "90% sure": how likely
         return _ONE_SHARE.sub(lambda m: " probably " if float(m[1]) >= 50 else " maybe ", text)
     if len(parts) < 5:
@@ -255,6 +294,12 @@ def _colons(words: list[str]) -> list[str]:
             # an "and"); the label's other words are an aside ("Status - checked: ...")
             keep = [w for w in head if _kind(w) == "N:"]
             rest = [w for w in head if _kind(w) != "N:"]
+            if symbols[-1] != "N:done":
+                # "ruled out: ...", "excluded: ...": as "searched", of the whole list
+                cut = next(
+                    (i for i in range(len(head)) if _lex(head[i:]) == symbols[-1:]), len(head)
+                )
+                keep, rest = ["searched"], head[:cut]
             out[start + 1 :] = [*rest, ".", *keep] if rest else keep
             labels.append(len(out))
             continue
