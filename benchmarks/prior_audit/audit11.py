@@ -391,7 +391,9 @@ CASES = [
         C=("le", 0.7),
         note="the south half of the corridor possible, lower",
     ),
-    case("Three quarters chance the upper rooms, the rest the lower rooms.", T=1, B=("le", 0.7), C=0),
+    case(
+        "Three quarters chance the upper rooms, the rest the lower rooms.", T=1, B=("le", 0.7), C=0
+    ),
     case(
         "could be the hallway near the front, could be the rooms by the entrance, slightly "
         "favouring the hallway",
@@ -572,7 +574,9 @@ CASES = [
         B=0,
         C=0,
     ),
-    case("It's in the corridor by the entrance, or no, rather by the far end.", T=0, B=0, C=(E, 1, 0)),
+    case(
+        "It's in the corridor by the entrance, or no, rather by the far end.", T=0, B=0, C=(E, 1, 0)
+    ),
     case(
         "the rooms on the left uh I mean on the north side",
         T=1,

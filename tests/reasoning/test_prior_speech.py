@@ -221,6 +221,12 @@ def grounded_text(text: str):
         ("Excluded: the top rooms, the corridor", (0.0, 1.0, 0.0)),  # it had been the corridor
         ("Ruled out: the corridor and the top rooms.", (0.0, 1.0, 0.0)),
         ("Please to search the south rooms first and after the corridor.", (0.0, 1.0, 0.5)),
+        ("the hall and nowhere else", (0.0, 0.0, 1.0)),
+        ("search nowhere but the corridor", (0.0, 0.0, 1.0)),
+        ("the top rooms, and to a lesser extent the bottom rooms", (1.0, 0.5, 0.0)),
+        ("mostly the corridor, a bit the bottom rooms", (0.0, 0.5, 1.0)),
+        ("No luck in the top rooms, try the corridor", (0.0, 0.0, 1.0)),
+        ("we came up empty in the bottom rooms", (1.0, 0.0, 1.0)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple[float, ...]) -> None:

@@ -76,6 +76,9 @@ _add((), "right around|right about|right by|right near|right next to|right besid
 # times: "found a similar bag last week in the corridor" ("last" is no depth there)
 _add((), _combos("last|this|next|the other|that", "week|month|year|weekend|semester|term"))
 _add((), "at lunch|during lunch|over lunch|lunch|breakfast|dinner|at night|all night|all day")
+# "no luck in the top rooms": searched; "no luck there" after a place says it again
+_add(("N:done",), "no luck in|no luck with|no luck at|came up empty in|came up empty at")
+_add((), "no luck|no luck there|no luck so far|came up empty|came up empty handed")
 # "the far rooms on either side": no side; "either side of the corridor" is P:beside (above)
 _add((), "either side|both sides|each side|either sides")
 _add(

@@ -101,6 +101,12 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
         (r"\bdown side\b", "bottom side"),
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
+        # "the hall and nowhere else", "search nowhere but the corridor": only there
+        (r"\b(?:and\s+)?nowhere else\b", " "),
+        (r"\bnowhere (?:but|except|other than)\b", "only"),
+        # "the top rooms, and to a lesser extent the bottom rooms", "..., a bit the corridor"
+        (r"\b(?:and\s+)?to a (?:lesser|smaller) (?:extent|degree)\b", " maybe "),
+        (r",\s*(?:and\s+)?a (?:bit|little)\s+(?=(?:the|in|on)\b)", " , maybe "),
         # "If I had to rank them: X, Y, Z": in that order
         (r"\b(?:if i had to\s+)?rank(?:ed|ing)?(?:\s+them)?\s*:", " . in order : "),
         (r"\bfirst and after\b", "first then"),  # "the south rooms first and after the corridor"
