@@ -1142,8 +1142,8 @@ def test_a_likelihood_after_a_comma_narrows_the_place_before_it_ranked_above_the
 
 
 def test_a_rule_out_and_an_aside_before_a_hedged_list_qualify_it_once() -> None:
-    g = grounded("Avoid the top rooms. Hmm. It is probably in the corridor or in the bottom rooms.")
-    assert g.warnings == ["cannot ground 'hmm'; that part is ignored"]
+    g = grounded("Avoid the top rooms. Odd. It is probably in the corridor or in the bottom rooms.")
+    assert g.warnings == ["cannot ground 'odd'; that part is ignored"]
     got = [mean_in(g.weights, *part) for part in (TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR)]
     assert got == pytest.approx((0.0, 1.0, 1.0), abs=0.02), got
 

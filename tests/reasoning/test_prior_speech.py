@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from test_prior import GT, STARTS, assert_part_means
+from test_prior import BOTTOM_ROOMS, CORRIDOR, GT, STARTS, TOP_ROOMS, assert_part_means
 
 from comres.reasoning.prior import ground_prior
 
@@ -181,8 +181,6 @@ def test_a_story_before_the_place_is_dropped_and_said(text: str, dropped: str, m
 @pytest.mark.parametrize(
     "text",
     [
-        "The guard patrolled in the corridor all night and saw nothing",  # searched
-        "Dana combed through the top rooms",
         "I'd be surprised if it was in the top rooms",
         "the third door on the right",  # no teller: a place the lexicon does not know
         "in the storage closet at the end",
@@ -227,10 +225,27 @@ def grounded_text(text: str):
         ("mostly the corridor, a bit the bottom rooms", (0.0, 0.5, 1.0)),
         ("No luck in the top rooms, try the corridor", (0.0, 0.0, 1.0)),
         ("we came up empty in the bottom rooms", (1.0, 0.0, 1.0)),
+        # searching verbs: ruled out, not a story
+        ("The guard patrolled in the corridor all night and saw nothing", (1.0, 1.0, 0.0)),
+        ("Dana combed through the top rooms", (0.0, 1.0, 1.0)),
+        ("We combed the hallway from end to end; zero.", (1.0, 1.0, 0.0)),
+        ("checked the south rooms already nothing there", (1.0, 0.0, 1.0)),  # said twice
+        ("Don't waste a robot on the corridor; it isn't there.", (1.0, 1.0, 0.0)),
+        ("No need to revisit the lower offices, we cleared them yesterday.", (1, 0, 1)),
+        ("The south side has been gone over with a fine-tooth comb.", (1.0, 0.0, None)),
+        ("Lower offices. Hmm, no. Upper offices, that's right.", (1.0, 0.0, 0.0)),
+        ("first half of the corridor, no, second half", (0.0, 0.0, None)),
+        ("The bottom rooms first, the corridor if that fails, the top rooms last.", (0.25, 1, 0.5)),
+        ("Top rooms near the entrance; after them the corridor.", (None, 0.0, 0.5)),
+        ("chekd the south rms alredy nothin there", (1.0, 0.0, 1.0)),
     ],
 )
-def test_phrasings_of_audit_11(text: str, means: tuple[float, ...]) -> None:
-    assert_part_means(text, means)
+def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
+    """(None: a part not judged, where a ramp or half the corridor decides it.)"""
+    g = grounded_text(text)
+    for (rows, cols), want in zip((TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR), means, strict=True):
+        if want is not None:
+            assert float(g.weights[rows, cols].mean()) == pytest.approx(want, abs=0.02), text
 
 
 def test_a_far_side_of_the_middle_and_the_lobby_end_are_depths() -> None:

@@ -217,12 +217,17 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 neg, exception = before.negated, before.exception
             scoped = neg  # ruled out by a verb or "nothing in" before the item
             syms = []
-            for sym in part:
+            done = False  # a "searched" seen: a later "nothing (there)" says it again
+            for j, sym in enumerate(part):
                 if sym == "N:done" and scoped:
                     continue  # "nothing in the corridor (checked at 8am)": said twice
+                trailing = not _spatial(part[j + 1 :])
+                if sym in ("N:bare", "N:not") and (done or scoped) and trailing:
+                    continue  # "checked the south rooms already nothing there": said twice
                 if sym in _NEG:
                     neg = not neg
                     scoped = False
+                    done = done or sym == "N:done"
                 else:
                     syms.append(sym)
             exc = not n and neg and (exception or (after_but and part[0] in _NEG))

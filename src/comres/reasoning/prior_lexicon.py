@@ -202,7 +202,8 @@ _add(
     "has been searched|have been searched|been searched|been checked|been through|"
     "gone through|already been through|already gone through|been over|gone over|swept|"
     "been swept|was swept|were swept|looked through|already looked through|done|is done|"
-    "are done|finished|completed|already looked|looked",
+    "are done|finished|completed|already looked|looked|combed|combed through|scoured|"
+    "scoured through|patrolled|went over",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -210,6 +211,7 @@ _add(
     "avoid|avoiding|skip|skipping|ignore|ignoring|stay out of|keep out of|rule out|exclude|neither|"
     "not bother with|no need to check|no need to search|forget|forget about|never mind|"
     "leave out|no need to look in|no need to go|no need to go into|no need to go to|"
+    "no need to revisit|no need to recheck|no need to check again|"
     + _combos("no point", "|in", "checking|searching|looking in|going into|going to"),
 )
 # ... but "don't forget the corridor" names it, and "I forget which room" nothing
@@ -309,8 +311,12 @@ _add(
 _add(
     (),
     "lol|idk|srsly|tbh|btw|imo|imho|fyi|ngl|i would say|would say|i say|bit of|stretch of|"
-    "stretch|final answer|that is right|that is it",
+    "stretch|final answer|that is right|that is it|hmm|hm|hmmm|hard to say|fairly sure|"
+    "quite sure|very sure|fairly certain|whichever|with a fine tooth comb|"
+    "with a fine toothed comb|from end to end|zero|nada|zilch|i was thinking of|thinking of|"
+    "monday|tuesday|wednesday|thursday|friday|saturday|sunday",
 )
+_add(("C:then",), "after them|after those|after these")  # "X; after them the corridor"
 _add(("C:or",), ", alternatively")
 # ... and ranked above: "it may be in the corridor, but more likely in the bottom rooms"
 _add(("C:more",), _combos("though|although|or", "more likely|most likely|probably|likelier"))
@@ -368,7 +374,10 @@ _add(
 _add(("N:not",), "wrong about|mistaken about")
 _add((), "continue with|carry on with|go on with|start over|start again|over again")
 # "don't waste time on the top rooms": rule them out
-_add(("N:avoid",), _combos("not", "waste|spend", "|any|your|our", "time", "on|in|with"))
+_add(
+    ("N:avoid",),
+    _combos("not", "waste|spend", "|any|your|our|a|the", "time|robot|robots|effort", "on|in|with"),
+)
 _add(("N:avoid",), _combos("not", "enter|go into|go in|walk into|drive into"))
 _add((), "closed off|blocked off|cordoned off|sealed off")  # "it's closed off": why, not where
 _add(("R:there",), "there_ref")  # "the rooms there" (prior_order marks it)

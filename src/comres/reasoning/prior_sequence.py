@@ -149,6 +149,8 @@ def _spoken_correction(words: list[str], k: int) -> int:
         return k + 1 if said and (_names_place(nxt) or nxt in ("the", "in", "at", "near")) else 0
     if words[k] not in ("no", "wait"):
         return 0
+    if k and words[k - 1] in (".", ";") and nxt in (".", ",", ";"):
+        return k + 1  # "Lower offices. No. Upper offices.": a sentence of its own
     if paused and nxt in (",", "."):
         return k + 1  # "the south rooms, er, no, the north rooms", "top rooms, no, bottom rooms"
     if paused and words[k - 1] == ",":
@@ -199,8 +201,9 @@ def _said_but(words: list[str], k: int) -> int:
 
 
 def _names_place(word: str) -> bool:
-    """Whether ``word`` alone is a place or a landmark ("entrance")."""
-    return _kind(word) in ("S:", "D:", "T:", "L:")
+    """Whether ``word`` alone is a place or a landmark ("entrance"), or ends one ("first
+    half", "far end")."""
+    return _kind(word) in ("S:", "D:", "T:", "L:") or word in ("half", "end")
 
 
 def _joined_wrong_about(words: list[str]) -> list[str]:

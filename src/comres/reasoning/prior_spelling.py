@@ -43,6 +43,8 @@ _SHORT = {
     "1s": "ones", "wud": "would", "cud": "could", "coz": "because", "cuz": "because",
     "neer": "near", "romm": "room", "rooom": "room", "coridoor": "corridor",
     "enterence": "entrance", "hallwy": "hallway", "da": "the", "tpo": "top", "bottem": "bottom",
+    "chekd": "checked", "rms": "rooms", "nothin": "nothing", "shld": "should",
+    "lowwer": "lower", "norht": "north", "nrth": "north", "sth": "south",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)

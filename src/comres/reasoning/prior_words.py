@@ -101,6 +101,20 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
         (r"\bdown side\b", "bottom side"),
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
+        (r"@", " at "),  # "the top rooms @ the back"
+        (r"\b2\b(?=\s+(?:the|a)\b)", "to"),  # "go 2 the top rooms"
+        # "X first, Y if that fails, Z last": Y is the next place
+        (r",\s*([^,.;]+?)\s+if (?:that|this|it) fails\b", r", then \1"),
+        (r"\bvery last resort\b", "last resort"),
+        # "with a sliver of a chance it's the south ones"
+        (
+            r",?\s*with (?:a|some) (?:sliver|small|slight|tiny|little)(?: of a)? chance\b",
+            " , maybe ",
+        ),
+        # "It's in the last place you'd look: ...": no place
+        (r"\bthe last place (?:you|anyone|one)(?:'d| would)? (?:look|think of|expect)\b", " "),
+        # a bare hour: "Jamal, Tuesday, around 9: ..." (a share has its "%")
+        (r"\b(?:at|around|about|by|before|after)\s+\d{1,2}(?:\s*o'?clock)?\b(?!\s*%)", " "),
         # "the hall and nowhere else", "search nowhere but the corridor": only there
         (r"\b(?:and\s+)?nowhere else\b", " "),
         (r"\bnowhere (?:but|except|other than)\b", "only"),
