@@ -238,6 +238,15 @@ def grounded_text(text: str):
         ("The bottom rooms first, the corridor if that fails, the top rooms last.", (0.25, 1, 0.5)),
         ("Top rooms near the entrance; after them the corridor.", (None, 0.0, 0.5)),
         ("chekd the south rms alredy nothin there", (1.0, 0.0, 1.0)),
+        # the object moved: where it went, not where it was
+        (
+            "Mark saw it in the hallway, but the janitor moved everything into the bottom rooms.",
+            (0, 1, 0),
+        ),
+        ("The intern worked in the corridor, then took it to a south lab.", (0.0, 1.0, 0.0)),
+        ("Maya carried it down the hallway and set it up in one of the top rooms.", (1, 0, 0)),
+        ("It is in the top rooms. Nobody moved it to the corridor.", (1.0, 0.0, 0.0)),
+        ("The bottom rooms, unless someone moved it to the corridor", (0.0, 1.0, 0.5)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple) -> None:

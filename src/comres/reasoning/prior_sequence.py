@@ -103,7 +103,7 @@ def _after_retraction(words: list[str]) -> list[str]:
             and any(_is_place(w) for w in words[k + 2 : k + 6])
         ):
             cut = max(cut, k + 2)
-        cut = max(cut, _spoken_correction(words, k), _said_but(words, k))
+        cut = max(cut, _spoken_correction(words, k), _said_but(words, k), _moved_to(words, k))
     start = cut
     while cut and cut < len(words) and words[cut] in (",", ".", ";"):
         cut += 1
@@ -167,6 +167,31 @@ def _spoken_correction(words: list[str], k: int) -> int:
         j += 1
     rest = words[j : j + 3]
     return j if rest and (_names_place(rest[0]) or rest[0] == "the") else k + 1
+
+
+#: verbs that take the object somewhere: "the janitor moved everything into the bottom rooms"
+_TRANSFERS = frozenset({"moved", "took", "carried", "brought", "set", "stacked", "stashed"})
+_TO = frozenset({"to", "into", "in", "inside", "onto"})
+_NEGATORS = frozenset({"not", "nobody", "noone", "never", "no", "neither", "nor"})
+
+
+def _moved_to(words: list[str], k: int) -> int:
+    """Where a move of the object to a new place starts (0: none at ``words[k]``): "Mark saw
+    it in the hallway, but the janitor moved everything into the bottom rooms" keeps from
+    "into" on (where it was before goes). Up to three words may stand between the verb and
+    its preposition ("took her laptop to", "set it up in"); a place among them, a hedge or a
+    condition before it, or a "not" leaves the text as it is."""
+    if words[k] not in _TRANSFERS or not any(_names_place(w) for w in words[:k]):
+        return 0
+    start = max((i for i in range(k) if words[i] in (".", ";", ",")), default=-1) + 1
+    if _hedged_clause(words, k) or _NEGATORS & set(words[start:k]):
+        return 0
+    for j in range(k + 1, min(k + 5, len(words))):
+        if words[j] in (".", ";", ",") or _names_place(words[j]):
+            return 0
+        if words[j] in _TO and any(_names_place(w) for w in words[j + 1 : j + 5]):
+            return j
+    return 0
 
 
 def _hedged_clause(words: list[str], k: int) -> bool:
