@@ -247,6 +247,21 @@ def grounded_text(text: str):
         ("Maya carried it down the hallway and set it up in one of the top rooms.", (1, 0, 0)),
         ("It is in the top rooms. Nobody moved it to the corridor.", (1.0, 0.0, 0.0)),
         ("The bottom rooms, unless someone moved it to the corridor", (0.0, 1.0, 0.5)),
+        # found by the held-out audit 12
+        ("hall, dead centre", (0.0, 0.0, None)),
+        ("Seventy-thirty, south offices over the corridor.", (0.0, 1.0, 0.5)),
+        ("It's a coin flip between the top rooms and the bottom rooms.", (1.0, 1.0, 0.0)),
+        ("No sign of it anywhere in the corridor or in the top rooms.", (0.0, 1.0, 0.0)),
+        ("Struck out in the lower offices and in the corridor.", (1.0, 0.0, 0.0)),
+        ("Ran through all the north rooms already. Came up with nothing.", (0.0, 1.0, 1.0)),
+        ("Hallway. No, hold on. The north offices.", (1.0, 0.0, 0.0)),
+        ("The top rooms. Sorry, I misspoke: the bottom rooms.", (0.0, 1.0, 0.0)),
+        ("It's in the corridor... no, what am I saying, it's in the top rooms.", (1.0, 0.0, 0.0)),
+        ("Bottom rooms. Oh wait, it was the top rooms, my bad.", (1.0, 0.0, 0.0)),
+        ("Check the south rooms. Jo says it's actually in the north rooms.", (1.0, 0.0, 0.0)),
+        ("I think is more probable in the corridor that in the rooms.", (0.5, 0.5, 1.0)),
+        ("The janitor found the keys in the corridor and hung them up in a top office.", (1, 0, 0)),
+        ("Closer to the far end than to the entrance, in the corridor.", (0.0, 0.0, None)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
@@ -255,6 +270,18 @@ def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
     for (rows, cols), want in zip((TOP_ROOMS, BOTTOM_ROOMS, CORRIDOR), means, strict=True):
         if want is not None:
             assert float(g.weights[rows, cols].mean()) == pytest.approx(want, abs=0.02), text
+
+
+def test_a_correction_that_names_nothing_takes_everything_back() -> None:
+    """ "The top rooms. Scratch that." leaves no place: rejected (it had kept the top rooms)."""
+    assert ground_prior("The top rooms. Scratch that.", GT, STARTS).source == "rejected"
+
+
+def test_closer_to_one_point_than_another_is_its_half() -> None:
+    w = ground_prior("Closer to the far end than to the entrance, in the corridor.", GT, STARTS)
+    assert float(w.weights[28:32, 50:80].mean()) > 0.9 and float(w.weights[28:32, 0:30].max()) == 0
+    e = ground_prior("closer to the entrance than to the middle, bottom rooms", GT, STARTS)
+    assert float(e.weights[34:43, 2:11].mean()) == 1.0 and float(e.weights[34:43, 38:80].max()) == 0
 
 
 def test_a_far_side_of_the_middle_and_the_lobby_end_are_depths() -> None:

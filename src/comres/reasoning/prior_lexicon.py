@@ -203,7 +203,7 @@ _add(
     "gone through|already been through|already gone through|been over|gone over|swept|"
     "been swept|was swept|were swept|looked through|already looked through|done|is done|"
     "are done|finished|completed|already looked|looked|combed|combed through|scoured|"
-    "scoured through|patrolled|went over",
+    "scoured through|patrolled|went over|ran through|already ran through|run through",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -224,6 +224,12 @@ _add(
 _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
 # "there's nothing in the top rooms": already searched
 _add(("N:avoid",), "there nothing in|there is nothing in|there was nothing in|nothing in")
+# "No sign of it anywhere in the corridor or in the bottom rooms", "Struck out in X and at Y"
+_add(
+    ("N:avoid",),
+    _combos("no sign|no trace", "|of it|of them", "|anywhere", "in|at")
+    + "|struck out in|struck out at",
+)
 _add(("N:avoid", "P:near"), "stay away from|keep away from")
 _add(
     ("N:not", "P:near"),
@@ -314,7 +320,8 @@ _add(
     "stretch|final answer|that is right|that is it|hmm|hm|hmmm|hard to say|fairly sure|"
     "quite sure|very sure|fairly certain|whichever|with a fine tooth comb|"
     "with a fine toothed comb|from end to end|zero|nada|zilch|i was thinking of|thinking of|"
-    "monday|tuesday|wednesday|thursday|friday|saturday|sunday",
+    "monday|tuesday|wednesday|thursday|friday|saturday|sunday|came up with nothing|"
+    "if i am honest|if i honest|to be honest|staying|stays|struck out|my bad",
 )
 _add(("C:then",), "after them|after those|after these")  # "X; after them the corridor"
 _add(("C:or",), ", alternatively")

@@ -59,6 +59,10 @@ _RETRACTIONS = (
     ("never", "mind", "."),
     ("or", "no", ","),  # "by the entrance, or no, rather by the far end"
     ("no", ",", "rather"),
+    ("hold", "on"),  # "Hallway. No, hold on. The north offices by the lobby."
+    ("hang", "on"),
+    ("misspoke",),  # "Sorry, I misspoke: the far bottom rooms."
+    ("what", "am", "i", "saying"),
     ("scratch", "what", "i", "said"),  # "Scratch what I said about the hallway; ..."
     ("forget", "what", "i", "said"),
     ("ignore", "what", "i", "said"),
@@ -81,7 +85,30 @@ def _after_retraction(words: list[str]) -> list[str]:
     that names no region type keeps the side and type said before it ("the bottom rooms near
     the entrance, sorry, I mean near the far end": the bottom rooms near the far end)."""
     words = _joined_wrong_about(words)
-    cut = 0
+    cut = _last_cut(words)
+    start = cut
+    while cut and cut < len(words) and words[cut] in (",", ".", ";"):
+        cut += 1
+    after = words[cut:]
+    if not start or any(_kind(w) == "T:" and w not in ("ones", "one") for w in after):
+        return after
+    if not any(_names_place(w) for w in after):
+        return after  # "The top rooms. Scratch that.": nothing is left (it had kept them)
+    # a correction that names a side replaces the side and keeps the depth: "the far rooms on
+    # the top side, sorry, bottom side"; "the ones" are the rooms said before
+    sided = any(_kind(w) == "S:" for w in after)
+    deep = any(_kind(w) == "D:" for w in after)
+    kinds = {"T:"} | ({"D:"} if sided and not deep else {"S:"} if not sided else set())
+    kept = [w for w in words[:start] if _kind(w) in kinds]
+    return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
+
+
+def _last_cut(words: list[str]) -> int:
+    """Where the last correction in ``words`` ends (0: none). A correction with no place after
+    it behind one with a place after it is the speaker's apology, not a second correction
+    ("Bottom rooms. Oh wait, it was the top rooms, my bad."); alone it takes back everything
+    ("The top rooms. Scratch that.")."""
+    cuts: list[int] = []
     for k in range(len(words)):
         for p in _RETRACTIONS:
             if tuple(words[k : k + len(p)]) != p:
@@ -92,31 +119,21 @@ def _after_retraction(words: list[str]) -> list[str]:
             if about and p[-1] == "said":
                 # "scratch what I said about the hallway; ...": to the end of its clause
                 ends = (j for j in range(k + len(p), len(words)) if words[j] in (".", ";", ","))
-                cut = max(cut, next(ends, len(words)))
+                cuts.append(next(ends, len(words)))
             elif not about:
                 # ("I was wrong about the top rooms": about them only, the lexicon's "not")
-                cut = max(cut, k + len(p))
+                cuts.append(k + len(p))
         # "north rooms, sorry, south rooms": a "sorry" between two places takes back the first
         if (
             k
             and words[k : k + 2] == ["sorry", ","]
             and any(_is_place(w) for w in words[k + 2 : k + 6])
         ):
-            cut = max(cut, k + 2)
-        cut = max(cut, _spoken_correction(words, k), _said_but(words, k), _moved_to(words, k))
-    start = cut
-    while cut and cut < len(words) and words[cut] in (",", ".", ";"):
-        cut += 1
-    after = words[cut:]
-    if not start or any(_kind(w) == "T:" and w not in ("ones", "one") for w in after):
-        return after
-    # a correction that names a side replaces the side and keeps the depth: "the far rooms on
-    # the top side, sorry, bottom side"; "the ones" are the rooms said before
-    sided = any(_kind(w) == "S:" for w in after)
-    deep = any(_kind(w) == "D:" for w in after)
-    kinds = {"T:"} | ({"D:"} if sided and not deep else {"S:"} if not sided else set())
-    kept = [w for w in words[:start] if _kind(w) in kinds]
-    return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
+            cuts.append(k + 2)
+        cuts += [_spoken_correction(words, k), _said_but(words, k), _moved_to(words, k)]
+    cut = max(cuts, default=0)
+    placed = [c for c in cuts if c and any(_names_place(w) for w in words[c:])]
+    return max(placed) if placed and cut > max(placed) else cut
 
 
 #: sounds a speaker makes before a correction: "the top rooms uh no the bottom rooms"
@@ -130,6 +147,15 @@ def _spoken_correction(words: list[str], k: int) -> int:
     before a place, and "actually" between two places take back what came before; "no not
     (or "wait not") the top rooms the bottom rooms" takes back up to its second place ("top
     rooms, no bottom rooms" says the bottom rooms are ruled out and stays as it is)."""
+    if (
+        words[k] == "actually"
+        and k
+        and words[k - 1] in ("it", "is", "was")
+        and words[k + 1 : k + 2] in (["in"], ["at"], ["near"], ["inside"])
+        and any(_names_place(w) for w in words[:k])
+        and any(_names_place(w) for w in words[k + 1 : k + 6])
+    ):
+        return k + 1  # "Check the south rooms. Jo says it's actually in the north rooms."
     # (commas and hesitations between the place and the word do not count: ", er, no,")
     j = k
     while j and words[j - 1] in (",", *_HESITATIONS):
@@ -143,8 +169,9 @@ def _spoken_correction(words: list[str], k: int) -> int:
     if words[k] == "sorry" or (words[k] == "wait" and nxt != "not"):
         return k + 1  # "top rooms sorry bottom rooms"
     if words[k] == "actually":
-        # right after a place, before another: "near the entrance oh actually the far end"
-        # ("the top rooms are actually the likeliest" says how likely they are)
+        # right after a place, before another: "near the entrance oh actually the far end",
+        # or "it is actually in ..." ("the top rooms are actually the likeliest" says how
+        # likely they are)
         said = j and _names_place(words[j - 1])
         return k + 1 if said and (_names_place(nxt) or nxt in ("the", "in", "at", "near")) else 0
     if words[k] not in ("no", "wait"):
@@ -170,7 +197,10 @@ def _spoken_correction(words: list[str], k: int) -> int:
 
 
 #: verbs that take the object somewhere: "the janitor moved everything into the bottom rooms"
-_TRANSFERS = frozenset({"moved", "took", "carried", "brought", "set", "stacked", "stashed"})
+_TRANSFERS = frozenset(
+    {"moved", "took", "carried", "brought", "set", "stacked", "stashed", "hung", "placed"}
+    | {"stored", "returned"}
+)
 _TO = frozenset({"to", "into", "in", "inside", "onto"})
 _NEGATORS = frozenset({"not", "nobody", "noone", "never", "no", "neither", "nor"})
 
@@ -178,15 +208,16 @@ _NEGATORS = frozenset({"not", "nobody", "noone", "never", "no", "neither", "nor"
 def _moved_to(words: list[str], k: int) -> int:
     """Where a move of the object to a new place starts (0: none at ``words[k]``): "Mark saw
     it in the hallway, but the janitor moved everything into the bottom rooms" keeps from
-    "into" on (where it was before goes). Up to three words may stand between the verb and
-    its preposition ("took her laptop to", "set it up in"); a place among them, a hedge or a
+    "into" on (where it was before goes). Up to four words may stand between the verb and
+    its preposition ("took her laptop to", "set it up in"; four: "carried the stack of papers
+    into"); a place among them, a hedge or a
     condition before it, or a "not" leaves the text as it is."""
     if words[k] not in _TRANSFERS or not any(_names_place(w) for w in words[:k]):
         return 0
     start = max((i for i in range(k) if words[i] in (".", ";", ",")), default=-1) + 1
     if _hedged_clause(words, k) or _NEGATORS & set(words[start:k]):
         return 0
-    for j in range(k + 1, min(k + 5, len(words))):
+    for j in range(k + 1, min(k + 6, len(words))):
         if words[j] in (".", ";", ",") or _names_place(words[j]):
             return 0
         if words[j] in _TO and any(_names_place(w) for w in words[j + 1 : j + 5]):

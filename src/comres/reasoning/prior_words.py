@@ -58,6 +58,22 @@ _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
 _OPPOSITE.update({v: k for k, v in list(_OPPOSITE.items())})
 _OPPOSITE["bottom"], _OPPOSITE["lower"] = "top", "upper"
+_NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
+
+
+def _closer(match: re.Match[str]) -> str:
+    """ "closer to X than to Y", X and Y two points along the corridor: the half (or end)
+    nearer X."""
+    near, other = (
+        "near" if m in _NEAR_END else "mid" if m == "middle" else "far" for m in match.groups()
+    )
+    if {near, other} == {"near", "far"}:
+        return "before the middle" if near == "near" else "past the middle"
+    if near == "mid":
+        return "the middle"
+    return "toward the far end" if near == "far" else "near the entrance"
+
+
 #: rewrites of the raw text, in order (each with what it reads)
 _REWRITES: list[tuple[re.Pattern[str], Any]] = [
     (re.compile(p), r)
@@ -102,6 +118,24 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bdown side\b", "bottom side"),
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
+        (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        # "a coin flip / toss-up between X and Y": either
+        (r"\b(?:a\s+)?(?:coin[- ]?flip|toss[- ]?up|fifty[- ]fifty)\s+between\b", " either "),
+        # "Seventy-thirty, south offices over the corridor": the first, then the second
+        (
+            r"\b(?:sixty|seventy|eighty|ninety)[- ](?:forty|thirty|twenty|ten)\s*,?\s*([^.;]+?)"
+            r"\s+over\s+",
+            r"\1 , then ",
+        ),
+        # "more probable in the corridor that in the rooms": "than" (a learner's English)
+        (r"\b(more (?:probable|likely)\b[^.;]*?)\bthat (in|at)\b", r"\1than \2"),
+        # "closer to the far end than to the entrance": past the middle
+        (
+            r"\b(?:nearer|closer)\s+(?:to\s+)?the ((?:far )?end|entrance|start|middle|back"
+            r"|front|lobby)(?:\s+of the (?:corridor|hallway|hall))?\s+than\s+(?:to\s+)?the\s+"
+            r"((?:far )?end|entrance|start|middle|back|front|lobby)\b",
+            _closer,
+        ),
         (r"\b2\b(?=\s+(?:the|a)\b)", "to"),  # "go 2 the top rooms"
         # "X first, Y if that fails, Z last": Y is the next place
         (r",\s*([^,.;]+?)\s+if (?:that|this|it) fails\b", r", then \1"),
