@@ -262,6 +262,27 @@ def grounded_text(text: str):
         ("I think is more probable in the corridor that in the rooms.", (0.5, 0.5, 1.0)),
         ("The janitor found the keys in the corridor and hung them up in a top office.", (1, 0, 0)),
         ("Closer to the far end than to the entrance, in the corridor.", (0.0, 0.0, None)),
+        ("Already went through the south offices with a flashlight.", (1.0, 0.0, 1.0)),
+        ("I looked high and low in the north labs. Zilch.", (0.0, 1.0, 1.0)),
+        ("Turned the lower classrooms upside down looking for it, no dice.", (1.0, 0.0, 1.0)),
+        ("We can cross off the north side.", (0.0, 1.0, None)),
+        ("Leave the corridor alone, it's already been covered twice.", (1.0, 1.0, 0.0)),
+        ("Don't send anyone to the bottom rooms; Sam was just there.", (1.0, 0.0, 1.0)),
+        (
+            "A decent chance it's in the hall, and a better chance it's in the top rooms.",
+            (1, 0, 0.5),
+        ),
+        ("roughly 2 in 3 it's the north classrooms, otherwise the south ones", (1.0, 0.5, 0.0)),
+        (
+            "Best bet the hallway, then the top offices, worst bet the bottom offices.",
+            (0.5, 0.25, 1),
+        ),
+        ("Slight preference for the north offices over the south offices.", (1.0, 0.5, 0.0)),
+        ("we searched everywhere but the top rooms", (1.0, 0.0, 0.0)),  # it had ruled them out
+        ("He has forget the keys in one office of north.", (1.0, 0.0, 0.0)),
+        ("bottum offices at the far nd", (0.0, None, 0.0)),
+        ("upr offcs r empty, lwr offcs nxt", (0.0, 1.0, 0.0)),
+        ("the dog went through the corridor into the top rooms", (1.0, 0.0, 0.0)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple) -> None:

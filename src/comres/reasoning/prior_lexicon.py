@@ -203,7 +203,11 @@ _add(
     "gone through|already been through|already gone through|been over|gone over|swept|"
     "been swept|was swept|were swept|looked through|already looked through|done|is done|"
     "are done|finished|completed|already looked|looked|combed|combed through|scoured|"
-    "scoured through|patrolled|went over|ran through|already ran through|run through",
+    "scoured through|patrolled|went over|ran through|already ran through|run through|"
+    "already went through|looked high and low in|searched high and low in|"
+    "ticked off|been ticked off|crossed off|cross off|can cross off|checked off|"
+    "been covered|already been covered|came back empty handed from|came back empty from|"
+    "eliminated",
 )
 # a verb that rules out everything it lists: "avoid the corridor and the bottom rooms"
 _add(
@@ -224,6 +228,10 @@ _add(
 _add(("N:avoid",), _combos("anywhere|everywhere|everything|anything|all", "but|except"))
 # "there's nothing in the top rooms": already searched
 _add(("N:avoid",), "there nothing in|there is nothing in|there was nothing in|nothing in")
+_add(
+    ("N:avoid",),
+    _combos("not", "send", "anyone|anybody|the robots|robots|a robot", "to|into"),
+)
 # "No sign of it anywhere in the corridor or in the bottom rooms", "Struck out in X and at Y"
 _add(
     ("N:avoid",),
@@ -321,7 +329,8 @@ _add(
     "quite sure|very sure|fairly certain|whichever|with a fine tooth comb|"
     "with a fine toothed comb|from end to end|zero|nada|zilch|i was thinking of|thinking of|"
     "monday|tuesday|wednesday|thursday|friday|saturday|sunday|came up with nothing|"
-    "if i am honest|if i honest|to be honest|staying|stays|struck out|my bad",
+    "if i am honest|if i honest|to be honest|staying|stays|struck out|my bad|"
+    "with a flashlight|with a torch|looking for it|no dice|i keep mixing them up|everything",
 )
 _add(("C:then",), "after them|after those|after these")  # "X; after them the corridor"
 _add(("C:or",), ", alternatively")

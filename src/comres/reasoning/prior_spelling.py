@@ -44,7 +44,11 @@ _SHORT = {
     "neer": "near", "romm": "room", "rooom": "room", "coridoor": "corridor",
     "enterence": "entrance", "hallwy": "hallway", "da": "the", "tpo": "top", "bottem": "bottom",
     "chekd": "checked", "rms": "rooms", "nothin": "nothing", "shld": "should",
-    "lowwer": "lower", "norht": "north", "nrth": "north", "sth": "south",
+    "lowwer": "lower", "norht": "north", "nrth": "north", "sth": "south", "norh": "north",
+    "nd": "end", "chk": "check", "lowr": "lower", "nthng": "nothing", "chckd": "checked",
+    "roms": "rooms", "depp": "deep", "lookd": "looked", "evrywhere": "everywhere",
+    "exept": "except", "bak": "back", "upr": "upper", "offcs": "offices", "lwr": "lower",
+    "nxt": "next", "2x": "twice",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)

@@ -119,6 +119,30 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        (r"\br (empty|clear|done|checked|searched|next)\b", r"are \1"),  # "upr offcs r empty"
+        (r"\balready (?:went|walked|ran) through\b", "already searched"),
+        (r"\bwithin a stone'?s throw (?:of|from)\b", "near"),
+        # "we searched everywhere but the top rooms": the top rooms are what is left
+        (
+            r"\b(?:looked|searched|checked|been|gone|went|combed)\s+(?:everywhere|all over)\s+"
+            r"(?:but|except(?:\s+for)?|apart from|other than)\b",
+            "only",
+        ),
+        (r"\b(?:leaving|setting) aside\b", "except"),
+        (r"\bleave (the [^.,;]+?) alone\b", r"skip \1"),  # "Leave the corridor alone"
+        (r"\bturned (the [^.,;]+?) upside down\b", r"searched \1"),
+        # "a decent chance it's in the hall, and a better chance it's in the top rooms"
+        (r"\b(?:and\s+)?a (?:better|higher|bigger|greater) chance\b", " but more likely "),
+        (r"\ba (?:decent|fair|good|reasonable) chance\b", " maybe "),
+        (r"\b(?:roughly |about )?\d in \d\b", " probably "),  # "roughly 2 in 3 it's ..."
+        (r"\bworst bet\b", "least likely"),
+        (r"\b(?:slight |strong )?preference for\b([^.;]*?)\bover\b", r"\1 then"),
+        (r",?\s*(?:and\s+)?none at all for\b", " , but not "),
+        # a learner's English: "one office of north", "near to the door of entrance"
+        (r"\b(rooms?|offices?|labs?) of (?:the )?(north|south|top|bottom|upper|lower)\b", r"\2 \1"),
+        (r"\b(?:near to )?the door of (?:the )?entrance\b", "the entrance"),
+        (r"\b(?:has|have) (?:forget|forgot|forgotten)\b", "left"),
+        (r"\b1 of\b", "one of"),
         # "a coin flip / toss-up between X and Y": either
         (r"\b(?:a\s+)?(?:coin[- ]?flip|toss[- ]?up|fifty[- ]fifty)\s+between\b", " either "),
         # "Seventy-thirty, south offices over the corridor": the first, then the second
