@@ -283,6 +283,10 @@ def grounded_text(text: str):
         ("bottum offices at the far nd", (0.0, None, 0.0)),
         ("upr offcs r empty, lwr offcs nxt", (0.0, 1.0, 0.0)),
         ("the dog went through the corridor into the top rooms", (1.0, 0.0, 0.0)),
+        # regressions held-out audit 13 found in this session's own rules
+        ("The top row, first couple of rooms.", (None, 0.0, 0.0)),  # the top side's rooms
+        ("Not sure, but I'd lean toward the lower offices over by the far end.", (0, None, 0)),
+        ("The bottom rooms and the top rooms came up empty.", (0.0, 0.0, 1.0)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
@@ -296,6 +300,12 @@ def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
 def test_a_correction_that_names_nothing_takes_everything_back() -> None:
     """ "The top rooms. Scratch that." leaves no place: rejected (it had kept the top rooms)."""
     assert ground_prior("The top rooms. Scratch that.", GT, STARTS).source == "rejected"
+
+
+def test_a_stretch_of_hall_outside_rooms_is_the_corridor_beside_them() -> None:
+    w = ground_prior("the stretch of hall outside the middle rooms", GT, STARTS).weights
+    assert float(w[28:32, 30:50].mean()) > 0.9 and float(w[28:32, 0:15].max()) == 0.0
+    assert float(w[17:26, :].max()) == 0.0 and float(w[34:43, :].max()) == 0.0
 
 
 def test_closer_to_one_point_than_another_is_its_half() -> None:

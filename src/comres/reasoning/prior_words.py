@@ -113,12 +113,16 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:leave|save|keep) (.+?) (?:for|until|till) last\b", r"then \1"),
         (r"\b(?:fallback|back-up|backup|plan b)(?:\s+plan)?\s*:", " then "),
         (r"\brows? of (rooms|offices|labs)\b", r"\1"),  # "the top row of rooms"
-        (rf"\b{_SIDE}\s+row\b", r"\1 rooms"),  # "Bottom row, middle."
+        (rf"\b{_SIDE}\s+row\b", r"\1 side"),  # "Bottom row, middle.", "top row, first rooms"
         (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
         (r"\bdown side\b", "bottom side"),
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        # "the stretch of hall outside the middle rooms", "the corridor outside them": beside
+        (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+)?outside\b", r"\1 beside"),
+        # "came up empty" closes what it says was searched, as "were empty" does
+        (r"\bcame up (?:empty(?:[- ]handed)?|with nothing)\b", "were empty"),
         (r"\br (empty|clear|done|checked|searched|next)\b", r"are \1"),  # "upr offcs r empty"
         (r"\balready (?:went|walked|ran) through\b", "already searched"),
         (r"\bwithin a stone'?s throw (?:of|from)\b", "near"),
@@ -246,7 +250,8 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "I'd prioritise the corridor over the rooms": a ranking ("the rooms over the
         # corridor", with no such verb, are above it: the top rooms)
         (
-            r"\b(?:prioriti[sz]e|prefer|favou?r|leaning towards?|lean towards?)\b([^.;]*?)\bover\b",
+            r"\b(?:prioriti[sz]e|prefer|favou?r|leaning towards?|lean towards?)\b([^.;]*?)\bover\b"
+            r"(?!\s+(?:by|at|in|there|near|on|here)\b)",
             r"\1 then",
         ),
         # "South rooms over north rooms": a side's rooms over another side's, a ranking too
