@@ -287,6 +287,9 @@ def grounded_text(text: str):
         ("The top row, first couple of rooms.", (None, 0.0, 0.0)),  # the top side's rooms
         ("Not sure, but I'd lean toward the lower offices over by the far end.", (0, None, 0)),
         ("The bottom rooms and the top rooms came up empty.", (0.0, 0.0, 1.0)),
+        # silent misreadings at b58c1c8 that audit 13 found
+        ("Everything but the corridor has been searched.", (0.0, 0.0, 1.0)),
+        ("Is more possible in the rooms of down part, less possible in corridor.", (0, 1, 0.5)),
     ],
 )
 def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
@@ -300,6 +303,17 @@ def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
 def test_a_correction_that_names_nothing_takes_everything_back() -> None:
     """ "The top rooms. Scratch that." leaves no place: rejected (it had kept the top rooms)."""
     assert ground_prior("The top rooms. Scratch that.", GT, STARTS).source == "rejected"
+
+
+def test_sides_and_halves_said_after_a_place() -> None:
+    both = ground_prior("We searched all the rooms past the middle, top and bottom.", GT, STARTS)
+    w = both.weights  # the rooms before the middle, both sides, and the corridor are left
+    assert float(w[17:26, 2:11].mean()) == 1.0 and float(w[34:43, 2:11].mean()) == 1.0
+    assert float(w[17:26, 50:80].max()) == 0.0 and float(w[28:32, :].mean()) == 1.0
+    half = ground_prior("south offices in the half closest to the entrance", GT, STARTS).weights
+    assert float(half[34:43, 2:24].mean()) > 0.95 and float(half[34:43, 50:80].max()) == 0.0
+    side = ground_prior("top rooms, on the entrance side of the halfway mark", GT, STARTS)
+    assert float(side.weights[17:26, 50:80].max()) == 0.0
 
 
 def test_a_stretch_of_hall_outside_rooms_is_the_corridor_beside_them() -> None:

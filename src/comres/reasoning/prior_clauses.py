@@ -278,8 +278,9 @@ def comparatives(words: list[str]) -> list[str]:
 def trailing_sides(words: list[str]) -> list[str]:
     """ "The rooms at the end of the corridor, north or south": each side of the place before
     the comma ("the rooms at the end north or the rooms at the end south"; the bare sides had
-    been alternatives of their own, every north and south room). Only single side words
-    after a place that names a region type and no side."""
+    been alternatives of their own, every north and south room); "X, north and south" is X
+    on every side, X itself. Only single side words after a place that names a region type
+    and no side."""
     return by_sentence(words, _sides_in_sentence)
 
 
@@ -290,15 +291,18 @@ def _sides_in_sentence(words: list[str]) -> list[str]:
     place, tail = words[:comma], [w for w in words[comma + 1 :] if w not in ("either", "side")]
     sides = tail[0::2]
     joins = tail[1::2]
+    both = all(j == "and" for j in joins)  # "..., top and bottom": every side, as said
     if (
         len(sides) < 2
-        or any(j != "or" for j in joins)
+        or not (both or all(j == "or" for j in joins))
         or len(tail) % 2 == 0
         or not all(_kind(x) == "S:" for x in sides)
         or not any(_kind(x) == "T:" for x in place)
         or any(_kind(x) == "S:" for x in place)
     ):
         return words
+    if both:
+        return place  # ("we searched all the rooms past the middle, top and bottom")
     out: list[str] = []
     for side in sides:
         out += [*(["or"] if out else []), side, *place]

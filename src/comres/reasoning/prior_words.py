@@ -119,6 +119,31 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        # "the half closest to the entrance", "the entrance side of the halfway mark"
+        (
+            r"\bthe half (?:closest|nearest|nearer|closer) to the (?:entrance|start|lobby|front)\b",
+            "the nearer half",
+        ),
+        (
+            r"\bthe half (?:farthest|furthest|farther|further) from the (?:entrance|start|lobby)\b",
+            "the farther half",
+        ),
+        (
+            r"\b(?:on\s+)?the (?:entrance|near|lobby|front) side of the (?:halfway mark"
+            r"|halfway point|middle|midpoint|center|centre)\b",
+            "before the middle",
+        ),
+        (r"\b(?:on\s+)?the far side of the (?:halfway mark|halfway point)\b", "past the middle"),
+        # "Everything but the corridor has been searched": the corridor is what is left
+        (
+            r"\b(?:everything|everywhere|all)\s+(?:but|except(?:\s+for)?|apart from|other than)"
+            r"\s+([^.;]+?)\s+(?:has|have) been (?:searched|checked|covered|cleared|done)\b",
+            r"only \1",
+        ),
+        # a learner's "the rooms of down part", "more possible in X, less possible in Y"
+        (r"\bdown part\b", "bottom side"),
+        (r"\bup part\b", "top side"),
+        (r"\b(more|less|most|least) possible\b", r"\1 likely"),
         # "the stretch of hall outside the middle rooms", "the corridor outside them": beside
         (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+)?outside\b", r"\1 beside"),
         # "came up empty" closes what it says was searched, as "were empty" does
