@@ -289,6 +289,12 @@ def grounded_text(text: str):
         ("The bottom rooms and the top rooms came up empty.", (0.0, 0.0, 1.0)),
         # silent misreadings at b58c1c8 that audit 13 found
         ("Everything but the corridor has been searched.", (0.0, 0.0, 1.0)),
+        # room words and a learner's English
+        ("upper galleries", (1.0, 0.0, 0.0)),
+        ("the patient rooms on the south side", (0.0, 1.0, 0.0)),
+        ("the main aisle", (0.0, 0.0, 1.0)),
+        ("please search firstly in the up rooms, after in the down rooms", (1.0, 0.5, 0.0)),
+        ("in the rooms what are in the north", (1.0, 0.0, 0.0)),
         ("Is more possible in the rooms of down part, less possible in corridor.", (0, 1, 0.5)),
     ],
 )

@@ -178,12 +178,18 @@ _add(
 _add(
     ("T:corridor",),
     "corridor|corridors|hallway|hallways|hall|halls|passage|passages|passageway|aisle|"
-    "main corridor|central corridor|long corridor|main hallway|central hallway|main hall",
+    "main corridor|central corridor|long corridor|main hallway|central hallway|main hall|"
+    "aisles|main aisle",
 )
 _add(
     ("T:rooms",),
     "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories|classroom|"
-    "classrooms",
+    "classrooms|gallery|galleries|storeroom|storerooms|ward|wards|bedroom|bedrooms|"
+    + _combos(
+        "patient|examination|exam|meeting|conference|store|storage|treatment|consulting|"
+        "class|study|seminar|tutorial|break|staff",
+        "room|rooms",
+    ),
 )
 _add(("T:corners",), "corner|corners")
 _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before

@@ -48,7 +48,7 @@ _SHORT = {
     "nd": "end", "chk": "check", "lowr": "lower", "nthng": "nothing", "chckd": "checked",
     "roms": "rooms", "depp": "deep", "lookd": "looked", "evrywhere": "everywhere",
     "exept": "except", "bak": "back", "upr": "upper", "offcs": "offices", "lwr": "lower",
-    "nxt": "next", "2x": "twice",
+    "nxt": "next", "2x": "twice", "thnk": "think", "bttm": "bottom",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)

@@ -141,8 +141,14 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r"only \1",
         ),
         # a learner's "the rooms of down part", "more possible in X, less possible in Y"
-        (r"\bdown part\b", "bottom side"),
-        (r"\bup part\b", "top side"),
+        (r"\bdown (part|rooms|offices|labs)\b", r"bottom \1"),
+        (r"\bup (part|rooms|offices|labs)\b", r"top \1"),
+        (r"\b(top|bottom) part\b", r"\1 side"),
+        (r",\s*after in the\b", ", then in the"),  # "firstly in the up rooms, after in the ..."
+        (r"\bclose of the\b", "close to the"),  # "close of the entry"
+        (r"\bthe finish of\b", "the end of"),  # "more near to the finish of it"
+        (r"\bmore near\b", "nearer"),
+        (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),
         # "the stretch of hall outside the middle rooms", "the corridor outside them": beside
         (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+)?outside\b", r"\1 beside"),
