@@ -21,7 +21,7 @@ _NT_STEMS = {"ca": "can", "wo": "will", "sha": "shall"}  # "can't", "won't", "sh
 def tokens(text: str) -> list[str]:
     """The words of ``text``, with "." "," ";" as words of their own."""
     out = []
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    text = text.strip().lower().replace("\u2019", "'").replace("\u2018", "'")
     for arrow in ("->", "=>", "\u2192", ">"):  # "the bottom rooms -> the top rooms"
         text = text.replace(arrow, " then ")
     text = _percentages(text)
@@ -176,7 +176,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # a learner's English: "one office of north", "near to the door of entrance"
         (r"\b(rooms?|offices?|labs?) of (?:the )?(north|south|top|bottom|upper|lower)\b", r"\2 \1"),
         (r"\b(?:near to )?the door of (?:the )?entrance\b", "the entrance"),
-        (r"\b(?:has|have) (?:forget|forgot|forgotten)\b", "left"),
+        (r"\b(?:has|have) (?:forget|forgot|forgotten)\b", "put"),
         (r"\b1 of\b", "one of"),
         # "a coin flip / toss-up between X and Y": either
         (r"\b(?:a\s+)?(?:coin[- ]?flip|toss[- ]?up|fifty[- ]fifty)\s+between\b", " either "),
