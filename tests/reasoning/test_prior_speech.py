@@ -342,3 +342,11 @@ def test_a_far_side_of_the_middle_and_the_lobby_end_are_depths() -> None:
     assert float(lobby[34:43, 2:11].mean()) == 1.0 and float(lobby[34:43, 50:80].max()) == 0.0
     end = ground_prior("the end of the corridor nearest the entrance", GT, STARTS).weights
     assert float(end[28:32, 0:10].mean()) == 1.0 and float(end[28:32, 50:80].max()) == 0.0
+
+
+@pytest.mark.parametrize("text", ["the top rooms he left --", "corridor - far end"])
+def test_whitespace_around_a_prior_changes_nothing(text: str) -> None:
+    plain = ground_prior(text, GT, STARTS)
+    padded = ground_prior("  \t" + text + " \n", GT, STARTS)
+    assert plain.source == padded.source
+    assert (plain.weights == padded.weights).all()
