@@ -289,6 +289,12 @@ def grounded_text(text: str):
         ("The bottom rooms and the top rooms came up empty.", (0.0, 0.0, 1.0)),
         # silent misreadings at b58c1c8 that audit 13 found
         ("Everything but the corridor has been searched.", (0.0, 0.0, 1.0)),
+        # a bare side or depth sentence narrows; a hesitation that opens a sentence corrects
+        ("Offices. North side. The ones by the lobby.", (None, 0.0, 0.0)),
+        ("Bottom rooms. North side.", (1.0, 1.0, 0.0)),  # a second side: both
+        ("bottom offices. Er, top offices.", (1.0, 0.0, 0.0)),
+        ("The corridor. Um, the top rooms too.", (1.0, 0.0, 1.0)),
+        ("The top rooms, sorry, not the top rooms, the bottom rooms", (0.0, 1.0, 0.0)),
         # room words and a learner's English
         ("upper galleries", (1.0, 0.0, 0.0)),
         ("the patient rooms on the south side", (0.0, 1.0, 0.0)),
@@ -309,6 +315,14 @@ def test_phrasings_of_audit_11(text: str, means: tuple) -> None:
 def test_a_correction_that_names_nothing_takes_everything_back() -> None:
     """ "The top rooms. Scratch that." leaves no place: rejected (it had kept the top rooms)."""
     assert ground_prior("The top rooms. Scratch that.", GT, STARTS).source == "rejected"
+
+
+def test_a_bare_depth_sentence_narrows_the_place_before_it() -> None:
+    w = ground_prior("The bottom rooms. Far end.", GT, STARTS).weights
+    assert float(w[34:43, 62:71].mean()) == 1.0 and float(w[34:43, 2:40].max()) == 0.0
+    assert float(w[17:26, :].max()) == 0.0
+    mid = ground_prior("Deep in the south rooms. Sorry, not deep, the middle.", GT, STARTS)
+    assert float(mid.weights[34:43, 38:47].mean()) == pytest.approx(1.0)
 
 
 def test_sides_and_halves_said_after_a_place() -> None:

@@ -347,20 +347,37 @@ def _without_prefix(words: list[str]) -> list[str]:
     return ["check", *words[1:]] if words[:1] == ["clear"] else words
 
 
+#: words a bare side or depth sentence may hold besides its side or depth ("The far end still.")
+_BARE = frozenset({"the", "side", "end", "on", "in", "at", "still", "wing", "half", "part", "of"})
+
+
 def ones_sentence(words: list[str]) -> list[str]:
     """ "Bottom rooms. The far ones.": a sentence that only narrows the place before it to
     "the ... ones" refines it, as after a comma (it had been a place of its own beside it);
-    so does a side of rooms that named none ("The rooms. Top ones.")."""
+    so does a side of rooms that named none ("The rooms. Top ones."), and a sentence of a bare
+    side or depth ("Offices. North side.", "The bottom rooms. Far end.")."""
     out = list(words)
     ends = [k for k, w in enumerate(out) if w in (".", ";")]
     for n, k in enumerate(ends):
-        start = ends[n - 1] + 1 if n else 0
+        # (from the last end still standing: "Offices. North side. The ones by the lobby.")
+        start = max((i for i in range(k) if out[i] in (".", ";")), default=-1) + 1
         stop = ends[n + 1] if n + 1 < len(ends) else len(out)
         before, after = out[start:k], out[k + 1 : stop]
         # ("The rooms. Top ones.": a side narrows rooms that named none)
         sided = any(_kind(w) == "S:" for w in before)
         kinds = ("S:", "T:") if sided else ("T:",)
         own = [w for w in after if _kind(w) in kinds and w != "ones"]
-        if "ones" in after and not own and any(_kind(w) == "T:" for w in before):
+        # "Offices. North side.", "The bottom rooms. Far end.": a sentence of a bare side or
+        # depth narrows the place before it as well
+        bare = bool(after) and all(_kind(w) in ("S:", "D:") or w in _BARE for w in after)
+        bare = bare and any(_kind(w) in ("S:", "D:") for w in after)
+        if bare and sided and any(_kind(w) == "S:" for w in after):
+            bare = False  # ("Bottom rooms. North side.": a second place, not a narrower one)
+        typed = any(_kind(w) == "T:" for w in before)
+        if typed and bare:
+            # one place, "offices north side" (after a comma, "ones" would find no region to
+            # narrow: "Offices. North side. The ones by the lobby.")
+            out[k] = ""
+        elif typed and "ones" in after and not own:
             out[k] = ","
-    return out
+    return [w for w in out if w]

@@ -121,7 +121,7 @@ def _last_cut(words: list[str]) -> int:
             and words[k : k + 2] == ["sorry", ","]
             and any(is_place(w) for w in words[k + 2 : k + 6])
         ):
-            cuts.append(k + 2)
+            cuts.append(_echo_end(words, k + 2))
         cuts += [_spoken_correction(words, k), _said_but(words, k), _moved_to(words, k)]
     cut = max(cuts, default=0)
     placed = [c for c in cuts if c and any(_names_place(w) for w in words[c:])]
@@ -215,6 +215,17 @@ def _moved_to(words: list[str], k: int) -> int:
         if words[j] in _TO and any(_names_place(w) for w in words[j + 1 : j + 5]):
             return j
     return 0
+
+
+def _echo_end(words: list[str], k: int) -> int:
+    """Past the "not X," that repeats what a correction takes back ("Deep in the south rooms.
+    Sorry, not deep, the middle."): where the place it means starts (``k`` without one)."""
+    if words[k : k + 1] != ["not"]:
+        return k
+    comma = next((i for i in range(k + 1, min(k + 6, len(words))) if words[i] == ","), None)
+    if comma is None or not any(_names_place(w) for w in words[k + 1 : comma]):
+        return k
+    return comma + 1 if any(_names_place(w) for w in words[comma + 1 : comma + 5]) else k
 
 
 def _hedged_clause(words: list[str], k: int) -> bool:
