@@ -295,6 +295,12 @@ def grounded_text(text: str):
         ("bottom offices. Er, top offices.", (1.0, 0.0, 0.0)),
         ("The corridor. Um, the top rooms too.", (1.0, 0.0, 1.0)),
         ("The top rooms, sorry, not the top rooms, the bottom rooms", (0.0, 1.0, 0.0)),
+        ("south bays near the doors we came in by", (0.0, None, 0.0)),
+        ("every single bottom room", (0.0, 1.0, 0.0)),
+        ("Safer to bet on the south rooms than on the north ones.", (0.5, 1.0, 0.0)),
+        ("The odds favour the hall, with the upper rooms a distant second.", (0.5, 0.0, 1.0)),
+        ("The guard did her rounds through every room and found nothing.", (0.0, 0.0, 1.0)),
+        ("top offics by the entrance", (None, 0.0, 0.0)),  # "office" or "offices": both rooms
         # room words and a learner's English
         ("upper galleries", (1.0, 0.0, 0.0)),
         ("the patient rooms on the south side", (0.0, 1.0, 0.0)),

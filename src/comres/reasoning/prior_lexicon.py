@@ -184,7 +184,8 @@ _add(
 _add(
     ("T:rooms",),
     "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories|classroom|"
-    "classrooms|gallery|galleries|storeroom|storerooms|ward|wards|bedroom|bedrooms|"
+    "classrooms|gallery|galleries|storeroom|storerooms|ward|wards|bedroom|bedrooms|bay|bays|"
+    "cubicle|cubicles|"
     + _combos(
         "patient|examination|exam|meeting|conference|store|storage|treatment|consulting|"
         "class|study|seminar|tutorial|break|staff",
@@ -336,7 +337,8 @@ _add(
     "with a fine toothed comb|from end to end|zero|nada|zilch|i was thinking of|thinking of|"
     "monday|tuesday|wednesday|thursday|friday|saturday|sunday|came up with nothing|"
     "if i am honest|if i honest|to be honest|staying|stays|struck out|my bad|"
-    "with a flashlight|with a torch|looking for it|no dice|i keep mixing them up|everything",
+    "with a flashlight|with a torch|looking for it|no dice|i keep mixing them up|everything|"
+    "every single|hurry|please hurry|asap|urgent|urgently|anything",
 )
 _add(("C:then",), "after them|after those|after these")  # "X; after them the corridor"
 _add(("C:or",), ", alternatively")

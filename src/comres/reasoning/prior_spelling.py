@@ -48,7 +48,9 @@ _SHORT = {
     "nd": "end", "chk": "check", "lowr": "lower", "nthng": "nothing", "chckd": "checked",
     "roms": "rooms", "depp": "deep", "lookd": "looked", "evrywhere": "everywhere",
     "exept": "except", "bak": "back", "upr": "upper", "offcs": "offices", "lwr": "lower",
-    "nxt": "next", "2x": "twice", "thnk": "think", "bttm": "bottom",
+    "nxt": "next", "2x": "twice", "thnk": "think", "bttm": "bottom", "rite": "right",
+    "sotuh": "south", "souht": "south", "noth": "north", "begining": "beginning",
+    "smwhere": "somewhere",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)
@@ -97,7 +99,9 @@ def _reading(word: str) -> str | None:
         return None
     places = [p for p in _PLACE_WORDS if _one_edit(word, p)]
     if places:
-        only = places[0] if len(places) == 1 and places[0] in _PLACE_NOUNS else None
+        # (one place, or words of the same meaning: "offics" is "office" or "offices")
+        same = len({_PHRASES[(p,)] for p in places}) == 1
+        only = places[-1] if same and all(p in _PLACE_NOUNS for p in places) else None
         if only is None or any(_one_edit(word, t) for t in _TARGETS):
             return None
         return only

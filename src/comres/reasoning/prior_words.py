@@ -119,6 +119,20 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        # where the robots came in: "the doors we came in by", "the entry doors", "front door"
+        (r"\b(?:the )?(?:doors?|way) we came in(?: by| through)?\b", "the entrance"),
+        (r"\b(?:the )?(?:entry|entrance|front) doors?\b", "the entrance"),
+        (
+            r"\bopening (?:stretch|part|section|bit)\b",
+            "near end",
+        ),  # "the hallway's opening stretch"
+        (r"\b4 sure\b", "for sure"),
+        # "Safer to bet on the south rooms than on the north ones": the first, then the second
+        (r"\b(?:safer|better|wiser) to bet on ([^.;]+?) than on\b", r"\1 rather than"),
+        (r"\b(?:is )?a fair shout\b", " maybe "),
+        (r"\bthe odds favou?r\b", "probably"),
+        (r",?\s*with ([^.;,]+?) a (?:distant|close) second\b", r" , then \1"),
+        (r"\bdid (?:her|his|their|my|our|the) rounds? (?:through|in)\b", "searched"),
         # "bottom offices, far end. Er, top offices.": a hesitation that opens a sentence
         # before another place corrects ("Um, the corridor too" adds, "Uh, maybe ..." hedges)
         (
