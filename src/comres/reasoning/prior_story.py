@@ -39,9 +39,9 @@ _TURNS = frozenset(
     {"never", "nobody", "noone", "none", "nothing", "neither", "nor", "hardly", "barely"}
     | {"rarely", "seldom", "without", "surprised", "doubt", "doubts", "wrong", "false"}
     | {"lie", "lied", "lying", "except", "besides", "instead", "rather", "unless", "until"}
-    | {"if", "whether", "wish", "no", "not", "unlikely", "impossible", "except", "only"}
+    | {"if", "whether", "wish", "no", "not", "unlikely", "impossible", "only"}
     | {"before", "after", "than", "else", "elsewhere", "other", "another", "either"}
-    # searching in words the lexicon does not know: "the guard patrolled in the corridor"
+    # searching verbs: "the guard walked the corridor" (the lexicon reads some as "searched")
     | {"patrolled", "scoured", "combed", "inspected", "cleaned", "mopped", "vacuumed"}
     | {"emptied", "tidied", "cleared", "walked", "toured", "surveyed", "ransacked"}
 )
