@@ -331,6 +331,17 @@ def test_a_bare_depth_sentence_narrows_the_place_before_it() -> None:
     assert float(mid.weights[34:43, 38:47].mean()) == pytest.approx(1.0)
 
 
+def test_the_first_region_is_every_later_bare_depths() -> None:
+    """ "the lower rooms by the middle or at the far end": the far end of the lower rooms (it
+    had been the far end of every side), ruled out alike."""
+    w = ground_prior("the lower rooms by the middle or at the far end", GT, STARTS).weights
+    assert float(w[34:43, 62:71].mean()) == 1.0 and float(w[17:26, :].max()) == 0.0
+    assert float(w[28:32, :].max()) == 0.0
+    no = ground_prior("No trace in the lower rooms by the middle or at the far end.", GT, STARTS)
+    assert float(no.weights[17:26, 62:71].mean()) == 1.0  # the top rooms there are left
+    assert float(no.weights[34:43, 62:71].max()) == 0.0
+
+
 def test_sides_and_halves_said_after_a_place() -> None:
     both = ground_prior("We searched all the rooms past the middle, top and bottom.", GT, STARTS)
     w = both.weights  # the rooms before the middle, both sides, and the corridor are left

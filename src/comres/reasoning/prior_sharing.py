@@ -16,7 +16,14 @@ from comres.reasoning import prior_ranking as _rank
 if TYPE_CHECKING:
     from comres.reasoning.prior_grammar import Item
 
-__all__ = ["later_depth", "resolve_ones", "resolve_there", "share_parts", "spatial"]
+__all__ = [
+    "later_depth",
+    "resolve_ones",
+    "resolve_there",
+    "share_parts",
+    "share_ruled_region",
+    "spatial",
+]
 
 
 def spatial(symbols: list[str]) -> bool:
@@ -112,6 +119,42 @@ def _share_frame(groups: list[list[Item]]) -> None:
             and any(s.startswith("T:") for s in rest)
         ):
             g[0].symbols = [*syms, *rest]
+    _share_region(groups)
+
+
+def _share_region(groups: list[list[Item]]) -> None:
+    """The first alternative's region is every later bare depth's (in place): "the lower rooms
+    by the middle or at the far end" is the lower rooms at the far end too (the far end had
+    been every side's); ruled out alike ("no trace in the lower rooms by the middle or at the
+    far end")."""
+    if len(groups[0]) == 1:
+        _region_to_depths([g[0] for g in groups if len(g) == 1])
+
+
+def share_ruled_region(groups: list[list[Item]]) -> None:
+    """:func:`_share_region` in a ruled-out list, one group of negated items: "no trace in the
+    lower rooms by the middle or at the far end" rules out the lower rooms at the far end, not
+    the far end of every side (in place)."""
+    if len(groups) == 1 and len(groups[0]) > 1 and all(it.negated for it in groups[0]):
+        _region_to_depths(groups[0])
+
+
+def _region_to_depths(items: list[Item]) -> None:
+    """``items[0]``'s side and region type prepended to each later bare depth of the same
+    negation (in place)."""
+    first = items[0]
+    if not any(x[:2] in ("D:", "L:") for x in first.symbols):
+        return
+    region = [x for x in first.symbols if x[:2] in ("S:", "T:")]
+    if not any(x[:2] == "T:" for x in region):
+        return
+    for item in items[1:]:
+        if (
+            item.negated == first.negated
+            and item.symbols
+            and all(x[:2] in ("D:", "L:", "P:") for x in item.symbols)
+        ):
+            item.symbols = [*region, *item.symbols]
 
 
 def resolve_ones(groups: list[list[Item]]) -> None:
