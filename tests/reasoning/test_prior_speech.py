@@ -331,6 +331,17 @@ def test_a_bare_depth_sentence_narrows_the_place_before_it() -> None:
     assert float(mid.weights[34:43, 38:47].mean()) == pytest.approx(1.0)
 
 
+def test_ones_of_another_side_keep_the_depth_said_before() -> None:
+    """ "All the rooms near the entrance. Top ones more than bottom ones.": both sides near the
+    entrance, the top ones likelier (it had been rejected, and the bottom ones had lost the
+    depth)."""
+    w = ground_prior(
+        "All the rooms near the entrance. Top ones more than bottom ones.", GT, STARTS
+    ).weights
+    assert float(w[17:26, 2:11].mean()) == 1.0 and float(w[34:43, 2:11].mean()) == 0.5
+    assert float(w[17:26, 40:80].max()) == 0.0 and float(w[34:43, 40:80].max()) == 0.0
+
+
 def test_the_first_region_is_every_later_bare_depths() -> None:
     """ "the lower rooms by the middle or at the far end": the far end of the lower rooms (it
     had been the far end of every side), ruled out alike."""

@@ -159,10 +159,13 @@ def _region_to_depths(items: list[Item]) -> None:
 
 def resolve_ones(groups: list[list[Item]]) -> None:
     """ "The far rooms first, then the near ones": "ones" is the type (and side, unless it
-    names its own) of the last item before it that names one; without one it says nothing.
-    After a comma that refines ("the bottom rooms, the deep ones") it narrows that item."""
+    names its own, and depth, unless it names its own) of the last item before it that names
+    one; without one it says nothing. After a comma that refines ("the bottom rooms, the deep
+    ones") it narrows that item."""
     likely: list[str] = []  # the last item's that is not ruled out ...
     anything: list[str] = []  # ... else the last one's
+    likely_depth: list[str] = []  # and their depths
+    anything_depth: list[str] = []
     for group in groups:
         for item in list(group):
             if "T:ones" in item.symbols:
@@ -185,10 +188,25 @@ def resolve_ones(groups: list[list[Item]]) -> None:
                     continue
                 antecedent = likely or anything
                 item.symbols = own + [x for x in antecedent if not (sided and x.startswith("S:"))]
+                if not any(x[:2] in ("D:", "L:") for x in own):
+                    # ("All the rooms near the entrance. Top ones, then bottom ones.": its depth)
+                    item.symbols += likely_depth if likely else anything_depth
             if any(x.startswith("T:") for x in item.symbols):
                 anything = [x for x in item.symbols if x.startswith(("T:", "S:"))]
+                anything_depth = _depth_of(item.symbols)
                 if not item.negated:
-                    likely = anything
+                    likely, likely_depth = anything, anything_depth
+
+
+def _depth_of(syms: list[str]) -> list[str]:
+    """The depth symbols of ``syms``: its depths, and "near the entrance" (a locator with its
+    preposition)."""
+    return [
+        x
+        for k, x in enumerate(syms)
+        if x.startswith(("D:", "L:"))
+        or (x.startswith("P:") and k + 1 < len(syms) and syms[k + 1].startswith("L:"))
+    ]
 
 
 def _sided(item: Item) -> bool:

@@ -119,6 +119,11 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
+        # "Top ones more than bottom ones": both, the first likelier
+        (
+            rf"\b{_SIDE} ones more than (?:the )?{_SIDE} ones\b",
+            r"probably the \1 ones , maybe the \2 ones",
+        ),
         # where the robots came in: "the doors we came in by", "the entry doors", "front door"
         (r"\b(?:the )?(?:doors?|way) we came in(?: by| through)?\b", "the entrance"),
         (r"\b(?:the )?(?:entry|entrance|front) doors?\b", "the entrance"),
