@@ -18,6 +18,7 @@ from collections.abc import Callable
 
 from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
 from comres.reasoning.prior_lexicon import lex as _lex
+from comres.reasoning.prior_lexicon import sentence_start
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
 __all__ = [
@@ -193,7 +194,7 @@ def same_too(words: list[str]) -> list[str]:
         j = max((i for i in range(k) if out[i] in ("and", ",", ".", ";")), default=-1)
         if j < 0 or out[j] in ".;" or not _bare_place(out[j + 1 : k]):
             continue
-        start = max((i for i in range(j) if out[i] in (".", ";")), default=-1) + 1
+        start = sentence_start(out, j)
         if _rules_out(out[start:j]):
             out[j + 1 : k + len(tail)] = ["so", "are", *out[j + 1 : k]]
     return out
@@ -230,7 +231,7 @@ def start_with(words: list[str]) -> list[str]:
         ):
             end = next((j for j in range(k + 2, len(words)) if words[j] in ".;"), len(words))
             clause = words[k + 2 : end]
-            start = max((i for i in range(len(out) - 1) if out[i] in ".;"), default=-1) + 1
+            start = sentence_start(out, len(out) - 1)
             typed = [_kind(x) == "T:" and x != "ones" for x in clause]
             if clause and not any(typed) and any(_kind(x) == "T:" for x in out[start:]):
                 out[-1] = ","
@@ -255,7 +256,7 @@ def comparatives(words: list[str]) -> list[str]:
     for k, w in enumerate(out):
         if w != "than" or not k:
             continue
-        start = max((i for i in range(k) if out[i] in (".", ";")), default=-1) + 1
+        start = sentence_start(out, k)
         before = out[start:k]
         spans = [
             (i, len(p))
@@ -358,9 +359,8 @@ def ones_sentence(words: list[str]) -> list[str]:
     side or depth ("Offices. North side.", "The bottom rooms. Far end.")."""
     out = list(words)
     ends = [k for k, w in enumerate(out) if w in (".", ";")]
+    start = 0  # after the last end still standing ("Offices. North side. The ones by ...")
     for n, k in enumerate(ends):
-        # (from the last end still standing: "Offices. North side. The ones by the lobby.")
-        start = max((i for i in range(k) if out[i] in (".", ";")), default=-1) + 1
         stop = ends[n + 1] if n + 1 < len(ends) else len(out)
         before, after = out[start:k], out[k + 1 : stop]
         # ("The rooms. Top ones.": a side narrows rooms that named none)
@@ -380,4 +380,6 @@ def ones_sentence(words: list[str]) -> list[str]:
             out[k] = ""
         elif typed and "ones" in after and not own:
             out[k] = ","
+        else:
+            start = k + 1
     return [w for w in out if w]

@@ -11,6 +11,7 @@ the bottom rooms"). docs/offline-reasoner.md (*Prior grounding*) documents each.
 
 from __future__ import annotations
 
+from comres.reasoning.prior_lexicon import names_place, sentence_start
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
 __all__ = ["after_retraction", "is_place"]
@@ -206,7 +207,7 @@ def _moved_to(words: list[str], k: int) -> int:
     condition before it, or a "not" leaves the text as it is."""
     if words[k] not in _TRANSFERS or not any(_names_place(w) for w in words[:k]):
         return 0
-    start = max((i for i in range(k) if words[i] in (".", ";", ",")), default=-1) + 1
+    start = sentence_start(words, k, (".", ";", ","))
     if _hedged_clause(words, k) or _NEGATORS & set(words[start:k]):
         return 0
     for j in range(k + 1, min(k + 6, len(words))):
@@ -230,7 +231,7 @@ def _echo_end(words: list[str], k: int) -> int:
 
 def _hedged_clause(words: list[str], k: int) -> bool:
     """Whether the clause before ``words[k]`` is a condition or a hedge ("unless", "maybe")."""
-    start = max((i for i in range(k) if words[i] in (".", ";", ",")), default=-1) + 1
+    start = sentence_start(words, k, (".", ";", ","))
     return any(w in _CONDITIONAL for w in words[start:k])
 
 
@@ -245,7 +246,7 @@ def _said_but(words: list[str], k: int) -> int:
     says "instead" ("Check the north offices. Update: it's in the south offices instead.":
     from that sentence on)."""
     if words[k] == "instead" and words[k + 1 : k + 2] != ["of"]:
-        opening = max((i for i in range(k) if words[i] in (".", ";")), default=-1) + 1
+        opening = sentence_start(words, k)
         said = any(_names_place(w) for w in words[:opening])
         return opening if said and any(_names_place(w) for w in words[opening:k]) else 0
     if words[k] != "i" or words[k + 1 : k + 2] not in (["said"], ["thought"], ["told"]):
@@ -262,7 +263,7 @@ def _said_but(words: list[str], k: int) -> int:
 def _names_place(word: str) -> bool:
     """Whether ``word`` alone is a place or a landmark ("entrance"), or ends one ("first
     half", "far end")."""
-    return _kind(word) in ("S:", "D:", "T:", "L:") or word in ("half", "end")
+    return names_place(word) or word in ("half", "end")
 
 
 def _joined_wrong_about(words: list[str]) -> list[str]:

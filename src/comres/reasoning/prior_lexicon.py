@@ -456,6 +456,18 @@ def word_kind(word: str) -> str:
     return (_PHRASES.get((word,)) or ("",))[0][:2]
 
 
+def names_place(word: str) -> bool:
+    """Whether ``word`` alone is a side, depth, region type or the entrance ("bottom",
+    "deep", "rooms", "entrance")."""
+    return word_kind(word) in ("S:", "D:", "T:", "L:")
+
+
+def sentence_start(words: list[str], k: int, ends: tuple[str, ...] = (".", ";")) -> int:
+    """The index where the sentence (or, with ``ends`` holding ",", the clause) that
+    ``words[k]`` stands in starts."""
+    return max((i for i in range(k) if words[i] in ends), default=-1) + 1
+
+
 def lex(words: list[str]) -> list[str]:
     """Longest-match the phrase table; unknown words stay as ``?word``, fillers vanish."""
     out: list[str] = []

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
+from comres.reasoning.prior_lexicon import names_place as _names_place_word
 from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_sequence import opens_region, sequence_words
 
@@ -40,7 +41,7 @@ def _clause_has_place(words: list[str]) -> bool:
     """Whether the clause ``words`` end in names a place ("the corridor before ...": yes;
     "before the top rooms, ...": no)."""
     start = max((i for i, x in enumerate(words) if x in (".", ";", ",")), default=-1)
-    return any(_word_is_place(w) for w in words[start + 1 :])
+    return any(_names_place_word(w) for w in words[start + 1 :])
 
 
 #: phrases that close a place to look next, read as a closing "next"
@@ -67,7 +68,7 @@ def _closing_at(words: list[str], k: int) -> int:
             for p in _CLOSING
             if tuple(words[k : k + len(p)]) == p
             and k
-            and (words[k - 1] in _TYPE_WORDS or _word_is_place(words[k - 1]))
+            and (words[k - 1] in _TYPE_WORDS or _names_place_word(words[k - 1]))
             and (k + len(p) == len(words) or words[k + len(p)] in _CLAUSE_ENDS)
         ),
         0,
@@ -157,7 +158,7 @@ def _closes_place(words: list[str], k: int) -> bool:
     corridor is second", "the bottom rooms my second": the place before the verb)."""
     nxt = words[k + 1] if k + 1 < len(words) else "."
     back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
-    return (back in _TYPE_WORDS or _word_is_place(back)) and nxt in _CLAUSE_ENDS
+    return (back in _TYPE_WORDS or _names_place_word(back)) and nxt in _CLAUSE_ENDS
 
 
 #: words after which "it" / "them" is a place ("the rooms near it", "the corridor beside them")
@@ -216,12 +217,6 @@ def _resolve_pronouns(words: list[str]) -> list[str]:
 #: words that open the consequent of a condition with no comma: "if it is not in the top
 #: rooms check the bottom rooms", "if the mug is not in the corridor it is in ..."
 _CONSEQUENT = frozenset(["check", "try", "search", "look", "go", "it", "then"])
-
-
-def _word_is_place(word: str) -> bool:
-    """Whether ``word`` alone is a side, depth, region type or the entrance ("bottom",
-    "deep", "rooms", "entrance")."""
-    return _kind(word) in ("S:", "D:", "T:", "L:")
 
 
 _PATH_VERBS = frozenset(["go", "walk", "head", "drive"])
@@ -309,7 +304,7 @@ def _empty_places(words: list[str]) -> list[str] | None:
         if (
             (empty is None and n == len(parts) - 1)  # the last part says "empty"
             or "not" in subject
-            or not any(_word_is_place(w) for w in subject)
+            or not any(_names_place_word(w) for w in subject)
             or (empty is not None and not all(w in _EMPTY_VERBS for w in part[empty + 1 :]))
         ):
             return None
@@ -349,7 +344,7 @@ def _conditional_first(words: list[str]) -> list[str]:
         if (
             own
             or neg is None
-            or any(_word_is_place(w) for w in subject)
+            or any(_names_place_word(w) for w in subject)
             or (out[k] == "should" and not subject)
         ):
             k += 1
@@ -357,7 +352,7 @@ def _conditional_first(words: list[str]) -> list[str]:
         # the condition's place, in its own sentence, comes first ("if you don't find it in
         # the bottom rooms, ..."); the consequent must name a place too
         stop = next((j for j in range(neg + 1, len(out)) if out[j] in (".", ";")), len(out))
-        place = next((j for j in range(neg + 1, stop) if _word_is_place(out[j])), None)
+        place = next((j for j in range(neg + 1, stop) if _names_place_word(out[j])), None)
         first_break = next((j for j in range(neg + 1, stop) if out[j] in (",", "then")), stop)
         if place is None or place > first_break:
             # "if you can't find it there, check the top rooms": none of its own
@@ -367,7 +362,7 @@ def _conditional_first(words: list[str]) -> list[str]:
         joined, stop = _join_negations(out, place + 1, stop)
         ends = (",", *_CONSEQUENT)
         end = next((j for j in range(place + 1, stop) if joined[j] in ends), None)
-        if end is None or not any(_word_is_place(w) for w in joined[end + 1 : stop]):
+        if end is None or not any(_names_place_word(w) for w in joined[end + 1 : stop]):
             k += 1
             continue
         out = joined
@@ -395,7 +390,7 @@ def _placeless_condition(out: list[str], k: int, neg: int, end: int, stop: int) 
     "then" (``neg``: its "not", ``stop``: its sentence's end); else ``out`` as it is."""
     if not all(w in _PLACELESS for w in out[k + 1 : end] if w not in ("not", "nothing")):
         return out
-    if not any(_word_is_place(w) for w in out[:k]) or not _names_place(out[end + 1 : stop]):
+    if not any(_names_place_word(w) for w in out[:k]) or not _names_place(out[end + 1 : stop]):
         return out
     return [*out[:k], "then", *out[end + 1 :]]
 
@@ -442,7 +437,7 @@ def _join_negations(words: list[str], start: int, stop: int) -> tuple[list[str],
         m += negated
         ends = (",", ".", ";", *_CONSEQUENT)
         clause_end = next((i for i in range(m, stop) if out[i] in ends), stop)
-        if (negated or joiner == "nor") and any(_word_is_place(w) for w in out[m:clause_end]):
+        if (negated or joiner == "nor") and any(_names_place_word(w) for w in out[m:clause_end]):
             out[j:m] = ["or"]
             stop -= m - j - 1
         elif out[j] == ",":

@@ -21,7 +21,7 @@ from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
 from comres.reasoning.prior_lexicon import lex as _lex
-from comres.reasoning.prior_lexicon import word_kind as _kind
+from comres.reasoning.prior_lexicon import names_place, sentence_start
 
 __all__ = ["story_breaks"]
 
@@ -68,7 +68,7 @@ def _opens_place(words: list[str], k: int) -> bool:
     for w in words[k + 1 : k + 5]:
         if w in _CLAUSE_ENDS:
             return False
-        if _kind(w) in ("S:", "T:", "D:", "L:"):
+        if names_place(w):
             return True
     return False
 
@@ -104,7 +104,7 @@ def _spans(out: list[str], rest: list[str]) -> bool:
 def _sentence_turns(words: list[str], k: int) -> bool:
     """Whether the sentence around ``words[k]`` has a word that may turn it around ("The
     guard patrolled in the corridor all night and saw nothing")."""
-    a = max((i for i in range(k) if words[i] in (".", ";")), default=-1) + 1
+    a = sentence_start(words, k)
     b = next((i for i in range(k, len(words)) if words[i] in (".", ";")), len(words))
     return any(x in _TURNS for x in words[a:b])
 
