@@ -333,11 +333,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     # the order first, then how likely each says it is: 0 the most likely
     keys = sorted({(a.seq, -a.level) for a in alts})
     ranks = [keys.index((a.seq, -a.level)) for a in alts]
-    groups = [a.items for a in alts]
-    if len(groups) < 2:
-        _sharing.share_ruled_region(groups)  # ("no trace in X by the middle or at the far end")
-        return groups, _rank.dense_ranks(ranks)
-    return _sharing.share_parts(groups, ranks)
+    return _sharing.share_parts([a.items for a in alts], ranks)
 
 
 _HOST_REACH = 6

@@ -21,7 +21,6 @@ __all__ = [
     "resolve_ones",
     "resolve_there",
     "share_parts",
-    "share_ruled_region",
     "spatial",
 ]
 
@@ -33,7 +32,12 @@ def spatial(symbols: list[str]) -> bool:
 
 def share_parts(groups: list[list[Item]], ranks: list[int]) -> tuple[list[list[Item]], list[int]]:
     """What the "or" alternatives ``groups`` (of ``ranks``) share, moved into each: an exception
-    that closes the last, a ruling-out or a depth that opens the first, a frame said once."""
+    that closes the last, a ruling-out or a depth that opens the first, a frame said once;
+    with one group, a ruled-out list's first region ("no trace in X by the middle or at the
+    far end")."""
+    if len(groups) < 2:
+        _share_ruled_region(groups)
+        return groups, _rank.dense_ranks(ranks)
     # "... the top or the bottom rooms, but not near the entrance": every alternative's
     tail: list[Item] = []
     while len(groups[-1]) > 1 and groups[-1][-1].exception:
@@ -131,7 +135,7 @@ def _share_region(groups: list[list[Item]]) -> None:
         _region_to_depths([g[0] for g in groups if len(g) == 1])
 
 
-def share_ruled_region(groups: list[list[Item]]) -> None:
+def _share_ruled_region(groups: list[list[Item]]) -> None:
     """:func:`_share_region` in a ruled-out list, one group of negated items: "no trace in the
     lower rooms by the middle or at the far end" rules out the lower rooms at the far end, not
     the far end of every side (in place)."""
