@@ -56,8 +56,7 @@ def _plan(match: re.Match[str]) -> str:
 
 _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
-_OPPOSITE.update({v: k for k, v in list(_OPPOSITE.items())})
-_OPPOSITE["bottom"], _OPPOSITE["lower"] = "top", "upper"
+_OPPOSITE |= {v: k for k, v in _OPPOSITE.items()}
 _NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
 
 
@@ -114,8 +113,6 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(?:fallback|back-up|backup|plan b)(?:\s+plan)?\s*:", " then "),
         (r"\brows? of (rooms|offices|labs)\b", r"\1"),  # "the top row of rooms"
         (rf"\b{_SIDE}\s+row\b", r"\1 side"),  # "Bottom row, middle.", "top row, first rooms"
-        (r"\bup side\b", "top side"),  # "the rooms of up side" (a learner's English)
-        (r"\bdown side\b", "bottom side"),
         (r"\bthat(?:'s| is) (?:right|correct|it)\b", " "),  # "..., that's right": no side
         (r"@", " at "),  # "the top rooms @ the back"
         (r"\bdead (?:centre|center|middle)\b", "middle"),  # "hall, dead centre"
@@ -168,8 +165,9 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r"only \1",
         ),
         # a learner's "the rooms of down part", "more possible in X, less possible in Y"
-        (r"\bdown (part|rooms|offices|labs)\b", r"bottom \1"),
-        (r"\bup (part|rooms|offices|labs)\b", r"top \1"),
+        # a learner's "the rooms of up side", "the down rooms"
+        (r"\bdown (side|part|rooms|offices|labs)\b", r"bottom \1"),
+        (r"\bup (side|part|rooms|offices|labs)\b", r"top \1"),
         (r"\b(top|bottom) part\b", r"\1 side"),
         (r",\s*after in the\b", ", then in the"),  # "firstly in the up rooms, after in the ..."
         (r"\bclose of the\b", "close to the"),  # "close of the entry"
