@@ -14,7 +14,7 @@ from __future__ import annotations
 from comres.reasoning.prior_lexicon import names_place, sentence_start
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
-__all__ = ["after_retraction", "is_place"]
+__all__ = ["after_retraction", "hesitant_corrections", "is_place"]
 
 
 def is_place(word: str) -> bool:
@@ -127,6 +127,34 @@ def _last_cut(words: list[str]) -> int:
     cut = max(cuts, default=0)
     placed = [c for c in cuts if c and any(_names_place(w) for w in words[c:])]
     return max(placed) if placed and cut > max(placed) else cut
+
+
+#: what a hesitation that opens a sentence may stand before, and what makes it no correction
+_OPENERS = frozenset({"er", "erm", "um", "umm", "uh", "uhh", "hmm"})
+_NAMED = frozenset({"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end"})
+_ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
+
+
+def hesitant_corrections(words: list[str]) -> list[str]:
+    """ "bottom offices, far end. Er, top offices.": a hesitation that opens a sentence before
+    another place ("[the] <word> rooms / side / ...") is that sentence's "no" (read by
+    :func:`after_retraction`, as "top rooms, no, bottom rooms"). It runs before the words that
+    say nothing at a sentence's start go; "Um, the corridor too" adds, and "Uh, maybe ..."
+    hedges."""
+    out = list(words)
+    for k in range(1, len(out) - 1):
+        if out[k - 1] not in (".", ";") or out[k] not in _OPENERS or out[k + 1] != ",":
+            continue
+        rest = out[k + 2 :]
+        rest = rest[1:] if rest[:1] == ["the"] else rest
+        end = next((j for j in range(k, len(out)) if out[j] in (".", ";")), len(out))
+        sentence = out[k:end]
+        also = bool(_ADDS & set(sentence)) or any(
+            sentence[i : i + 2] == ["as", "well"] for i in range(len(sentence))
+        )
+        if len(rest) > 1 and rest[1] in _NAMED and not also:
+            out[k] = "no"
+    return out
 
 
 #: sounds a speaker makes before a correction: "the top rooms uh no the bottom rooms"

@@ -14,6 +14,7 @@ __all__ = ["Item", "parse_groups", "parse_ranked_groups", "resolve_item"]
 from comres.reasoning import prior_clauses as _clauses
 from comres.reasoning import prior_ranking as _rank
 from comres.reasoning import prior_sharing as _sharing
+from comres.reasoning.prior_corrections import hesitant_corrections
 from comres.reasoning.prior_lexicon import ANCHORS as _ANCHORS
 from comres.reasoning.prior_lexicon import FILLERS as _FILLERS
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
@@ -430,6 +431,7 @@ def _words(text: str) -> list[str]:
     read the sentences they leave."""
     words = _tokens(text)
     for before in (
+        hesitant_corrections,
         _clauses.polite_prefix,
         _clauses.comparatives,
         _clauses.start_with,

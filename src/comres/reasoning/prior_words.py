@@ -135,14 +135,6 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthe odds favou?r\b", "probably"),
         (r",?\s*with ([^.;,]+?) a (?:distant|close) second\b", r" , then \1"),
         (r"\bdid (?:her|his|their|my|our|the) rounds? (?:through|in)\b", "searched"),
-        # "bottom offices, far end. Er, top offices.": a hesitation that opens a sentence
-        # before another place corrects ("Um, the corridor too" adds, "Uh, maybe ..." hedges)
-        (
-            r"(?<=[.;])\s*(?:er|erm|um|umm|uh|uhh|hmm)\s*,\s*(?=(?:the\s+)?[a-z]+\s+(?:rooms|offices"
-            r"|labs|corridor|hall|hallway|side|end)\b)(?![^.;]*\b(?:too|also|maybe|perhaps|possibly"
-            r"|as well|either)\b)",
-            " no , ",
-        ),
         # "the half closest to the entrance", "the entrance side of the halfway mark"
         (
             r"\bthe half (?:closest|nearest|nearer|closer) to the (?:entrance|start|lobby|front)\b",
