@@ -841,7 +841,13 @@ CASES = [
         B=0,
         C=(E, 1, 0),
     ),
-    case("the rooms facing the bottom rooms", T=1, B=0, C=0, note="across the corridor: the top rooms"),
+    case(
+        "the rooms facing the bottom rooms",
+        T=1,
+        B=0,
+        C=0,
+        note="across the corridor: the top rooms",
+    ),
     case(
         "wherever is furthest from the robots",
         T=(E, 1, 0),

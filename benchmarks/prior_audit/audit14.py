@@ -924,7 +924,13 @@ CASES = [
         B=(D, 1, 0),
         C=(D, 1, 0),
     ),
-    case("the rooms closest to the robots", T=(N, 1, 0), B=(N, 1, 0), C=0, note="the robots are at the start"),
+    case(
+        "the rooms closest to the robots",
+        T=(N, 1, 0),
+        B=(N, 1, 0),
+        C=0,
+        note="the robots are at the start",
+    ),
     case(
         "prior: bottom rooms, depth > 0.5",
         T=0,

@@ -453,6 +453,7 @@ def parse_ranked_groups(text: str) -> tuple[list[list[Item]], list[int]]:
     groups, ranks = _split(_lex(story_breaks(_clauses.by_sentence(_words(text), _strip_subject))))
     if groups:
         _sharing.resolve_ones(groups)
+        _sharing.corridor_pointed_to(groups)
         _sharing.resolve_there(groups)
         _sharing.later_depth(groups, ranks)
     return groups, ranks

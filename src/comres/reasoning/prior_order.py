@@ -132,8 +132,9 @@ def _drop_order_words(words: list[str]) -> list[str]:
             continue
         if w == "before" and nxt in _CLAUSE_ENDS:
             continue  # "it was in the corridor before; now ...": a time, not an order
-        if w == "there" and prev in _TYPE_WORDS and nxt in _CLAUSE_ENDS:
-            out.append("there_ref")  # "the rooms there": the place said before
+        then = words[k + 2] if k + 2 < len(words) else "."
+        if w == "there" and prev in _TYPE_WORDS and (nxt in _CLAUSE_ENDS or (nxt, then) in _TOO):
+            out.append("there_ref")  # "the rooms there (too)": the place said before
             continue
         closing = w in ("next", "second", "third", "last") and _closes_place(words, k)
         if closing and (w in ("next", "second", "third") or (w == "last" and ranked)):
@@ -160,6 +161,9 @@ def _closes_place(words: list[str], k: int) -> bool:
     back = next((x for x in reversed(words[:k]) if x not in ("is", "are", "my", "our")), ".")
     return (back in _TYPE_WORDS or _names_place_word(back)) and nxt in _CLAUSE_ENDS
 
+
+#: what may follow "the rooms there" ("the rooms there too", "as well")
+_TOO = frozenset({("too", end) for end in _CLAUSE_ENDS} | {("as", "well")})
 
 #: words after which "it" / "them" is a place ("the rooms near it", "the corridor beside them")
 _POINTERS = frozenset(

@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from comres.reasoning.prior_grammar import Item
 
 __all__ = [
+    "corridor_pointed_to",
     "later_depth",
     "resolve_ones",
     "resolve_there",
@@ -231,6 +232,37 @@ def later_depth(groups: list[list[Item]], ranks: list[int]) -> None:
         if before is not None and any(x.startswith("T:") for x in before.symbols):
             frame = [x for x in before.symbols if x[:2] in ("S:", "T:")]
             groups[i][0].symbols = frame + groups[i][0].symbols
+
+
+def corridor_pointed_to(groups: list[list[Item]]) -> None:
+    """ "The first stretch of corridor and the rooms off it", "the far half of the hallway and
+    the top rooms there": a depth of the corridor that a later item of its group points back
+    to ("off it", "there", "either side") names that stretch of the corridor as a place, where
+    it would otherwise only say how deep the rooms are ("deep in the corridor and within the
+    bottom rooms")."""
+    for group in groups:
+        for k, item in enumerate(group):
+            syms = item.symbols
+            if item.negated or syms[-1:] != ["T:corridor"] or len(syms) < 2:
+                continue
+            if not syms[-2].startswith(("D:", "L:")) or any(x[:2] == "T:" for x in syms[:-1]):
+                continue
+            if any(_points_back(later, syms) for later in group[k + 1 :]):
+                item.symbols = ["T:corridor", *syms[:-1]]
+
+
+def _points_back(item: Item, place: list[str]) -> bool:
+    """Whether rooms ``item`` are "there" or by the place ``place`` ("the rooms off it" with
+    "it" that place's words)."""
+    syms = item.symbols
+    if item.negated or "T:rooms" not in syms:
+        return False
+    if "R:there" in syms:
+        return True
+    n = len(place)
+    return any(
+        syms[i].startswith("P:") and syms[i + 1 : i + 1 + n] == place for i in range(len(syms))
+    )
 
 
 def resolve_there(groups: list[list[Item]]) -> None:

@@ -57,6 +57,7 @@ def _plan(match: re.Match[str]) -> str:
 _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
 _OPPOSITE |= {v: k for k, v in _OPPOSITE.items()}
+_PIECE = r"(?:stretch|part|section|bit|leg|portion|length)(?:es|s)?"
 _NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
 
 
@@ -124,10 +125,20 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # where the robots came in: "the doors we came in by", "the entry doors", "front door"
         (r"\b(?:the )?(?:doors?|way) we came in(?: by| through)?\b", "the entrance"),
         (r"\b(?:the )?(?:entry|entrance|front) doors?\b", "the entrance"),
+        # "the hallway's opening stretch", "the first stretch of corridor", "its final leg"
+        (rf"\b(?:first|opening|initial|beginning) {_PIECE}\b", "near end"),
+        (rf"\b(?:final|closing) {_PIECE}\b", "far end"),
+        # "the rooms either side", "rooms too, same area": the place said before
         (
-            r"\bopening (?:stretch|part|section|bit)\b",
-            "near end",
-        ),  # "the hallway's opening stretch"
+            r"\b(rooms|offices|labs|classrooms|ones)\s+(?:on\s+)?(?:either|both|each)\s+sides?"
+            r"(?=\s*(?:[.,;]|$))",
+            r"\1 there",
+        ),
+        (
+            r"(?:\s+too)?\s*,?\s*(?:in |at )?(?:the )?same "
+            r"(?:area|part|end|stretch|spot|region|section)(?=\s*(?:[.,;]|$))",
+            " there",
+        ),
         (r"\b4 sure\b", "for sure"),
         # "Safer to bet on the south rooms than on the north ones": the first, then the second
         (r"\b(?:safer|better|wiser) to bet on ([^.;]+?) than on\b", r"\1 rather than"),

@@ -1,0 +1,78 @@
+"""Stretches of the corridor: its first / final stretch, and a stretch that later rooms point
+back to ("the far half of the hallway and the top rooms there")."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_prior import STARTS, building
+
+from comres.reasoning.prior import ground_prior
+
+GRID = building()
+ROOM_COLS = (2, 14, 26, 38, 50, 62)  # rooms 0..5 by depth; the robots start by room 0
+
+
+def profile(text: str) -> tuple[list[float], list[float], list[float]]:
+    """Mean weights of the 6 top rooms, the 6 bottom rooms and 4 corridor bands of 20 columns
+    (nearest the entrance first); the text must be understood with no warning."""
+    g = ground_prior(text, GRID, STARTS)
+    assert g.source == "text" and not g.warnings, g.warnings
+    w = g.weights
+
+    def rooms(rows: slice) -> list[float]:
+        return [round(float(w[rows, c : c + 9].mean()), 2) for c in ROOM_COLS]
+
+    corridor = [round(float(w[28:32, c : c + 20].mean()), 2) for c in range(0, 80, 20)]
+    return rooms(slice(17, 26)), rooms(slice(34, 43)), corridor
+
+
+@pytest.mark.parametrize(
+    ("text", "near"),
+    [
+        ("the first stretch of corridor", True),
+        ("the first section of the hallway", True),
+        ("the opening stretch of the corridor", True),
+        ("the final stretch of the hallway", False),
+        ("the final leg of the corridor", False),
+    ],
+)
+def test_a_first_or_final_stretch_is_the_corridor_at_that_end(text: str, near: bool) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top + bottom) == 0.0
+    ends = (corridor[0], corridor[-1]) if near else (corridor[-1], corridor[0])
+    assert ends[0] > 0.8 and ends[1] == 0.0, corridor
+
+
+@pytest.mark.parametrize(
+    ("text", "top", "bottom"),
+    [
+        ("the first stretch of corridor and the rooms off it", True, True),
+        ("the near end of the corridor and the rooms along it", True, True),
+        ("the far half of the hallway and the top rooms there", True, False),
+        ("middle of the corridor and the rooms either side", True, True),
+        ("The corridor. Far half. Rooms too, same area.", True, True),
+        ("the far end of the corridor, and the rooms there too", True, True),
+    ],
+)
+def test_a_stretch_that_later_rooms_point_back_to_is_a_place_itself(
+    text: str, top: bool, bottom: bool
+) -> None:
+    t, b, corridor = profile(text)
+    assert max(corridor) > 0.8 and min(corridor) < 0.1, corridor  # a stretch, not all of it
+    peak = int(np.argmax(corridor))
+    for rooms, named in ((t, top), (b, bottom)):
+        if not named:
+            assert max(rooms) == 0.0
+            continue
+        # the rooms of that stretch, not all of them
+        assert max(rooms) > 0.9 and min(rooms) < 0.1, rooms
+        assert abs(int(np.argmax(rooms)) * 12 + 6 - (peak * 20 + 10)) <= 30, (rooms, corridor)
+
+
+def test_a_depth_of_the_corridor_with_rooms_that_do_not_point_back_frames_them() -> None:
+    """The paper's reading: "deep in the corridor and within the bottom rooms" is the deep
+    bottom rooms, the corridor only says how deep."""
+    t, b, corridor = profile("deep in the corridor and within the bottom rooms")
+    assert max(corridor) == 0.0 and max(t) == 0.0
+    assert b[-1] == 1.0 and b[0] == 0.0
