@@ -76,3 +76,23 @@ def test_a_depth_of_the_corridor_with_rooms_that_do_not_point_back_frames_them()
     t, b, corridor = profile("deep in the corridor and within the bottom rooms")
     assert max(corridor) == 0.0 and max(t) == 0.0
     assert b[-1] == 1.0 and b[0] == 0.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the middle of the corridor, not so deep",
+        "deep in the corridor, no, the middle of the corridor, not so deep",
+        "the middle of the corridor but not deep",
+    ],
+)
+def test_not_deep_of_the_middle_is_its_far_end_not_its_farther_half(text: str) -> None:
+    _, _, corridor = profile(text)
+    middle = profile("the middle of the corridor")[2]
+    assert corridor[1] == pytest.approx(middle[1], abs=0.02)  # the middle's nearer half
+    assert corridor[2] > 0.4 and corridor[3] < 0.1, corridor  # its farther half stays
+
+
+def test_not_the_far_ones_of_the_middle_rooms_keeps_every_middle_room() -> None:
+    top, bottom, _ = profile("the rooms in the middle, not the far ones")
+    assert top == bottom and top[2] > 0.9 and top[3] > 0.9 and top[5] == 0.0, top

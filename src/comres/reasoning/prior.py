@@ -263,6 +263,11 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
         for nt, described in negs:
             # "the bottom rooms but not the last one", "..., but not deep in the corridor": a
             # depth of the region named (its corridor, if any, only the frame of the depth)
+            if any("D:mid" in terms for terms in pos_items):
+                # "the middle of the corridor, not so deep", "the rooms in the middle, not the
+                # far ones": the middle is no deep place already, so its "not deep" is the far
+                # end (deep would cut the middle's farther half)
+                nt = ["D:far" if t == "D:deep" else t for t in nt]
             depths = [t for t in nt if t != "F:depth" or not typed]
             depth_only = all(t.startswith("D:") for t in depths)
             out = pool_field(depths, lay, f > 0) if depth_only else pool_field(nt, lay)
