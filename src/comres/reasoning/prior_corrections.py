@@ -93,7 +93,19 @@ def after_retraction(words: list[str]) -> list[str]:
     deep = any(_kind(w) == "D:" for w in after)
     kinds = {"T:"} | ({"D:"} if sided and not deep else {"S:"} if not sided else set())
     kept = [w for w in words[:start] if _kind(w) in kinds]
+    if "D:" in kinds:  # "all rooms near the entrance, no sorry, only the bottom ones"
+        kept += _locator(words[:start])
     return [*kept, *after] if any(_kind(w) == "T:" for w in kept) else after
+
+
+def _locator(words: list[str]) -> list[str]:
+    """The last "near the entrance" (a preposition, "the", a landmark) of ``words``, if any."""
+    for k in range(len(words) - 1, 0, -1):
+        if _kind(words[k]) == "L:":
+            j = k - 1 if words[k - 1] == "the" else k
+            if j and _kind(words[j - 1]) == "P:":
+                return words[j - 1 : k + 1]
+    return []
 
 
 def _last_cut(words: list[str]) -> int:
@@ -130,9 +142,12 @@ def _last_cut(words: list[str]) -> int:
 
 
 #: what a hesitation that opens a sentence may stand before, and what makes it no correction
-_OPENERS = frozenset({"er", "erm", "um", "umm", "uh", "uhh", "hmm"})
-_NAMED = frozenset({"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end"})
+_OPENERS = frozenset({"er", "err", "erm", "um", "umm", "uh", "uhh", "uhm", "hmm"})
+_NAMED = frozenset(
+    {"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end", "ones", "wing"}
+)
 _ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
+_APOLOGIES = (("my", "bad"), ("my", "mistake"), ("whoops",))  # ("sorry, X": _last_cut)
 
 
 def hesitant_corrections(words: list[str]) -> list[str]:
@@ -142,6 +157,15 @@ def hesitant_corrections(words: list[str]) -> list[str]:
     say nothing at a sentence's start go; "Um, the corridor too" adds, and "Uh, maybe ..."
     hedges."""
     out = list(words)
+    for k in range(len(out) - 3, 0, -1):
+        # "Upper rooms by the entrance. My bad, upper rooms by the middle.": an apology that
+        # opens a sentence before a place is its "no" too (the words that say nothing at a
+        # sentence's start would drop it)
+        said = next((a for a in _APOLOGIES if tuple(out[k : k + len(a)]) == a), None)
+        if said and out[k - 1] in (".", ";") and out[k + len(said) : k + len(said) + 1] == [","]:
+            rest = out[k + len(said) + 1 : k + len(said) + 6]
+            if any(names_place(w) for w in rest) and not _ADDS & set(rest):
+                out[k : k + len(said)] = ["no"]
     for k in range(1, len(out) - 1):
         if out[k - 1] not in (".", ";") or out[k] not in _OPENERS or out[k + 1] != ",":
             continue
@@ -158,7 +182,7 @@ def hesitant_corrections(words: list[str]) -> list[str]:
 
 
 #: sounds a speaker makes before a correction: "the top rooms uh no the bottom rooms"
-_HESITATIONS = frozenset(["uh", "um", "er", "erm", "oh", "ah", "hmm"])
+_HESITATIONS = frozenset(["uh", "um", "er", "err", "erm", "umm", "uhm", "oh", "ah", "hmm"])
 
 
 def _spoken_correction(words: list[str], k: int) -> int:

@@ -1,0 +1,43 @@
+"""Corrections of a prior said as a person says them: an apology that opens a sentence, a
+hesitation before a side's "ones", "err, actually"."""
+
+from __future__ import annotations
+
+import pytest
+from test_prior_stretches import profile
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The top rooms. My bad, the bottom rooms.",
+        "The top rooms. Whoops, the bottom rooms.",
+        "The top rooms. My mistake, the bottom rooms.",
+    ],
+)
+def test_an_apology_that_opens_a_sentence_before_a_place_corrects(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top + corridor) == 0.0 and min(bottom) == 1.0
+
+
+def test_an_apology_keeps_the_side_it_does_not_correct() -> None:
+    top, bottom, _ = profile("Upper rooms by the entrance. My bad, upper rooms by the middle.")
+    assert max(bottom) == 0.0
+    assert top[0] == 0.0 and top[2] > 0.9 and top[3] > 0.9, top
+
+
+def test_a_correction_to_a_side_keeps_the_landmark_the_rooms_were_near() -> None:
+    top, bottom, _ = profile("all rooms near the entrance, no sorry, only the bottom ones")
+    assert max(top) == 0.0 and bottom[0] == 1.0 and bottom[5] == 0.0, bottom
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The rooms at the far end, the north ones. Uh, south ones, yeah.",
+        "the last upper room, err, actually the last lower room",
+    ],
+)
+def test_a_hesitation_before_a_sides_ones_or_actually_corrects(text: str) -> None:
+    top, bottom, _ = profile(text)
+    assert max(top) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0, bottom
