@@ -96,3 +96,17 @@ def test_not_deep_of_the_middle_is_its_far_end_not_its_farther_half(text: str) -
 def test_not_the_far_ones_of_the_middle_rooms_keeps_every_middle_room() -> None:
     top, bottom, _ = profile("the rooms in the middle, not the far ones")
     assert top == bottom and top[2] > 0.9 and top[3] > 0.9 and top[5] == 0.0, top
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the hallway, entrance half",
+        "the lobby half of the corridor",
+        "Hallway. The end by the entrance.",
+    ],
+)
+def test_the_entrance_half_and_the_end_by_the_entrance_are_near(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top + bottom) == 0.0
+    assert corridor[0] > 0.95 and corridor[-1] == 0.0, corridor

@@ -197,7 +197,8 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
     ruled_out: list[tuple[str, np.ndarray]] = []
     for group, rank in zip(groups, ranks, strict=True):
         pos_items: list[list[str]] = []
-        negs: list[tuple[list[str], str]] = []  # terms, and the words the prior used
+        # terms, the words the prior used, and the terms of what "except" spares of them
+        negs: list[tuple[list[str], str, list[list[str]]]] = []
         names: list[str] = []
         ruled: list[str] = []  # the names of the group's negated items
         resolved: list[tuple[Item, list[str]]] = []  # the items understood, with their terms
@@ -231,6 +232,11 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 warnings.append(f"{cannot}; that part is ignored")
                 continue
             described = describe(terms)
+            if item.spares and negs:  # "searched all the rooms except the top ones"
+                out_terms, out_name, spared = negs[-1]
+                negs[-1] = (out_terms, f"{out_name} except {described}", [*spared, terms])
+                ruled[-1] += f" except {described}"
+                continue
             (ruled if item.negated else names).append(described)
             # "on the left of the corridor": the side on that hand, walking down it
             hands = {t: lay.hand_side(t[2:]) for t in terms if t.startswith("H:")}
@@ -249,7 +255,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             # "the west end of the hallway": the entrance's end or the far one
             terms = [x for t in terms for x in (lay.end_terms(t[2:]) if t[:2] == "E:" else (t,))]
             if item.negated:
-                negs.append((terms, described))
+                negs.append((terms, described, []))
             else:
                 pos_items.append(terms)
             resolved.append((item, terms))
@@ -260,7 +266,7 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             return None, [], [f"prior not understood: {clash}; using uniform weights"]
         f = positive_field(pos_items, lay)
         typed = any(t.startswith("T:") for terms in pos_items for t in terms)
-        for nt, described in negs:
+        for nt, described, spared in negs:
             # "the bottom rooms but not the last one", "..., but not deep in the corridor": a
             # depth of the region named (its corridor, if any, only the frame of the depth)
             if any("D:mid" in terms for terms in pos_items):
@@ -271,6 +277,9 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             depths = [t for t in nt if t != "F:depth" or not typed]
             depth_only = all(t.startswith("D:") for t in depths)
             out = pool_field(depths, lay, f > 0) if depth_only else pool_field(nt, lay)
+            for st in spared:  # (a bare depth is of the ruled-out region: "the last one")
+                bare = all(t.startswith("D:") for t in st)
+                out = out * (1.0 - pool_field(st, lay, out > 0 if bare else None))
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)

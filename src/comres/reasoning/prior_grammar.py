@@ -144,13 +144,15 @@ class Item:
     """One "and" item: its symbols, whether it is negated and its words; ``exception`` marks
     a negated item brought in by "except" or "but not", ``refines`` one after a comma that
     no "and" / "or" follows ("deep in the corridor, close to the start": a second description
-    of the same place, not a list)."""
+    of the same place, not a list), ``spares`` what "except" takes out of the ruled-out item
+    before it ("we searched all the rooms except the top ones": the top rooms are left)."""
 
     negated: bool
     symbols: list[str]
     text: str
     exception: bool = False
     refines: bool = False
+    spares: bool = False
 
 
 _NEG = ("N:not", "N:bare", "N:done")
@@ -200,9 +202,10 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     refines = False  # the next item follows a comma that no "and" / "or" follows
     scope = ""  # "avoid" (a ruling-out verb) or "neither" (a leading plain "not" before "or")
     same = False  # the next item is ruled out if the one before it is ("and so are ...")
+    spare = False  # the next item is what "except" takes out of a ruled-out one
 
     def flush() -> None:
-        nonlocal cur, neg_next, exception, after_but, refines, same
+        nonlocal cur, neg_next, exception, after_but, refines, same, spare
         # "the rooms far from the entrance": a "not" after the item's own terms rules out only
         # what follows it (the rooms, not near the entrance), unless the item is already ruled
         # out as a whole ("avoid the rooms far from ...")
@@ -256,9 +259,10 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 items[host].symbols += syms
                 items[host].text += " , " + " ".join(part)
                 continue
-            alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n))
+            spares = spare and not n and not neg
+            alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n, spares))
         cur = []
-        neg_next = exception = after_but = refines = same = False
+        neg_next = exception = after_but = refines = same = spare = False
 
     for k, s in enumerate(symbols):
         if s in _rank.LEVELS:
@@ -310,7 +314,11 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
         elif s == "C:except":
             flush()
             scope = ""
-            neg_next = exception = True
+            last = alts[-1].items[-1] if alts[-1].items else None
+            if last is not None and last.negated and not last.spares and _spatial(last.symbols):
+                spare = True  # "we searched every south room except the last one"
+            else:
+                neg_next = exception = True
         elif s == "N:avoid" or (
             # "we checked the corridor and the top rooms": a "searched" before what it lists
             s == "N:done"

@@ -33,6 +33,7 @@ def tokens(text: str) -> list[str]:
     text = re.sub(r"\(([^()]*)\)", _parenthetical, text)
     for pattern, replacement in _REWRITES:
         text = pattern.sub(replacement, text)
+    text = re.sub(r",?\s*\bnor\b", _nor, text)
     cleaned = "".join(ch if ch.isalnum() or ch in " ,.;:'" else " " for ch in text)
     cleaned = cleaned.replace(":", " : ")
     for raw in cleaned.replace(",", " , ").replace(".", " . ").replace(";", " ; ").split():
@@ -48,6 +49,17 @@ def tokens(text: str) -> list[str]:
         elif w:
             out.append(w)
     return _colons(out)
+
+
+def _nor(match: re.Match[str]) -> str:
+    """ "It's not in X, nor in Y": "and not" after a plain "not" ("nor" had been "or"); after
+    "neither" or a ruling-out ("nothing in X nor in Y") its "or" is in that scope already."""
+    # (the sentence it is in, or the one before: "It isn't in the corridor. Nor in ...")
+    said = [x for x in re.split(r"[.;]", match.string[: match.start()]) if x.strip()]
+    before = said[-1] if said else ""
+    if re.search(r"\bneither\b", match.string) or not re.search(r"\bnot\b|n't\b", before):
+        return match.group(0)
+    return " and not"
 
 
 def _plan(match: re.Match[str]) -> str:
@@ -154,6 +166,19 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (
             r"\bthe half (?:farthest|furthest|farther|further) from the (?:entrance|start|lobby)\b",
             "the farther half",
+        ),
+        (r"\b(?:entrance|lobby|entry|front[- ]door|start) half\b", "nearer half"),
+        # "the end by the entrance": the near end ("the end" alone is the far one)
+        (
+            r"\bthe end (?:by|near|at|nearest|closest to|next to|beside) the "
+            r"(?:entrance|lobby|start|front|entry)\b",
+            "the near end",
+        ),
+        # "checked top to bottom": every part of it, no sides
+        (
+            r"\b((?:searched|checked|combed|scoured|swept|cleaned|gone over|went over|covered)"
+            r"\b[^.;]*?)\s+(?:from\s+)?top to bottom\b",
+            r"\1",
         ),
         (
             r"\b(?:on\s+)?the (?:entrance|near|lobby|front) side of the (?:halfway mark"
