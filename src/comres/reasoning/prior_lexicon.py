@@ -163,7 +163,7 @@ _add(
     "where the robots start|where the robots started|where robots start|"
     "where the robots enter|doorway|where we start|where we started|where we entered|"
     "where we came in|where they started|where the team started|where the team starts|"
-    "front door|main entrance|lobby",
+    "front door|main entrance|lobby|main doors|main door|front doors|entrance doors",
 )
 # "nowhere near the entrance" says more than "not near" it (a ramp that leaves the rooms at a
 # third of the depth half likely): the farther half
@@ -185,13 +185,15 @@ _add(
     ("T:rooms",),
     "room|rooms|office|offices|chamber|chambers|side rooms|lab|labs|laboratories|classroom|"
     "classrooms|gallery|galleries|storeroom|storerooms|ward|wards|bedroom|bedrooms|bay|bays|"
-    "cubicle|cubicles|"
+    "cubicle|cubicles|suite|suites|"
     + _combos(
         "patient|examination|exam|meeting|conference|store|storage|treatment|consulting|"
-        "class|study|seminar|tutorial|break|staff",
-        "room|rooms",
+        "class|study|seminar|tutorial|break|staff|guest|hotel|dorm|hospital",
+        "room|rooms|suite|suites",
     ),
 )
+# "the rooms closest to the robots": where the robots start
+_add(("P:near", "L:entrance"), _combos("closest to|nearest to|nearest|near|next to", "the robots"))
 _add(("T:corners",), "corner|corners")
 _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
@@ -290,7 +292,8 @@ _add(
 _add(
     ("M:less",),
     "less likely|less probable|less so|a small chance|small chance|a slight chance|slight "
-    "chance|a tiny chance|tiny chance|an outside chance|least likely|the least likely|least "
+    "chance|a tiny chance|tiny chance|an outside chance|a slim chance|slim chance|least likely|"
+    "the least likely|least "
     "probable",
 )
 _add(("M:likely",), "mostly|mainly|primarily|chiefly|especially|particularly")

@@ -50,7 +50,9 @@ _SHORT = {
     "exept": "except", "bak": "back", "upr": "upper", "offcs": "offices", "lwr": "lower",
     "nxt": "next", "2x": "twice", "thnk": "think", "bttm": "bottom", "rite": "right",
     "sotuh": "south", "souht": "south", "noth": "north", "begining": "beginning",
-    "smwhere": "somewhere",
+    "smwhere": "somewhere", "nr": "near", "endd": "end", "der": "there", "twds": "towards",
+    "twd": "toward", "abit": "a bit", "chekked": "checked", "nuthin": "nothing",
+    "uppr": "upper", "classrms": "classrooms", "bk": "back",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)

@@ -1,0 +1,103 @@
+"""Words of audit 14 that had rejected or misread a prior: room and entrance words, shares
+in words, txt-speak, "leaning X", "a close second", "+"."""
+
+from __future__ import annotations
+
+import pytest
+from test_prior import GT, STARTS
+from test_prior_stretches import profile
+
+from comres.reasoning.prior import ground_prior
+
+
+@pytest.mark.parametrize(
+    ("text", "top", "bottom"),
+    [
+        ("guest rooms along the bottom", 0.0, 1.0),
+        ("suites on the upper side", 1.0, 0.0),
+        ("the top conference suites", 1.0, 0.0),
+    ],
+)
+def test_room_words(text: str, top: float, bottom: float) -> None:
+    t, b, corridor = profile(text)
+    assert (min(t), max(t), min(b), max(b), max(corridor)) == (top, top, bottom, bottom, 0.0)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["hallway at the main doors", "the corridor near the robots", "the corridor, entrance half"],
+)
+def test_entrance_words(text: str) -> None:
+    _, _, corridor = profile(text)
+    assert corridor[0] > 0.95 and corridor[-1] == 0.0, corridor
+
+
+def test_the_rooms_closest_to_the_robots_are_near_the_entrance() -> None:
+    top, bottom, _ = profile("the rooms closest to the robots")
+    assert top == bottom and top[0] == 1.0 and top[5] == 0.0
+
+
+def test_the_hallway_beyond_the_last_rooms_is_its_far_end() -> None:
+    top, bottom, corridor = profile("the bit of hallway beyond the last rooms")
+    assert max(top + bottom) == 0.0 and corridor[-1] > 0.8 and corridor[0] == 0.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "I'd guess 70/30 bottom rooms versus corridor.",
+        "It's either in the lower rooms or the hallway, leaning lower rooms.",
+        "seventy percent the bottom rooms, thirty percent the corridor",
+    ],
+)
+def test_a_share_or_a_lean_ranks_the_first_above_the_second(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top) == 0.0 and min(bottom) == 1.0 and max(corridor) == 0.5 == min(corridor)
+
+
+def test_a_close_second_after_a_comma_ranks_second() -> None:
+    _, bottom, _ = profile(
+        "Lower rooms near the far end are the likeliest, the lower rooms in the middle a close "
+        "second."
+    )
+    assert bottom[5] == 1.0 and 0.4 < bottom[3] < 0.6 and bottom[0] == 0.0, bottom
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a slim chance it's in the top rooms; much more likely it's deep in the hall",
+        "a small chance it's in the top rooms. Much more likely deep in the hall.",
+    ],
+)
+def test_more_likely_after_a_sentence_end_ranks_above_the_slim_chance(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top) == min(top) == 0.5 and max(bottom) == 0.0
+    assert corridor[-1] == 1.0 and corridor[0] == 0.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The hallway near the entrance and the hallway at the far end are both clear.",
+        "checked bottom rooms + hallway, nothing",
+        "Housekeeping went through every south room near the far end and found nothing.",
+    ],
+)
+def test_searched_idioms(text: str) -> None:
+    g = ground_prior(text, GT, STARTS)
+    assert g.source == "text"
+    w = g.weights
+    assert float(w[17:26, :].min()) == 1.0  # the top rooms were not searched
+    assert float(w[28:32, 0:10].mean()) == 0.0 or float(w[34:43, 62:71].mean()) == 0.0
+
+
+def test_txt_speak() -> None:
+    g = ground_prior("plz chk top rms nr lobby", GT, STARTS)
+    assert g.warnings == [
+        "read 'plz' as 'please', 'chk' as 'check', 'rms' as 'rooms', 'nr' as 'near'"
+    ]
+    top, bottom, _ = profile("upper classrooms back half")
+    g2 = ground_prior("uppr classrms bk half", GT, STARTS)
+    assert (g2.weights == ground_prior("upper classrooms back half", GT, STARTS).weights).all()
+    assert top[5] == 1.0 and top[0] == 0.0 and max(bottom) == 0.0
