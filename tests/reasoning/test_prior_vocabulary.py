@@ -101,3 +101,36 @@ def test_txt_speak() -> None:
     g2 = ground_prior("uppr classrms bk half", GT, STARTS)
     assert (g2.weights == ground_prior("upper classrooms back half", GT, STARTS).weights).all()
     assert top[5] == 1.0 and top[0] == 0.0 and max(bottom) == 0.0
+
+
+def test_a_depth_after_both_is_every_alternatives() -> None:
+    top, bottom, _ = profile(
+        "Either a top room or a bottom room, both near the middle, equal odds."
+    )
+    assert top == bottom and top[3] == 1.0 and top[0] == 0.0, top
+    top, bottom, _ = profile("The top rooms or the bottom rooms, both at the far end.")
+    assert top == bottom and top[5] == 1.0 and top[0] == 0.0, top
+
+
+@pytest.mark.parametrize(
+    ("text", "near"),
+    [
+        ("lower rooms, closer of the door where robots enter", True),
+        ("the thing is at the bottom rooms but at the final of corridor", False),
+    ],
+)
+def test_a_learners_depths(text: str, near: bool) -> None:
+    top, bottom, _ = profile(text)
+    assert max(top) == 0.0
+    ends = (bottom[0], bottom[5]) if near else (bottom[5], bottom[0])
+    assert ends == (1.0, 0.0), bottom
+
+
+def test_halfway_between_the_entrance_and_the_far_end_is_the_middle() -> None:
+    _, _, corridor = profile("halfway between the entrance and the far end, in the corridor")
+    assert corridor == profile("the middle of the corridor")[2]
+
+
+def test_except_the_bit_by_the_robots_leaves_the_far_part() -> None:
+    _, _, corridor = profile("the hallway, except the bit right by the robots")
+    assert corridor[0] < 0.1 and corridor[-1] == 1.0, corridor

@@ -193,7 +193,10 @@ _add(
     ),
 )
 # "the rooms closest to the robots": where the robots start
-_add(("P:near", "L:entrance"), _combos("closest to|nearest to|nearest|near|next to", "the robots"))
+_add(
+    ("P:near", "L:entrance"),
+    _combos("closest to|nearest to|nearest|near|next to|right by|right next to", "the robots"),
+)
 _add(("T:corners",), "corner|corners")
 _add(("T:ones",), "ones")  # "the far rooms first, then the near ones": the rooms before
 _add(("T:deadends",), "dead end|dead ends|deadend|deadends|cul de sac")
@@ -353,6 +356,8 @@ _add(("C:or",), "as likely as|just as likely as|equally likely as|as probable as
 # report verbs and the like: "last seen in ..." says nothing about where
 _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left it|left them")
 _add((), "last saw|last saw it|last had it|last had")
+_add((), "spawned|spawns|was spawned|is spawned|uniformly|spawned uniformly")  # a simulator's
+_add((), "equal odds|even odds|equal chances|equally")  # "X or Y, equal odds": alike
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
 # "the top rooms are out of the question", "... are locked": not there ("locked in a top

@@ -179,7 +179,23 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(top|bottom) part\b", r"\1 side"),
         (r",\s*after in the\b", ", then in the"),  # "firstly in the up rooms, after in the ..."
         (r"\bclose of the\b", "close to the"),  # "close of the entry"
-        (r"\bthe finish of\b", "the end of"),  # "more near to the finish of it"
+        (r"\bthe (?:finish|final) of\b", "the end of"),  # "more near to the finish of it"
+        (r"\bcloser of the\b", "closer to the"),
+        (r"\b(?:the )?doors? where (?:the )?robots (?:enter|start|come in)\b", "the entrance"),
+        # "halfway between the entrance and the far end": the middle
+        (
+            r"\b(?:halfway|half way|midway) between the (?:entrance|start|lobby) and the "
+            r"(?:far |other )?end\b",
+            "the middle",
+        ),
+        # "Either a top room or a bottom room, both near the middle": the depth is each one's
+        # (said first, it opens both: see prior_sharing)
+        (
+            r"(?:^|(?<=[.;]))\s*((?:either\s+)?[^.;,]+?\s+or\s+[^.;,]+?)\s*,\s*both\s+"
+            r"((?:near|in|at|by|toward|towards|past|beyond|around|close to)\b[^.;,]+)",
+            r" \2 , \1",
+        ),
+        (r"\bthe bit\b", "the part"),  # "the hallway, except the bit right by the robots"
         (r"\bmore near\b", "nearer"),
         (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),
