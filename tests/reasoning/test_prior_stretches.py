@@ -110,3 +110,14 @@ def test_the_entrance_half_and_the_end_by_the_entrance_are_near(text: str) -> No
     top, bottom, corridor = profile(text)
     assert max(top + bottom) == 0.0
     assert corridor[0] > 0.95 and corridor[-1] == 0.0, corridor
+
+
+def test_the_far_end_of_rooms_and_corridor_is_where_each_stops() -> None:
+    """The rooms end before the corridor does: measured together, "the far end" had weighed
+    the last rooms 0.83 and "skip the far end" left 0.17 in them."""
+    top, bottom, corridor = profile("the far end")
+    assert top[5] == bottom[5] == 1.0 and corridor[-1] > 0.8
+    top, bottom, corridor = profile("skip the far end")
+    assert top[5] == bottom[5] == 0.0 and min(top[:4]) == 1.0 and corridor[-1] < 0.2
+    top, _, _ = profile("Not the south side. And forget the far end too.")
+    assert top[5] == 0.0 and min(top[:4]) == 1.0

@@ -121,10 +121,17 @@ class Layout:
         last rooms" are the last ones wherever the rooms stop."""
         d = self.depth
         if word == "far" and within is not None:
+            # the corridor's end and the rooms' are each where that part stops: "the far end"
+            # of the rooms and the corridor is the last rooms and the corridor's end (rooms
+            # end before the corridor does: measured together, the last rooms were not quite
+            # at "the far end", and "skip the far end" left part of them)
             support = within & self.possible
-            top = float(d[support].max()) if support.any() else 0.0
-            if top > 0.0:
-                d = np.clip(d / top, 0.0, 1.0).astype(np.float32)
+            d = d.copy()
+            for part in (self.corridor, ~self.corridor):
+                inside = support & part
+                top = float(d[inside].max()) if inside.any() else 0.0
+                if top > 0.0:
+                    d[part] = np.clip(d[part] / top, 0.0, 1.0)
         if word == "deep":  # the farther half: membership 0.5 at half the depth
             return ramp(d, 0.4, 0.6)
         if word == "front":
