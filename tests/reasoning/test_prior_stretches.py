@@ -121,3 +121,17 @@ def test_the_far_end_of_rooms_and_corridor_is_where_each_stops() -> None:
     assert top[5] == bottom[5] == 0.0 and min(top[:4]) == 1.0 and corridor[-1] < 0.2
     top, _, _ = profile("Not the south side. And forget the far end too.")
     assert top[5] == 0.0 and min(top[:4]) == 1.0
+
+
+@pytest.mark.parametrize(
+    "text", ["top rooms and the far end of the corridor", "the top rooms and deep in the corridor"]
+)
+def test_a_depth_of_the_corridor_after_rooms_is_a_second_place(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert min(top) == 1.0 and max(bottom) == 0.0  # the depth is the corridor's only
+    assert corridor[-1] > 0.8 and corridor[0] == 0.0, corridor
+
+
+def test_but_at_the_end_of_the_corridor_after_rooms_still_says_how_deep_they_are() -> None:
+    _, bottom, corridor = profile("the thing is at the bottom rooms but at the final of corridor")
+    assert max(corridor) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0

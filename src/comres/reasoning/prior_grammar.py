@@ -145,7 +145,8 @@ class Item:
     a negated item brought in by "except" or "but not", ``refines`` one after a comma that
     no "and" / "or" follows ("deep in the corridor, close to the start": a second description
     of the same place, not a list), ``spares`` what "except" takes out of the ruled-out item
-    before it ("we searched all the rooms except the top ones": the top rooms are left)."""
+    before it ("we searched all the rooms except the top ones": the top rooms are left),
+    ``after_but`` one that "but" brings in."""
 
     negated: bool
     symbols: list[str]
@@ -153,6 +154,7 @@ class Item:
     exception: bool = False
     refines: bool = False
     spares: bool = False
+    after_but: bool = False
 
 
 _NEG = ("N:not", "N:bare", "N:done")
@@ -260,7 +262,9 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 items[host].text += " , " + " ".join(part)
                 continue
             spares = spare and not n and not neg
-            alts[-1].items.append(Item(neg, syms, " ".join(part), exc, refines and not n, spares))
+            but = after_but and not n
+            item = Item(neg, syms, " ".join(part), exc, refines and not n, spares, but)
+            alts[-1].items.append(item)
         cur = []
         neg_next = exception = after_but = refines = same = spare = False
 
@@ -410,7 +414,7 @@ def resolve_item(item: Item) -> tuple[list[str], list[str]]:
         elif s in ("P:near", "P:beside") and nxt != "T:corridor":
             if not nxt.startswith(("L:", "T:", "S:", "D:", "E:")):
                 problems.append("near (what?)")
-        elif s == "T:corridor" and prev.startswith(("D:", "L:", "E:")):
+        elif s == "T:corridor" and prev.startswith(("D:", "L:", "E:")) and "P:place" not in syms:
             terms.append("F:depth")
         elif s == "T:corridor" and prev == "P:beside":
             terms += ["F:rel", "T:rooms"]  # beside the corridor: the rooms by it

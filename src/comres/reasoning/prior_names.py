@@ -64,4 +64,8 @@ def describe(terms: list[str]) -> str:
             return f"{t[2:]} end"
         return words.get(t, t[2:].replace("deadends", "dead ends"))
 
+    if "T:corridor" in terms:  # "corridor near the entrance", not "near the entrance corridor"
+        at = terms.index("T:corridor")
+        first = next((k for k, t in enumerate(terms[:at]) if t.startswith("D:")), at)
+        terms = [*terms[:first], "T:corridor", *terms[first:at], *terms[at + 1 :]]
     return " ".join(word(t) for t in terms)

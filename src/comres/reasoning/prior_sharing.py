@@ -236,9 +236,10 @@ def later_depth(groups: list[list[Item]], ranks: list[int]) -> None:
 
 def corridor_pointed_to(groups: list[list[Item]]) -> None:
     """ "The first stretch of corridor and the rooms off it", "the far half of the hallway and
-    the top rooms there": a depth of the corridor that a later item of its group points back
-    to ("off it", "there", "either side") names that stretch of the corridor as a place, where
-    it would otherwise only say how deep the rooms are ("deep in the corridor and within the
+    the top rooms there", "top rooms and the far end of the corridor": a depth of the
+    corridor that a later item of its group points back to ("off it", "there", "either
+    side"), or that follows rooms, names that stretch of the corridor as a place, where it
+    would otherwise only say how deep the rooms are ("deep in the corridor and within the
     bottom rooms")."""
     for group in groups:
         for k, item in enumerate(group):
@@ -247,8 +248,15 @@ def corridor_pointed_to(groups: list[list[Item]]) -> None:
                 continue
             if not syms[-2].startswith(("D:", "L:")) or any(x[:2] == "T:" for x in syms[:-1]):
                 continue
-            if any(_points_back(later, syms) for later in group[k + 1 :]):
-                item.symbols = ["T:corridor", *syms[:-1]]
+            # "top rooms and the far end of the corridor": after rooms it is a second place
+            # (before them it frames their depth: "deep in the corridor and within the bottom
+            # rooms")
+            after_rooms = not (item.refines or item.after_but) and any(
+                not it.negated and "T:rooms" in it.symbols for it in group[:k]
+            )
+            if after_rooms or any(_points_back(later, syms) for later in group[k + 1 :]):
+                # (its depth stays its own: said last, it does not qualify the rooms too)
+                item.symbols = ["P:place", *syms]
 
 
 def _points_back(item: Item, place: list[str]) -> bool:
