@@ -135,3 +135,16 @@ def test_a_depth_of_the_corridor_after_rooms_is_a_second_place(text: str) -> Non
 def test_but_at_the_end_of_the_corridor_after_rooms_still_says_how_deep_they_are() -> None:
     _, bottom, corridor = profile("the thing is at the bottom rooms but at the final of corridor")
     assert max(corridor) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0
+
+
+def test_look_along_the_corridor_is_the_corridor() -> None:
+    top, bottom, corridor = profile(
+        "Look along the corridor, near the middle, and in the rooms right off it"
+    )
+    middle = profile("the middle of the corridor")[2]
+    assert corridor == middle and top == bottom and top[3] == 1.0 and top[0] == 0.0
+
+
+def test_a_ruled_out_place_top_or_bottom_is_both() -> None:
+    top, bottom, corridor = profile("No luck in the rooms at the entrance end, top or bottom.")
+    assert top == bottom and top[0] == 0.0 and top[5] == 1.0 and min(corridor) == 1.0

@@ -278,7 +278,7 @@ def comparatives(words: list[str]) -> list[str]:
 
 def trailing_sides(words: list[str]) -> list[str]:
     """ "The rooms at the end of the corridor, north or south": each side of the place before
-    the comma ("the rooms at the end north or the rooms at the end south"; the bare sides had
+    the comma ("the north rooms at the end or the south rooms at the end"; the bare sides had
     been alternatives of their own, every north and south room); "X, north and south" is X
     on every side, X itself. Only single side words after a place that names a region type
     and no side."""
@@ -302,11 +302,14 @@ def _sides_in_sentence(words: list[str]) -> list[str]:
         or any(_kind(x) == "S:" for x in place)
     ):
         return words
-    if both:
-        return place  # ("we searched all the rooms past the middle, top and bottom")
+    if both or any(x.startswith("N:") for x in _lex(place)):
+        # ("we searched all the rooms past the middle, top and bottom"; "no luck in the rooms
+        # at the entrance end, top or bottom": both were searched)
+        return place
     out: list[str] = []
-    for side in sides:
-        out += [*(["or"] if out else []), side, *place]
+    noun = next(k for k, x in enumerate(place) if _kind(x) == "T:")
+    for side in sides:  # the side before the region type: "the top rooms at the end"
+        out += [*(["or"] if out else []), *place[:noun], side, *place[noun:]]
     return out
 
 

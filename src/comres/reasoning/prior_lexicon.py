@@ -73,6 +73,7 @@ _add(
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
 _add((), "right around|right about|right by|right near|right next to|right beside|right outside")
+_add((), "right off|right across|right opposite|right along|right past|right behind")
 # times: "found a similar bag last week in the corridor" ("last" is no depth there)
 _add((), _combos("last|this|next|the other|that", "week|month|year|weekend|semester|term"))
 _add((), "at lunch|during lunch|over lunch|lunch|breakfast|dinner|at night|all night|all day")

@@ -195,7 +195,14 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r"((?:near|in|at|by|toward|towards|past|beyond|around|close to)\b[^.;,]+)",
             r" \2 , \1",
         ),
-        (r"\bthe bit\b", "the part"),  # "the hallway, except the bit right by the robots"
+        (r"\bthe bit\b", "the part"),
+        # "look along the corridor": in it ("the rooms along the corridor" are by it; "go along
+        # the corridor" is a walk)
+        (
+            r"\b(look|search|check|sweep)\s+(?:all\s+)?along\s+(?:the\s+)?"
+            r"(corridor|hall|hallway|passage)\b",
+            r"\1 in the \2",
+        ),  # "the hallway, except the bit right by the robots"
         (r"\bmore near\b", "nearer"),
         (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),
