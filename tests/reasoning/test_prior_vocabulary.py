@@ -134,3 +134,15 @@ def test_halfway_between_the_entrance_and_the_far_end_is_the_middle() -> None:
 def test_except_the_bit_by_the_robots_leaves_the_far_part() -> None:
     _, _, corridor = profile("the hallway, except the bit right by the robots")
     assert corridor[0] < 0.1 and corridor[-1] == 1.0, corridor
+
+
+def test_right_there_is_no_side() -> None:
+    top, bottom, corridor = profile(
+        "The hallway. Near the entrance. On second thought, the rooms right there too."
+    )
+    assert top == bottom and top[0] == 1.0 and top[5] == 0.0 and corridor[0] == 1.0
+
+
+def test_probably_the_first_couple_ranks_them_above_the_rest() -> None:
+    top, bottom, _ = profile("somewhere in the south offices, probably the first couple")
+    assert max(top) == 0.0 and bottom[0] == 1.0 and bottom[5] == 0.5, bottom

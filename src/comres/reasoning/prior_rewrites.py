@@ -196,6 +196,12 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r" \2 , \1",
         ),
         (r"\bthe bit\b", "the part"),
+        (r"\bright there\b", "there"),  # "the rooms right there": no side
+        # "the south offices, probably the first couple": of those offices
+        (
+            r"\b(probably|likely|maybe|especially) the (first|last) (couple|few)\b(?! of)",
+            r"\1 the \2 \3 ones",
+        ),
         # "look along the corridor": in it ("the rooms along the corridor" are by it; "go along
         # the corridor" is a walk)
         (
