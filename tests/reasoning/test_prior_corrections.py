@@ -41,3 +41,8 @@ def test_a_correction_to_a_side_keeps_the_landmark_the_rooms_were_near() -> None
 def test_a_hesitation_before_a_sides_ones_or_actually_corrects(text: str) -> None:
     top, bottom, _ = profile(text)
     assert max(top) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0, bottom
+
+
+def test_on_second_thought_corrects_unless_it_adds() -> None:
+    top, bottom, _ = profile("The top rooms. On second thought, the bottom rooms.")
+    assert max(top) == 0.0 and min(bottom) == 1.0

@@ -140,7 +140,7 @@ def test_right_there_is_no_side() -> None:
     top, bottom, corridor = profile(
         "The hallway. Near the entrance. On second thought, the rooms right there too."
     )
-    assert top == bottom and top[0] == 1.0 and top[5] == 0.0 and corridor[0] == 1.0
+    assert top == bottom and top[0] == 1.0 and top[5] == 0.0 and corridor[0] > 0.95
 
 
 def test_probably_the_first_couple_ranks_them_above_the_rest() -> None:

@@ -148,6 +148,7 @@ _NAMED = frozenset(
 )
 _ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
 _APOLOGIES = (("my", "bad"), ("my", "mistake"), ("whoops",))  # ("sorry, X": _last_cut)
+_APOLOGIES += (("on", "second", "thought"), ("on", "second", "thoughts"))
 
 
 def hesitant_corrections(words: list[str]) -> list[str]:

@@ -359,6 +359,7 @@ _add((), "last seen|was last seen|seen|spotted|noticed|reported|left behind|left
 _add((), "last saw|last saw it|last had it|last had")
 _add((), "spawned|spawns|was spawned|is spawned|uniformly|spawned uniformly")  # a simulator's
 _add((), "equal odds|even odds|equal chances|equally")  # "X or Y, equal odds": alike
+_add((), "on second thought|on second thoughts")  # (before a place alone it corrects)
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
 # "the top rooms are out of the question", "... are locked": not there ("locked in a top
