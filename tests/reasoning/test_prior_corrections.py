@@ -46,3 +46,36 @@ def test_a_hesitation_before_a_sides_ones_or_actually_corrects(text: str) -> Non
 def test_on_second_thought_corrects_unless_it_adds() -> None:
     top, bottom, _ = profile("The top rooms. On second thought, the bottom rooms.")
     assert max(top) == 0.0 and min(bottom) == 1.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Upper rooms, not lower. Wait, reverse that.",
+        "Upper rooms, not lower. No, the other way round.",
+    ],
+)
+def test_reverse_that_swaps_the_sides_said_before(text: str) -> None:
+    top, bottom, corridor = profile(text)
+    assert max(top + corridor) == 0.0 and min(bottom) == 1.0
+
+
+def test_reverse_that_with_no_side_before_takes_everything_back() -> None:
+    from test_prior import GT, STARTS
+
+    from comres.reasoning.prior import ground_prior
+
+    assert ground_prior("The corridor. Wait, reverse that.", GT, STARTS).source != "text"
+
+
+def test_no_before_a_dash_after_a_place_corrects() -> None:
+    from test_prior import GT, STARTS
+
+    from comres.reasoning.prior import ground_prior
+
+    g = ground_prior("Top rooms, the near ones. No \u2014 the top rooms in general.", GT, STARTS)
+    assert g.source == "text" and float(g.weights[17:26, :].min()) == 1.0
+    assert float(g.weights[34:43, :].max()) == 0.0
+    # alone, "No - X" still lists what is ruled out
+    top, bottom, corridor = profile("No - the corridor.")
+    assert max(corridor) == 0.0 and min(top + bottom) == 1.0

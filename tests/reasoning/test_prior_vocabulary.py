@@ -146,3 +146,20 @@ def test_right_there_is_no_side() -> None:
 def test_probably_the_first_couple_ranks_them_above_the_rest() -> None:
     top, bottom, _ = profile("somewhere in the south offices, probably the first couple")
     assert max(top) == 0.0 and bottom[0] == 1.0 and bottom[5] == 0.5, bottom
+
+
+def test_not_so_much_ranks_a_place_below_the_rest() -> None:
+    top, bottom, corridor = profile(
+        "Could be the top rooms. Could also be the hall. The bottom rooms, not so much."
+    )
+    assert min(top + corridor) == 1.0 and max(bottom) == min(bottom) == 0.5
+
+
+def test_closed_rooms_and_the_half_without_the_robots() -> None:
+    top, bottom, corridor = profile(
+        "The top galleries were closed all day so nothing got in there, and the bottom "
+        "galleries were searched this morning."
+    )
+    assert max(top + bottom) == 0.0 and min(corridor) == 1.0
+    _, _, corridor = profile("the hallway, but only the half without the robots in it")
+    assert corridor[0] == 0.0 and corridor[-1] == 1.0

@@ -70,6 +70,8 @@ _RETRACTIONS = (
     ("had", "it", "backwards"),
     ("the", "other", "way", "round"),
     ("the", "other", "way", "around"),
+    ("reverse", "that"),  # (with sides before it, prior_rewrites has swapped them)
+    ("vice", "versa"),
 )
 
 

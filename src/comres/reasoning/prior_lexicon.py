@@ -360,6 +360,7 @@ _add((), "last saw|last saw it|last had it|last had")
 _add((), "spawned|spawns|was spawned|is spawned|uniformly|spawned uniformly")  # a simulator's
 _add((), "equal odds|even odds|equal chances|equally")  # "X or Y, equal odds": alike
 _add((), "on second thought|on second thoughts")  # (before a place alone it corrects)
+_add((), "in general|generally")  # "the top rooms in general"
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
 # "the top rooms are out of the question", "... are locked": not there ("locked in a top
@@ -369,7 +370,7 @@ _add(
     "out of the question|out of bounds|off limits|impossible|not possible|ruled out|no way|"
     "excluded|can be excluded|is excluded|are excluded|can be ruled out|can be skipped|"
     "are out|is out|are out of the question|is out of the question|"
-    "is locked|are locked|was locked|were locked",
+    "is locked|are locked|was locked|were locked|were closed|was closed|are closed|is closed",
 )
 _add((), "locked in|locked up in|locked away in|is locked in|are locked in|was locked in")
 # "both equally likely", "50/50", "no preference": no ranking, no place

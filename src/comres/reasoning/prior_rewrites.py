@@ -16,7 +16,26 @@ def rewrite(text: str) -> str:
     """``text`` (lower case) with every rewrite applied, in order."""
     for pattern, replacement in _REWRITES:
         text = pattern.sub(replacement, text)
-    return re.sub(r",?\s*\bnor\b", _nor, text)
+    return _reversed(re.sub(r",?\s*\bnor\b", _nor, text))
+
+
+#: a closing "reverse that": the sides said before it, swapped
+_REVERSE = re.compile(
+    r"[.;,!]?\s*(?:(?:no|wait|sorry|oops|actually|hmm)\s*[,!.]?\s*)*(?:reverse that|"
+    r"reverse them|the other way (?:a)?round|vice versa|flip that|flip them|swap them|"
+    r"switch them|swap those)\s*[.!]?\s*$"
+)
+_SIDE_WORD = re.compile(r"\b(top|bottom|upper|lower|north|south|left|right)\b")
+
+
+def _reversed(text: str) -> str:
+    """ "Upper rooms, not lower. Wait, reverse that.": the lower rooms, not the upper ones (the
+    sides before it swapped); with no side before it, it takes everything back, as any
+    correction that names nothing."""
+    m = _REVERSE.search(text)
+    if m is None or m.start() == 0 or not _SIDE_WORD.search(text[: m.start()]):
+        return text
+    return _SIDE_WORD.sub(lambda w: _OPPOSITE[w[1]], text[: m.start()])
 
 
 def _nor(match: re.Match[str]) -> str:
@@ -58,6 +77,9 @@ def _closer(match: re.Match[str]) -> str:
 _REWRITES: list[tuple[re.Pattern[str], Any]] = [
     (re.compile(p), r)
     for p, r in [
+        # "Top rooms, the near ones. No \u2014 the top rooms in general": "no" before a dash
+        # is a correction (the dash would be a colon: "No: ..." lists what is ruled out)
+        (r"(?<=[.;])\s*no\s*[-\u2013\u2014]+\s", " no , "),
         # "Is it in the top rooms? No. ...": the answer is the question's "not" ("? No idea."
         # is no answer)
         (r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1"),
@@ -197,6 +219,12 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         ),
         (r"\bthe bit\b", "the part"),
         (r"\bright there\b", "there"),  # "the rooms right there": no side
+        # "the half without the robots in it": the one they are not in
+        (r"\bthe half without (?:the |our )?robots(?: in it)?\b", "the farther half"),
+        (r"\bthe half with (?:the |our )?robots(?: in it)?\b", "the nearer half"),
+        # "The bottom rooms, not so much.": less likely than the rest
+        (r"(?:^|(?<=[.;]))\s*([^.;,]+?),?\s*not so much\b", r" less likely \1"),
+        (r"\bso nothing (?:got|gets|could get|can get) in(?: there)?\b", " "),  # said again
         # "the south offices, probably the first couple": of those offices
         (
             r"\b(probably|likely|maybe|especially) the (first|last) (couple|few)\b(?! of)",
