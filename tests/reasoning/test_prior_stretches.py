@@ -148,3 +148,15 @@ def test_look_along_the_corridor_is_the_corridor() -> None:
 def test_a_ruled_out_place_top_or_bottom_is_both() -> None:
     top, bottom, corridor = profile("No luck in the rooms at the entrance end, top or bottom.")
     assert top == bottom and top[0] == 0.0 and top[5] == 1.0 and min(corridor) == 1.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the object is likely located deep in the corridor and within the bottom rooms. " * 2,
+        "The bottom rooms. Deep in the corridor.",
+    ],
+)
+def test_a_depth_of_the_corridor_in_a_later_sentence_still_frames_the_rooms(text: str) -> None:
+    top, bottom, corridor = profile(text.strip())
+    assert max(corridor + top) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0

@@ -146,7 +146,7 @@ class Item:
     no "and" / "or" follows ("deep in the corridor, close to the start": a second description
     of the same place, not a list), ``spares`` what "except" takes out of the ruled-out item
     before it ("we searched all the rooms except the top ones": the top rooms are left),
-    ``after_but`` one that "but" brings in."""
+    ``after_but`` one that "but" brings in; ``sentence`` counts the sentence ends before it."""
 
     negated: bool
     symbols: list[str]
@@ -155,6 +155,7 @@ class Item:
     refines: bool = False
     spares: bool = False
     after_but: bool = False
+    sentence: int = 0
 
 
 _NEG = ("N:not", "N:bare", "N:done")
@@ -205,6 +206,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
     scope = ""  # "avoid" (a ruling-out verb) or "neither" (a leading plain "not" before "or")
     same = False  # the next item is ruled out if the one before it is ("and so are ...")
     spare = False  # the next item is what "except" takes out of a ruled-out one
+    stops = 0  # the sentence ends so far
 
     def flush() -> None:
         nonlocal cur, neg_next, exception, after_but, refines, same, spare
@@ -263,7 +265,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 continue
             spares = spare and not n and not neg
             but = after_but and not n
-            item = Item(neg, syms, " ".join(part), exc, refines and not n, spares, but)
+            item = Item(neg, syms, " ".join(part), exc, refines and not n, spares, but, stops)
             alts[-1].items.append(item)
         cur = []
         neg_next = exception = after_but = refines = same = spare = False
@@ -308,6 +310,7 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
             scope = ""
         elif s in ("C:and", "C:andc", "C:stop", "C:same"):
             flush()
+            stops += s == "C:stop"
             scope = ""
             refines = s == "C:andc" and not goes_on[k]
             same = s == "C:same"

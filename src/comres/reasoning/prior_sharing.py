@@ -238,7 +238,7 @@ def corridor_pointed_to(groups: list[list[Item]]) -> None:
     """ "The first stretch of corridor and the rooms off it", "the far half of the hallway and
     the top rooms there", "top rooms and the far end of the corridor": a depth of the
     corridor that a later item of its group points back to ("off it", "there", "either
-    side"), or that follows rooms, names that stretch of the corridor as a place, where it
+    side"), or that follows rooms in its sentence, names that stretch of the corridor as a place, where it
     would otherwise only say how deep the rooms are ("deep in the corridor and within the
     bottom rooms")."""
     for group in groups:
@@ -252,7 +252,8 @@ def corridor_pointed_to(groups: list[list[Item]]) -> None:
             # (before them it frames their depth: "deep in the corridor and within the bottom
             # rooms")
             after_rooms = not (item.refines or item.after_but) and any(
-                not it.negated and "T:rooms" in it.symbols for it in group[:k]
+                not it.negated and "T:rooms" in it.symbols and it.sentence == item.sentence
+                for it in group[:k]
             )
             if after_rooms or any(_points_back(later, syms) for later in group[k + 1 :]):
                 # (its depth stays its own: said last, it does not qualify the rooms too)
