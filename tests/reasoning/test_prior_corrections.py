@@ -79,3 +79,15 @@ def test_no_before_a_dash_after_a_place_corrects() -> None:
     # alone, "No - X" still lists what is ruled out
     top, bottom, corridor = profile("No - the corridor.")
     assert max(corridor) == 0.0 and min(top + bottom) == 1.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the south ward at the far end, er, the north ward at the far end",
+        "bottom offices? no \u2014 top ones, near the far end",
+    ],
+)
+def test_a_hesitation_between_commas_or_no_after_a_question_corrects(text: str) -> None:
+    top, bottom, _ = profile(text)
+    assert max(bottom) == 0.0 and top[5] == 1.0 and top[0] == 0.0

@@ -163,3 +163,39 @@ def test_closed_rooms_and_the_half_without_the_robots() -> None:
     assert max(top + bottom) == 0.0 and min(corridor) == 1.0
     _, _, corridor = profile("the hallway, but only the half without the robots in it")
     assert corridor[0] == 0.0 and corridor[-1] == 1.0
+
+
+@pytest.mark.parametrize(
+    ("text", "expect"),
+    [
+        # (top rooms, bottom rooms, corridor) as "all" 1, "none" 0, "far" / "near" / "mid"
+        ("the far-east offices, lower side", ("none", "far", "none")),
+        ("the upper patient rooms, middle of the ward", ("mid", "none", "none")),
+        ("South lab wing \u2014 the half by the entrance.", ("none", "near", "none")),
+        ("hall, the robots' end of it", ("none", "none", "near")),
+        (
+            "we have search already the rooms up, please go in the rooms down",
+            ("none", "all", "none"),
+        ),
+        (
+            "The cleaner was in all the north-side rooms this morning and would have spotted it.",
+            ("none", "all", "all"),
+        ),
+        ("both the passage and the offices on its north side", ("all", "none", "all")),
+        ("the top rooms, but probably at the far end", ("far", "none", "none")),
+    ],
+)
+def test_phrasings_of_audit_15(text: str, expect: tuple[str, str, str]) -> None:
+    for part, want in zip(profile(text), expect, strict=True):
+        if want == "all":
+            assert min(part) == 1.0, (text, part)
+        elif want == "none":
+            assert max(part) == 0.0, (text, part)
+        else:  # the likeliest at that depth, the rest lower
+            peak = {"near": 0, "mid": len(part) // 2, "far": len(part) - 1}[want]
+            assert part[peak] == max(part) > min(part), (text, part)
+
+
+def test_money_on_the_far_end_narrows_the_side_said_before() -> None:
+    top, bottom, _ = profile("Could be anywhere on the top side, but my money's on the far end.")
+    assert max(bottom) == 0.0 and top[5] == 1.0 and top[0] == 0.5

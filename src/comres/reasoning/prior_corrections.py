@@ -170,7 +170,12 @@ def hesitant_corrections(words: list[str]) -> list[str]:
             if any(names_place(w) for w in rest) and not _ADDS & set(rest):
                 out[k : k + len(said)] = ["no"]
     for k in range(1, len(out) - 1):
-        if out[k - 1] not in (".", ";") or out[k] not in _OPENERS or out[k + 1] != ",":
+        # ("the south ward at the far end, er, the north ward at the far end": between commas
+        # after a place, too)
+        after_place = out[k - 1] == "," and any(is_place(w) for w in out[max(0, k - 4) : k])
+        if not (out[k - 1] in (".", ";") or after_place):
+            continue
+        if out[k] not in _OPENERS or out[k + 1] != ",":
             continue
         rest = out[k + 2 :]
         rest = rest[1:] if rest[:1] == ["the"] else rest
@@ -179,7 +184,8 @@ def hesitant_corrections(words: list[str]) -> list[str]:
         also = bool(_ADDS & set(sentence)) or any(
             sentence[i : i + 2] == ["as", "well"] for i in range(len(sentence))
         )
-        if len(rest) > 1 and rest[1] in _NAMED and not also:
+        named = len(rest) > 1 and (rest[1] in _NAMED or _kind(rest[1]) == "T:")
+        if named and _kind(rest[0]) in ("S:", "D:") and not also:
             out[k] = "no"
     return out
 

@@ -470,6 +470,8 @@ def positive_field(items: list[list[str]], lay: Layout) -> np.ndarray:
         if t is typed[-1]:
             own = set()
         drop = own | ({"F:"} if "D:" in own else set())
+        if "T:corridor" in t and "T:rooms" not in t:
+            drop.add("S:")  # "the passage and the offices on its north side": theirs only
         return t + shared + [x for x in tail if x[:2] not in drop]
 
     return np.maximum.reduce([pool_field(qualified(t), lay) for t in typed])

@@ -148,7 +148,8 @@ def settle_levels(alts: list[Alt]) -> None:
 
 
 def refine_hedged(alts: list[Alt]) -> list[Alt]:
-    """ "The bottom rooms, maybe near the far end", "... and possibly deep": a hedged part that
+    """ "The bottom rooms, maybe near the far end", "... and possibly deep", "..., but probably
+    at the far end": a hedged part that
     names no region type of its own says where in the places before it (a plain "or" list)
     the target more likely is, so it becomes each of them narrowed, ranked above it."""
     out: list[Alt] = []
@@ -156,11 +157,18 @@ def refine_hedged(alts: list[Alt]) -> list[Alt]:
     for alt in alts:
         syms = [x for it in alt.items for x in it.symbols]
         run = [a for a in out[run_start:] if a.seq == alt.seq]
-        typed = [a for a in run if _names_type([x for it in a.items for x in it.symbols])]
+        # (a side alone is a region too: "anywhere on the top side, but probably the far end")
+        typed = [
+            a
+            for a in run
+            if _names_type(ss := [x for it in a.items for x in it.symbols])
+            or (alt.opener == "C:more" and any(x.startswith("S:") for x in ss))
+        ]
         if alt.opener not in ("C:or", "C:orc"):
             run_start = len(out)
         if (
-            alt.opener == "C:maybe"
+            # (", but probably at the far end" too: "C:more")
+            alt.opener in ("C:maybe", "C:more")
             and typed
             # ("the bottom rooms, perhaps the ones near the end": "ones" are those rooms;
             # "..., maybe the upper ones" names rooms of its own)

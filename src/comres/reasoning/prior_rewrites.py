@@ -79,7 +79,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
     for p, r in [
         # "Top rooms, the near ones. No \u2014 the top rooms in general": "no" before a dash
         # is a correction (the dash would be a colon: "No: ..." lists what is ruled out)
-        (r"(?<=[.;])\s*no\s*[-\u2013\u2014]+\s", " no , "),
+        (r"(?<=[.;?!])\s*no\s*[-\u2013\u2014]+\s", " no , "),
         # "Is it in the top rooms? No. ...": the answer is the question's "not" ("? No idea."
         # is no answer)
         (r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1"),
@@ -219,6 +219,43 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         ),
         (r"\bthe bit\b", "the part"),
         (r"\bright there\b", "there"),  # "the rooms right there": no side
+        # "the far-east offices": the end on that side (no "far" of its own)
+        (
+            r"\bfar[- ](east|west)(?:ern)?\b(?=\s+(?:offices|rooms|labs|wing|classrooms|wards?)\b)",
+            r"\1 end",
+        ),
+        # "the likeliest of those": of the places just said
+        (
+            r"\b(likeliest|most likely|best bet|best guess|top pick)\s+of\s+(?:those|them|"
+            r"these|the two|the lot|all)\b",
+            r"\1",
+        ),
+        (
+            r"\b(?:i'?d|i would|i'll|i will) put my money on\b|\bmy money'?s? (?:is )?on\b",
+            "probably",
+        ),
+        # "middle of the ward", "deep in the ward": the ward is the building
+        (
+            r"\b(middle|end|back|front|half|part|deep|far|halfway|start|rear|centre|center) "
+            r"(of|in|into|down) the ward\b",
+            r"\1 \2 the building",
+        ),
+        # "the half by the entrance": the nearer half
+        (
+            r"\bthe half (?:by|near|at|next to|beside) the (?:entrance|lobby|start|front)\b",
+            "the nearer half",
+        ),
+        (r"\bthe robots'? (?:end|side)\b", "the near end"),  # "hall, the robots' end of it"
+        # "was in all the north rooms this morning and would have spotted it": searched
+        (
+            r"\b(?:was|were|had been|has been|have been) (?:in|through) ([^.;]+?),? and would "
+            r"have (?:spotted|seen|noticed|found) it\b",
+            r"searched \1",
+        ),
+        # a learner's "the rooms up / down", "have search already"
+        (r"\bthe (rooms|offices|labs) up\b", r"the top \1"),
+        (r"\bthe (rooms|offices|labs) down\b", r"the bottom \1"),
+        (r"\b(?:have |has )?search already\b", "searched already"),
         # "the half without the robots in it": the one they are not in
         (r"\bthe half without (?:the |our )?robots(?: in it)?\b", "the farther half"),
         (r"\bthe half with (?:the |our )?robots(?: in it)?\b", "the nearer half"),

@@ -238,9 +238,9 @@ def corridor_pointed_to(groups: list[list[Item]]) -> None:
     """ "The first stretch of corridor and the rooms off it", "the far half of the hallway and
     the top rooms there", "top rooms and the far end of the corridor": a depth of the
     corridor that a later item of its group points back to ("off it", "there", "either
-    side"), or that follows rooms in its sentence, names that stretch of the corridor as a place, where it
-    would otherwise only say how deep the rooms are ("deep in the corridor and within the
-    bottom rooms")."""
+    side"), or that follows rooms in its sentence, names that stretch of the corridor as a
+    place, where it would otherwise only say how deep the rooms are ("deep in the corridor
+    and within the bottom rooms")."""
     for group in groups:
         for k, item in enumerate(group):
             syms = item.symbols
