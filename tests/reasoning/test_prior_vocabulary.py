@@ -199,3 +199,59 @@ def test_phrasings_of_audit_15(text: str, expect: tuple[str, str, str]) -> None:
 def test_money_on_the_far_end_narrows_the_side_said_before() -> None:
     top, bottom, _ = profile("Could be anywhere on the top side, but my money's on the far end.")
     assert max(bottom) == 0.0 and top[5] == 1.0 and top[0] == 0.5
+
+
+@pytest.mark.parametrize(
+    ("text", "expect"),
+    [
+        ("Hallway: the half you walk first.", ("none", "none", "near")),
+        (
+            "the rooms that sit below the corridor on the map, mid-way along",
+            ("none", "mid", "none"),
+        ),
+        ("storage bays along the southern side, deep inside", ("none", "far", "none")),
+        ("mid-building rooms, upper and lower alike", ("mid", "mid", "none")),
+        ("the innermost rooms, south side", ("none", "far", "none")),
+        ("Everything on the top side is empty, corridor included.", ("none", "all", "none")),
+        ("halwy, rite in the midle", ("none", "none", "mid")),
+        ("deffo one of the lobby-end offices, north side", ("near", "none", "none")),
+        ("Ofice on north, the one more close of entrance", ("near", "none", "none")),
+        ("the hallway, about as far from the robots as you can get", ("none", "none", "far")),
+        ("the passage, well short of the halfway mark", ("none", "none", "near")),
+        ("south rooms, the further two-thirds", ("none", "far", "none")),
+        (
+            "Priority: 1) north offices at the back 2) south offices at the back 3) hallway.",
+            ("far", "far", "all"),
+        ),
+        ("maybe top rooms in middle?? or corridor middle?? dunno", ("mid", "none", "mid")),
+    ],
+)
+def test_more_phrasings_of_audit_15(text: str, expect: tuple[str, str, str]) -> None:
+    g = ground_prior(text, GT, STARTS)
+    assert g.source == "text", g.warnings
+    w = g.weights
+    parts = (
+        [float(w[17:26, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
+        [float(w[34:43, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
+        [float(w[28:32, c : c + 20].mean()) for c in range(0, 80, 20)],
+    )
+    for part, want in zip(parts, expect, strict=True):
+        if want == "all":
+            assert min(part) > 0.2, (text, part)  # (a ranked part is below 1)
+        elif want == "none":
+            assert max(part) == 0.0, (text, part)
+        else:
+            peak = {"near": 0, "mid": len(part) // 2, "far": len(part) - 1}[want]
+            assert part[peak] > 0.9 * max(part) and max(part) > min(part), (text, part)
+
+
+def test_a_numbered_list_under_a_label_ranks_in_order() -> None:
+    top, bottom, corridor = profile(
+        "Priority: 1) north offices at the back 2) south offices at the back 3) hallway."
+    )
+    assert top[5] == 1.0 and bottom[5] == 0.5 and max(corridor) == min(corridor) == 0.25
+    assert profile("north offices at the back then south offices")[1] == [0.5] * 6
+
+
+def test_a_loading_bay_is_no_room() -> None:
+    assert ground_prior("check the loading bay around back", GT, STARTS).source != "text"

@@ -101,7 +101,7 @@ _add(
     ("D:near",),
     "the near|the nearby|the nearest|the closest|the nearer|the closer|entrance end|front",
 )
-_add(("D:near",), _combos("the|", "near|nearer|nearest|closer|closest|front|entrance", "end"))
+_add(("D:near",), _combos("the|", "near|nearer|nearest|closer|closest|front|entrance|lobby", "end"))
 # "the west end of the hallway": the end on that side, the entrance's or the far one
 for _side, _words in (
     ("left", "left|left hand|west|western"),
@@ -191,6 +191,11 @@ _add(
         "patient|examination|exam|meeting|conference|store|storage|treatment|consulting|"
         "class|study|seminar|tutorial|break|staff|guest|hotel|dorm|hospital",
         "room|rooms|suite|suites",
+    )
+    + "|"
+    + _combos(
+        "storage|supply|store",
+        "bay|bays",
     ),
 )
 # "the rooms closest to the robots": where the robots start
@@ -360,7 +365,8 @@ _add((), "last saw|last saw it|last had it|last had")
 _add((), "spawned|spawns|was spawned|is spawned|uniformly|spawned uniformly")  # a simulator's
 _add((), "equal odds|even odds|equal chances|equally")  # "X or Y, equal odds": alike
 _add((), "on second thought|on second thoughts")  # (before a place alone it corrects)
-_add((), "in general|generally")  # "the top rooms in general"
+_add((), "in general|generally|alike|dunno|i dunno")  # "the top rooms in general"
+_add(("D:deep",), "innermost|inmost|the innermost")
 _add((), "as well")  # "the top rooms are possible as well"
 _add((), "last time|this time|next time|the last time|every time|each time")
 # "the top rooms are out of the question", "... are locked": not there ("locked in a top

@@ -57,6 +57,7 @@ _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
 _OPPOSITE |= {v: k for k, v in _OPPOSITE.items()}
 _PIECE = r"(?:stretch|part|section|bit|leg|portion|length)(?:es|s)?"
+_WALK = r"(?:you|we|they|one) (?:walk|reach|come to|enter|pass)(?: through)?"
 _NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
 
 
@@ -80,6 +81,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "Top rooms, the near ones. No \u2014 the top rooms in general": "no" before a dash
         # is a correction (the dash would be a colon: "No: ..." lists what is ruled out)
         (r"(?<=[.;?!])\s*no\s*[-\u2013\u2014]+\s", " no , "),
+        (r"\?+\s*(or)\b", r", \1"),  # "maybe X?? or Y??": one list (no afterthought)
         # "Is it in the top rooms? No. ...": the answer is the question's "not" ("? No idea."
         # is no answer)
         (r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1"),
@@ -219,6 +221,37 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         ),
         (r"\bthe bit\b", "the part"),
         (r"\bright there\b", "there"),  # "the rooms right there": no side
+        (r"\bthe back then\b", "the back , then"),  # "at the back then Y": no "back then"
+        # "the half you walk first": the nearer half
+        (rf"\bthe half {_WALK} first\b", "the nearer half"),
+        (rf"\bthe half {_WALK} last\b", "the farther half"),
+        # "the rooms that sit below the corridor on the map": below it
+        (
+            r"\b(rooms|offices|labs) (?:that|which) (?:sit|sits|lie|lies|are|is) "
+            r"(below|above|under|beneath|over)\b",
+            r"\1 \2",
+        ),
+        (r"\bon the (?:map|plan|floor ?plan|drawing)\b", " "),
+        (r"\bmid[- ]building\b", "middle"),
+        # "Everything on the top side is empty, corridor included": the corridor too
+        (
+            r"\b(is|are|was|were) (empty|clear|done|searched|checked)\s*,\s*(?:the )?"
+            r"(corridor|hallway|hall|passage) included\b",
+            r"\1 \2 , and so is the \3",
+        ),
+        (r"\bmore close (?:of|to)\b", "closer to"),
+        (
+            r"\b(?:about |roughly )?as far (?:away )?from (?:the robots|the entrance|the start|us)"
+            r" as (?:you|we|one|they|it) (?:can|could) (?:get|go)\b",
+            "at the far end",
+        ),
+        (r"\bwell (short of|past|beyond|before|after|into)\b", r"\1"),
+        # "about two-thirds of the way down": past the middle; "the further two-thirds"
+        (
+            r"\b(?:about |roughly )?two[- ]thirds (?:of the way )?(?:down|along|in|into)\b",
+            "past the middle",
+        ),
+        (r"\bthe (?:further|farther|last|back) two[- ]thirds\b", "away from the entrance"),
         # "the far-east offices": the end on that side (no "far" of its own)
         (
             r"\bfar[- ](east|west)(?:ern)?\b(?=\s+(?:offices|rooms|labs|wing|classrooms|wards?)\b)",
@@ -278,7 +311,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),
         # "the stretch of hall outside the middle rooms", "the corridor outside them": beside
-        (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+)?outside\b", r"\1 beside"),
+        (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+|right\s+)?outside\b", r"\1 beside"),
         # "came up empty" closes what it says was searched, as "were empty" does
         (r"\bcame up (?:empty(?:[- ]handed)?|with nothing)\b", "were empty"),
         (r"\br (empty|clear|done|checked|searched|next)\b", r"are \1"),  # "upr offcs r empty"

@@ -36,7 +36,13 @@ _NUMBERED_NOUNS = frozenset(["priority", "option", "choice", "guess", "step"])
 
 
 def _named_ordinals(words: list[str]) -> list[str]:
-    """ "Priority one: ...; priority two: ..." (or "option 2"): as "first ...; second ..."."""
+    """ "Priority one: ...; priority two: ..." (or "option 2"): as "first ...; second ...";
+    "Priority: 1) X 2) Y" is a numbered list under a label (the label goes)."""
+    named = [k for k in range(len(words) - 1) if words[k] in _NUMBERED_NOUNS]
+    if len(named) == 1 and words[named[0] + 1 : named[0] + 3] == ["1", "."]:
+        k = named[0]
+        if any(words[j : j + 2] == ["2", "."] for j in range(k + 3, len(words))):
+            return _named_ordinals(words[:k] + words[k + 1 :])
     out: list[str] = []
     named = False  # the word before was such a number (its "." from "2:" goes)
     for w in words:
@@ -302,6 +308,10 @@ def _emphasis(sentence: list[str]) -> list[str] | None:
     return None
 
 
+#: words that a "then" after them would make a time ("back then", "by then")
+_BEFORE_THEN = frozenset({"back", "by", "until", "since", "even"})
+
+
 def _numbered(words: list[str]) -> list[str]:
     """ "1) the bottom rooms 2) the top rooms", "1. ... 2. ...": numbers 1, 2, ... that each
     open a place are "then" after the first (the first goes, with the "." after each)."""
@@ -328,7 +338,8 @@ def _numbered(words: list[str]) -> list[str]:
             if k != keep[0]:
                 while out and out[-1] in (",", ".", ";", "and"):
                     out.pop()
-                out.append("then")
+                # ("1) north offices at the back 2) ...": no "back then")
+                out += [",", "then"] if out and out[-1] in _BEFORE_THEN else ["then"]
         elif w == "." and k - 1 in keep:
             continue
         else:

@@ -52,7 +52,7 @@ _SHORT = {
     "sotuh": "south", "souht": "south", "noth": "north", "begining": "beginning",
     "smwhere": "somewhere", "nr": "near", "endd": "end", "der": "there", "twds": "towards",
     "twd": "toward", "abit": "a bit", "chekked": "checked", "nuthin": "nothing",
-    "uppr": "upper", "classrms": "classrooms", "bk": "back",
+    "uppr": "upper", "classrms": "classrooms", "bk": "back", "halwy": "hallway",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)
