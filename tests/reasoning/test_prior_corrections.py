@@ -91,3 +91,12 @@ def test_no_before_a_dash_after_a_place_corrects() -> None:
 def test_a_hesitation_between_commas_or_no_after_a_question_corrects(text: str) -> None:
     top, bottom, _ = profile(text)
     assert max(bottom) == 0.0 and top[5] == 1.0 and top[0] == 0.0
+
+
+@pytest.mark.parametrize("end", ["", ".", "..", "...", "!"])
+def test_a_closing_ellipsis_or_stop_changes_no_reading(end: str) -> None:
+    """(a fuzzer found "..." at the end read as a comma, and "reverse that.." unread)"""
+    base = "Upper rooms, not lower. No, the other way round"
+    assert profile(base + end) == profile(base + ".")
+    sides = "No luck in the rooms at the end, top or bottom"
+    assert profile(sides + end) == profile(sides + ".")

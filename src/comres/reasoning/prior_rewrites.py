@@ -23,7 +23,7 @@ def rewrite(text: str) -> str:
 _REVERSE = re.compile(
     r"[.;,!]?\s*(?:(?:no|wait|sorry|oops|actually|hmm)\s*[,!.]?\s*)*(?:reverse that|"
     r"reverse them|the other way (?:a)?round|vice versa|flip that|flip them|swap them|"
-    r"switch them|swap those)\s*[.!]?\s*$"
+    r"switch them|swap those)\s*[.!]*\s*$"
 )
 _SIDE_WORD = re.compile(r"\b(top|bottom|upper|lower|north|south|left|right)\b")
 
@@ -85,6 +85,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "Is it in the top rooms? No. ...": the answer is the question's "not" ("? No idea."
         # is no answer)
         (r"\?+\s*(?:also\s+)?(no|nope)\s*(?=[.,;!]|$)", r" \1"),
+        (r"(?:\.{2,}|\u2026)\s*$", " . "),  # (a closing one ends the text)
         (r"\.{2,}|\u2026", " , "),  # "top rooms... the ones near the middle": a comma
         (r"[!?]+", " . "),  # "The cat got out again!! She ...": the sentence ends
         # "my top guess" is no side; "south offices, likely the near ones" is a hedge, as
