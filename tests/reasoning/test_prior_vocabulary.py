@@ -10,6 +10,28 @@ from test_prior_stretches import profile
 from comres.reasoning.prior import ground_prior
 
 
+def check_parts(text: str, expect: tuple[str, str, str]) -> None:
+    """``text`` is understood, and its top rooms, bottom rooms and corridor are each "all"
+    (every part above 0.2: a ranked part is below 1), "none" (0) or likeliest "near", "mid"
+    or "far" (that end within 0.9 of the part's peak, and the part not flat)."""
+    g = ground_prior(text, GT, STARTS)
+    assert g.source == "text", g.warnings
+    w = g.weights
+    parts = (
+        [float(w[17:26, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
+        [float(w[34:43, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
+        [float(w[28:32, c : c + 20].mean()) for c in range(0, 80, 20)],
+    )
+    for part, want in zip(parts, expect, strict=True):
+        if want == "all":
+            assert min(part) > 0.2, (text, part)
+        elif want == "none":
+            assert max(part) == 0.0, (text, part)
+        else:
+            peak = {"near": 0, "mid": len(part) // 2, "far": len(part) - 1}[want]
+            assert part[peak] > 0.9 * max(part) and max(part) > min(part), (text, part)
+
+
 @pytest.mark.parametrize(
     ("text", "top", "bottom"),
     [
@@ -227,22 +249,7 @@ def test_money_on_the_far_end_narrows_the_side_said_before() -> None:
     ],
 )
 def test_more_phrasings_of_audit_15(text: str, expect: tuple[str, str, str]) -> None:
-    g = ground_prior(text, GT, STARTS)
-    assert g.source == "text", g.warnings
-    w = g.weights
-    parts = (
-        [float(w[17:26, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
-        [float(w[34:43, c : c + 9].mean()) for c in (2, 14, 26, 38, 50, 62)],
-        [float(w[28:32, c : c + 20].mean()) for c in range(0, 80, 20)],
-    )
-    for part, want in zip(parts, expect, strict=True):
-        if want == "all":
-            assert min(part) > 0.2, (text, part)  # (a ranked part is below 1)
-        elif want == "none":
-            assert max(part) == 0.0, (text, part)
-        else:
-            peak = {"near": 0, "mid": len(part) // 2, "far": len(part) - 1}[want]
-            assert part[peak] > 0.9 * max(part) and max(part) > min(part), (text, part)
+    check_parts(text, expect)
 
 
 def test_a_numbered_list_under_a_label_ranks_in_order() -> None:
@@ -255,3 +262,46 @@ def test_a_numbered_list_under_a_label_ranks_in_order() -> None:
 
 def test_a_loading_bay_is_no_room() -> None:
     assert ground_prior("check the loading bay around back", GT, STARTS).source != "text"
+
+
+@pytest.mark.parametrize(
+    ("text", "expect"),
+    [
+        ("the aisle just in from the street door", ("none", "none", "near")),
+        ("the corridor where it meets the lobby", ("none", "none", "near")),
+        ("the classrooms flanking the lobby end of the hall", ("near", "near", "none")),
+        ("deep-lying rooms on either side of the hall", ("far", "far", "none")),
+        ("corridor floor between the central rooms", ("none", "none", "mid")),
+        ("The upper classrooms you reach first.", ("near", "none", "none")),
+        ("labs near the doorway we enter by, whichever row", ("near", "near", "none")),
+        ("corridor segment opposite the last rooms", ("none", "none", "far")),
+        ("Two-to-one odds on the upper labs over the corridor.", ("all", "none", "all")),
+        ("Nobody's allowed in the south labs, so rule them out.", ("all", "none", "all")),
+        ("Only the top rooms near the middle are still unchecked.", ("mid", "none", "none")),
+        ("I've personally walked the entire hall. Nothing.", ("all", "all", "none")),
+        ("Scratch the bottom rooms at the far end off the list.", ("all", "near", "all")),
+        ("the back third of the hallway", ("none", "none", "far")),
+        ("bottom offices right at the far tip of the building", ("none", "far", "none")),
+        ("the north rooms just a few steps from where we enter", ("near", "none", "none")),
+        ("the rooms in the front quarter, both rows", ("near", "near", "none")),
+        ("in the depths of the north wing", ("far", "none", "none")),
+        ("the farthest reaches of the south side", ("none", "far", "none")),
+        ("its in 1 of the nrth offises past haflway", ("far", "none", "none")),
+        ("in hallway befor the middel, not after", ("none", "none", "near")),
+        ("thr bottm rooms at teh back of the bilding", ("none", "far", "none")),
+    ],
+)
+def test_phrasings_audit_15_had_rejected(text: str, expect: tuple[str, str, str]) -> None:
+    check_parts(text, expect)
+
+
+def test_the_only_place_left_and_not_just() -> None:
+    check_parts(
+        "Every room has been checked; the only place left is the hallway near the far end.",
+        ("none", "none", "far"),
+    )
+    check_parts(
+        "Bottom rooms near the front. Actually make it all the bottom rooms, not just the front "
+        "ones.",
+        ("none", "all", "none"),
+    )

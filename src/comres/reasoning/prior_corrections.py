@@ -41,6 +41,7 @@ _RETRACTIONS = (
     ("i", "mean"),  # "near the entrance, sorry, I mean the far end"
     ("my", "mistake"),
     ("make", "that"),  # "Bottom rooms near the entrance. Actually, make that near the far end."
+    ("make", "it"),
     ("no", ",", "sorry"),
     ("no", "sorry"),
     ("my", "bad"),

@@ -164,6 +164,7 @@ _add(
     "where the robots start|where the robots started|where robots start|"
     "where the robots enter|doorway|where we start|where we started|where we entered|"
     "where we came in|where they started|where the team started|where the team starts|"
+    "where we enter|the doorway we enter by|where you come in|where we come in|"
     "front door|main entrance|lobby|main doors|main door|front doors|entrance doors",
 )
 # "nowhere near the entrance" says more than "not near" it (a ramp that leaves the rooms at a

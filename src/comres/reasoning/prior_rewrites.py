@@ -223,6 +223,74 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\bthe bit\b", "the part"),
         (r"\bright there\b", "there"),  # "the rooms right there": no side
         (r"\bthe back then\b", "the back , then"),  # "at the back then Y": no "back then"
+        # where the robots come in, and a place by it
+        (r"\b(?:the )?street doors?\b", "the entrance"),
+        (
+            r"\bwhere it (?:meets|joins|opens (?:in)?to) the (?:lobby|entrance|entry|foyer)\b",
+            "near the entrance",
+        ),
+        (
+            r"\b(?:just )?a few (?:steps|metres|meters|feet|paces|yards) (?:from|away from)\b",
+            "near",
+        ),
+        (r"\ba little (?:past|beyond|after|inside|in from)\b", "near"),
+        (
+            r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|pass|get to) first\b",
+            "near the entrance",
+        ),
+        (
+            r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|get to) last\b",
+            "at the far end",
+        ),
+        (r"\bflanking\b", "beside"),
+        (r"\bdeep[- ]lying\b", "deep"),
+        (r"\b(corridor|hall|hallway|passage) (?:floor|segment|section|stretch)\b", r"\1"),
+        # ("between the middle rooms and the last rooms" stays unread)
+        (r"\bbetween the (central|middle) (rooms|offices|labs)\b(?!\s+and)", r"beside the \1 \2"),
+        (r"\bwhichever (?:row|side)\b|\b(?:both|either|each) rows?\b", " "),
+        # depths in other words
+        (r"\bthe depths of\b", "deep in"),
+        (r"\b(?:the )?(?:farthest|furthest|far|outer|outermost) reaches of\b", "the far end of"),
+        (r"\b(?:the )?(?:far |very )?tip of\b", "the far end of"),
+        (r"\bthe (?:back|last|far|final|rear) third\b", "the back"),
+        (r"\bthe (?:back|last|far|final|rear) quarter\b", "the far end"),
+        (r"\bthe (?:front|first|near|nearest) (?:third|quarter)\b", "the near end"),
+        (r"\bthe middle third\b", "the middle"),
+        # how sure, and who says so
+        (
+            r"\b(?:two|three|four|five|[2-9])[- ]to[- ](?:one|1)(?: odds)?(?: on)?\b"
+            r"([^.;]*?)\bover\b",
+            r"\1 , then",
+        ),
+        (
+            r"\bmost of (?:the team|us|them|the group) "
+            r"(?:votes?|voted|thinks?|think|says?)(?: for)?\b",
+            "probably",
+        ),
+        (
+            r"\b(?:one|a) (?:person|colleague|of us|of them) "
+            r"(?:thinks|thought|says|said|reckons)\b",
+            "maybe",
+        ),
+        (r"\bnear there\b", "there"),
+        (
+            r",?\s*but (?:it )?could be anywhere (?:along|in) (it|there)\b",
+            r" , but maybe anywhere in \1",
+        ),
+        # what is not there, searched or left
+        (r"\b(?:nobody|no one|noone)(?:'s| is| has been)? allowed (in|into)\b", r"not \1"),
+        (r",?\s*so rule (?:them|it|those) out\b", " "),
+        (
+            r"\b(?:is|are) (?:still )?(?:unchecked|unsearched|not checked|not searched|"
+            r"left to (?:check|search))\b",
+            " ",
+        ),
+        (r"\bno way (?:it|that) (?:ended up|got|is|was|could be|would be)\b", "not"),
+        (r"\bscratch (.+?) off (?:the|your|our|my) list\b", r"skip \1"),
+        (r"\bthe only (?:place|part|spot|area)s? left (?:is|are)\b", "only"),
+        (r",?\s*not just (?:the )?[^.;,]+", " "),
+        (r"\b(?:dear (?:team|all|robots|colleagues|sir|madam)|kindly)\b", " "),
+        (r"\b2 (the|da)\b", r"to \1"),  # "all the way 2 the end"
         # "the half you walk first": the nearer half
         (rf"\bthe half {_WALK} first\b", "the nearer half"),
         (rf"\bthe half {_WALK} last\b", "the farther half"),
@@ -312,7 +380,10 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),
         # "the stretch of hall outside the middle rooms", "the corridor outside them": beside
-        (r"\b(corridor|hall|hallway|passage)\s+(?:just\s+|right\s+)?outside\b", r"\1 beside"),
+        (
+            r"\b(corridor|hall|hallway|passage)\s+(?:just\s+|right\s+)?(?:outside|opposite)\b",
+            r"\1 beside",
+        ),
         # "came up empty" closes what it says was searched, as "were empty" does
         (r"\bcame up (?:empty(?:[- ]handed)?|with nothing)\b", "were empty"),
         (r"\br (empty|clear|done|checked|searched|next)\b", r"are \1"),  # "upr offcs r empty"
@@ -339,10 +410,16 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             rf",\s*leaning (?=(?:the |more )?(?:{_SIDE[1:-1]}|corridor|hall|hallway|rooms)\b)",
             ", leaning toward ",
         ),
-        # "went through the south rooms and found nothing": searched
+        # "went through the south rooms and found nothing", "walked the entire hall. Nothing.":
+        # searched
         (
             r"\b(?:went|gone|been|going) through\b(?=[^.;]*\b(?:found nothing|nothing there|"
             r"came up empty|no sign|no luck|empty)\b)",
+            "searched",
+        ),
+        (
+            r"\b(?:personally )?walked(?: through| down)?\b(?=[^.;]*[.;]?\s*(?:nothing|found "
+            r"nothing|no sign|came up empty)\b)",
             "searched",
         ),
         (r"\s[+&]\s", " and "),  # "bottom rooms + hallway"

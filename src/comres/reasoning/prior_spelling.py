@@ -53,6 +53,9 @@ _SHORT = {
     "smwhere": "somewhere", "nr": "near", "endd": "end", "der": "there", "twds": "towards",
     "twd": "toward", "abit": "a bit", "chekked": "checked", "nuthin": "nothing",
     "uppr": "upper", "classrms": "classrooms", "bk": "back", "halwy": "hallway",
+    "haflway": "halfway", "clasrooms": "classrooms", "clasroom": "classroom", "befor": "before",
+    "middel": "middle", "hal": "hall", "botm": "bottom", "thr": "the", "bilding": "building",
+    "offises": "offices",
 }  # fmt: skip
 #: the place words a typo may be read as (nouns and sides, six letters or more: a shorter
 #: one, or a preposition such as "beside", is too often one edit from another word)
