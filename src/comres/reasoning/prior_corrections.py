@@ -150,8 +150,8 @@ _NAMED = frozenset(
     {"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end", "ones", "wing"}
 )
 _ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
-_APOLOGIES = (("my", "bad"), ("my", "mistake"), ("whoops",))  # ("sorry, X": _last_cut)
-_APOLOGIES += (("on", "second", "thought"), ("on", "second", "thoughts"))
+_APOLOGIES: tuple[tuple[str, ...], ...] = (("my", "bad"), ("my", "mistake"), ("whoops",))
+_APOLOGIES += (("on", "second", "thought"), ("on", "second", "thoughts"))  # ("sorry": _last_cut)
 
 
 def hesitant_corrections(words: list[str]) -> list[str]:

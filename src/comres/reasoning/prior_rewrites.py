@@ -9,6 +9,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from comres.reasoning.prior_idioms import IDIOMS
+
 __all__ = ["rewrite"]
 
 
@@ -57,7 +59,6 @@ _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
 _OPPOSITE |= {v: k for k, v in _OPPOSITE.items()}
 _PIECE = r"(?:stretch|part|section|bit|leg|portion|length)(?:es|s)?"
-_WALK = r"(?:you|we|they|one) (?:walk|reach|come to|enter|pass)(?: through)?"
 _NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
 
 
@@ -220,162 +221,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r"((?:near|in|at|by|toward|towards|past|beyond|around|close to)\b[^.;,]+)",
             r" \2 , \1",
         ),
-        (r"\bthe bit\b", "the part"),
-        (r"\bright there\b", "there"),  # "the rooms right there": no side
-        (r"\bthe back then\b", "the back , then"),  # "at the back then Y": no "back then"
-        # where the robots come in, and a place by it
-        (r"\b(?:the )?street doors?\b", "the entrance"),
-        (
-            r"\bwhere it (?:meets|joins|opens (?:in)?to) the (?:lobby|entrance|entry|foyer)\b",
-            "near the entrance",
-        ),
-        (
-            r"\b(?:just )?a few (?:steps|metres|meters|feet|paces|yards) (?:from|away from)\b",
-            "near",
-        ),
-        (r"\ba little (?:past|beyond|after|inside|in from)\b", "near"),
-        (
-            r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|pass|get to) first\b",
-            "near the entrance",
-        ),
-        (
-            r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|get to) last\b",
-            "at the far end",
-        ),
-        (r"\bflanking\b", "beside"),
-        (r"\bdeep[- ]lying\b", "deep"),
-        (r"\b(corridor|hall|hallway|passage) (?:floor|segment|section|stretch)\b", r"\1"),
-        # ("between the middle rooms and the last rooms" stays unread)
-        (r"\bbetween the (central|middle) (rooms|offices|labs)\b(?!\s+and)", r"beside the \1 \2"),
-        (r"\bwhichever (?:row|side)\b|\b(?:both|either|each) rows?\b", " "),
-        # depths in other words
-        (r"\bthe depths of\b", "deep in"),
-        (r"\b(?:the )?(?:farthest|furthest|far|outer|outermost) reaches of\b", "the far end of"),
-        (r"\b(?:the )?(?:far |very )?tip of\b", "the far end of"),
-        (r"\bthe (?:back|last|far|final|rear) third\b", "the back"),
-        (r"\bthe (?:back|last|far|final|rear) quarter\b", "the far end"),
-        (r"\bthe (?:front|first|near|nearest) (?:third|quarter)\b", "the near end"),
-        (r"\bthe middle third\b", "the middle"),
-        # how sure, and who says so
-        (
-            r"\b(?:two|three|four|five|[2-9])[- ]to[- ](?:one|1)(?: odds)?(?: on)?\b"
-            r"([^.;]*?)\bover\b",
-            r"\1 , then",
-        ),
-        (
-            r"\bmost of (?:the team|us|them|the group) "
-            r"(?:votes?|voted|thinks?|think|says?)(?: for)?\b",
-            "probably",
-        ),
-        (
-            r"\b(?:one|a) (?:person|colleague|of us|of them) "
-            r"(?:thinks|thought|says|said|reckons)\b",
-            "maybe",
-        ),
-        (r"\bnear there\b", "there"),
-        (
-            r",?\s*but (?:it )?could be anywhere (?:along|in) (it|there)\b",
-            r" , but maybe anywhere in \1",
-        ),
-        # what is not there, searched or left
-        (r"\b(?:nobody|no one|noone)(?:'s| is| has been)? allowed (in|into)\b", r"not \1"),
-        (r",?\s*so rule (?:them|it|those) out\b", " "),
-        (
-            r"\b(?:is|are) (?:still )?(?:unchecked|unsearched|not checked|not searched|"
-            r"left to (?:check|search))\b",
-            " ",
-        ),
-        (r"\bno way (?:it|that) (?:ended up|got|is|was|could be|would be)\b", "not"),
-        (r"\bscratch (.+?) off (?:the|your|our|my) list\b", r"skip \1"),
-        (r"\bthe only (?:place|part|spot|area)s? left (?:is|are)\b", "only"),
-        (r",?\s*not just (?:the )?[^.;,]+", " "),
-        (r"\b(?:dear (?:team|all|robots|colleagues|sir|madam)|kindly)\b", " "),
-        (r"\b2 (the|da)\b", r"to \1"),  # "all the way 2 the end"
-        # "the half you walk first": the nearer half
-        (rf"\bthe half {_WALK} first\b", "the nearer half"),
-        (rf"\bthe half {_WALK} last\b", "the farther half"),
-        # "the rooms that sit below the corridor on the map": below it
-        (
-            r"\b(rooms|offices|labs) (?:that|which) (?:sit|sits|lie|lies|are|is) "
-            r"(below|above|under|beneath|over)\b",
-            r"\1 \2",
-        ),
-        (r"\bon the (?:map|plan|floor ?plan|drawing)\b", " "),
-        (r"\bmid[- ]building\b", "middle"),
-        # "Everything on the top side is empty, corridor included": the corridor too
-        (
-            r"\b(is|are|was|were) (empty|clear|done|searched|checked)\s*,\s*(?:the )?"
-            r"(corridor|hallway|hall|passage) included\b",
-            r"\1 \2 , and so is the \3",
-        ),
-        (r"\bmore close (?:of|to)\b", "closer to"),
-        (
-            r"\b(?:about |roughly )?as far (?:away )?from (?:the robots|the entrance|the start|us)"
-            r" as (?:you|we|one|they|it) (?:can|could) (?:get|go)\b",
-            "at the far end",
-        ),
-        (r"\bwell (short of|past|beyond|before|after|into)\b", r"\1"),
-        # "about two-thirds of the way down": past the middle; "the further two-thirds"
-        (
-            r"\b(?:about |roughly )?two[- ]thirds (?:of the way )?(?:down|along|in|into)\b",
-            "past the middle",
-        ),
-        (r"\bthe (?:further|farther|last|back) two[- ]thirds\b", "away from the entrance"),
-        # "the far-east offices": the end on that side (no "far" of its own)
-        (
-            r"\bfar[- ](east|west)(?:ern)?\b(?=\s+(?:offices|rooms|labs|wing|classrooms|wards?)\b)",
-            r"\1 end",
-        ),
-        # "the likeliest of those": of the places just said
-        (
-            r"\b(likeliest|most likely|best bet|best guess|top pick)\s+of\s+(?:those|them|"
-            r"these|the two|the lot|all)\b",
-            r"\1",
-        ),
-        (
-            r"\b(?:i'?d|i would|i'll|i will) put my money on\b|\bmy money'?s? (?:is )?on\b",
-            "probably",
-        ),
-        # "middle of the ward", "deep in the ward": the ward is the building
-        (
-            r"\b(middle|end|back|front|half|part|deep|far|halfway|start|rear|centre|center) "
-            r"(of|in|into|down) the ward\b",
-            r"\1 \2 the building",
-        ),
-        # "the half by the entrance": the nearer half
-        (
-            r"\bthe half (?:by|near|at|next to|beside) the (?:entrance|lobby|start|front)\b",
-            "the nearer half",
-        ),
-        (r"\bthe robots'? (?:end|side)\b", "the near end"),  # "hall, the robots' end of it"
-        # "was in all the north rooms this morning and would have spotted it": searched
-        (
-            r"\b(?:was|were|had been|has been|have been) (?:in|through) ([^.;]+?),? and would "
-            r"have (?:spotted|seen|noticed|found) it\b",
-            r"searched \1",
-        ),
-        # a learner's "the rooms up / down", "have search already"
-        (r"\bthe (rooms|offices|labs) up\b", r"the top \1"),
-        (r"\bthe (rooms|offices|labs) down\b", r"the bottom \1"),
-        (r"\b(?:have |has )?search already\b", "searched already"),
-        # "the half without the robots in it": the one they are not in
-        (r"\bthe half without (?:the |our )?robots(?: in it)?\b", "the farther half"),
-        (r"\bthe half with (?:the |our )?robots(?: in it)?\b", "the nearer half"),
-        # "The bottom rooms, not so much.": less likely than the rest
-        (r"(?:^|(?<=[.;]))\s*([^.;,]+?),?\s*not so much\b", r" less likely \1"),
-        (r"\bso nothing (?:got|gets|could get|can get) in(?: there)?\b", " "),  # said again
-        # "the south offices, probably the first couple": of those offices
-        (
-            r"\b(probably|likely|maybe|especially) the (first|last) (couple|few)\b(?! of)",
-            r"\1 the \2 \3 ones",
-        ),
-        # "look along the corridor": in it ("the rooms along the corridor" are by it; "go along
-        # the corridor" is a walk)
-        (
-            r"\b(look|search|check|sweep)\s+(?:all\s+)?along\s+(?:the\s+)?"
-            r"(corridor|hall|hallway|passage)\b",
-            r"\1 in the \2",
-        ),  # "the hallway, except the bit right by the robots"
+        *IDIOMS,
         (r"\bmore near\b", "nearer"),
         (r"\b(rooms|offices|labs) what (?:are|is)\b", r"\1"),  # "the rooms what are in the north"
         (r"\b(more|less|most|least) possible\b", r"\1 likely"),

@@ -38,9 +38,9 @@ _NUMBERED_NOUNS = frozenset(["priority", "option", "choice", "guess", "step"])
 def _named_ordinals(words: list[str]) -> list[str]:
     """ "Priority one: ...; priority two: ..." (or "option 2"): as "first ...; second ...";
     "Priority: 1) X 2) Y" is a numbered list under a label (the label goes)."""
-    named = [k for k in range(len(words) - 1) if words[k] in _NUMBERED_NOUNS]
-    if len(named) == 1 and words[named[0] + 1 : named[0] + 3] == ["1", "."]:
-        k = named[0]
+    labels = [k for k in range(len(words) - 1) if words[k] in _NUMBERED_NOUNS]
+    if len(labels) == 1 and words[labels[0] + 1 : labels[0] + 3] == ["1", "."]:
+        k = labels[0]
         if any(words[j : j + 2] == ["2", "."] for j in range(k + 3, len(words))):
             return _named_ordinals(words[:k] + words[k + 1 :])
     out: list[str] = []
