@@ -305,3 +305,8 @@ def test_the_only_place_left_and_not_just() -> None:
         "ones.",
         ("none", "all", "none"),
     )
+
+
+def test_a_polite_opening_changes_no_shared_depth() -> None:
+    text = "The top rooms or the bottom rooms, both at the far end."
+    assert profile("Please, " + text) == profile(text)

@@ -217,7 +217,8 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "Either a top room or a bottom room, both near the middle": the depth is each one's
         # (said first, it opens both: see prior_sharing)
         (
-            r"(?:^|(?<=[.;]))\s*((?:either\s+)?[^.;,]+?\s+or\s+[^.;,]+?)\s*,\s*both\s+"
+            r"(?:^|(?<=[.;]))\s*(?:(?:please|ok|okay|so|well)\s*,?\s*)?"
+            r"((?:either\s+)?[^.;,]+?\s+or\s+[^.;,]+?)\s*,\s*both\s+"
             r"((?:near|in|at|by|toward|towards|past|beyond|around|close to)\b[^.;,]+)",
             r" \2 , \1",
         ),
