@@ -310,3 +310,28 @@ def test_the_only_place_left_and_not_just() -> None:
 def test_a_polite_opening_changes_no_shared_depth() -> None:
     text = "The top rooms or the bottom rooms, both at the far end."
     assert profile("Please, " + text) == profile(text)
+
+
+@pytest.mark.parametrize(
+    ("text", "expect"),
+    [
+        (
+            "Nobody goes in the bottom rooms anymore, they're storage, so it's either in the top "
+            "rooms or the hallway.",
+            ("all", "none", "all"),
+        ),
+        (
+            "The bottom rooms are my first pick, the hallway my second, and I wouldn't bother "
+            "with the top rooms.",
+            ("none", "all", "all"),
+        ),
+        ("the right-hand rooms as you walk in from the entrance", ("none", "all", "none")),
+        (
+            "Search order: corridor near the lobby, then the rooms by the lobby, then everything "
+            "else.",
+            ("near", "near", "near"),
+        ),
+    ],
+)
+def test_phrasings_audits_10_to_12_had_rejected(text: str, expect: tuple[str, str, str]) -> None:
+    check_parts(text, expect)

@@ -85,6 +85,23 @@ IDIOMS: list[tuple[str, str]] = [
     (r",?\s*not just (?:the )?[^.;,]+", " "),
     (r"\b(?:dear (?:team|all|robots|colleagues|sir|madam)|kindly)\b", " "),
     (r"\b2 (the|da)\b", r"to \1"),  # "all the way 2 the end"
+    # "..., then everything else": the rest of the map is no place of its own (dropped: the
+    # places before it keep their ranks)
+    (r"[,;.]?\s*(?:and\s+)?then (?:everything|everywhere|anywhere) else\b", " "),
+    (r"\bnobody (?:goes|went|ever goes|has gone) (in|into)\b", r"not \1"),
+    (r"\b(?:any ?more|these days|nowadays)\b", " "),
+    (r",?\s*(?:they|it)(?:'re|'s| are| is) (?:storage|used for storage|a store ?room)\b", " "),
+    # "X are my first pick, Y my second, and I wouldn't bother with Z"
+    (r"\b(?:is|are) my (?:first|top) (?:pick|choice|guess|bet)\b", " "),
+    (r",\s*([^.;,]+?) my second(?: (?:pick|choice|guess|bet))?\b", r" , then \1"),
+    (r"\b(?:i )?(?:would not|wouldn'?t|won'?t) bother (?:with|checking|searching)\b", "skip"),
+    (r"(?<=[.;?!])\s*(?:hmm+\s*,?\s*)?not quite\s*[:,]", " no , "),  # "Hmm, not quite: X"
+    # "the right-hand rooms as you walk in from the entrance": the corridor's right
+    (
+        r"\bthe (left|right)[- ]hand (rooms|offices|labs) as you (?:walk|come|go) in"
+        r"(?: from the (?:entrance|lobby|front))?\b",
+        r"the \2 on the \1 hand side of the corridor",
+    ),
     # "the half you walk first": the nearer half
     (rf"\bthe half {_WALK} first\b", "the nearer half"),
     (rf"\bthe half {_WALK} last\b", "the farther half"),
