@@ -335,3 +335,25 @@ def test_a_polite_opening_changes_no_shared_depth() -> None:
 )
 def test_phrasings_audits_10_to_12_had_rejected(text: str, expect: tuple[str, str, str]) -> None:
     check_parts(text, expect)
+
+
+@pytest.mark.parametrize(
+    ("text", "expect"),
+    [
+        (
+            "Everything from the middle of the corridor onward, rooms included.",
+            ("far", "far", "far"),
+        ),
+        ("lower labs in the middle, wait no, further along than that", ("none", "far", "none")),
+        ("the rooms on your left as you walk in from the entrance", ("all", "none", "none")),
+        (
+            "the rooms directly across the corridor from the south rooms at the far end",
+            ("far", "none", "none"),
+        ),
+        ("the corridor, or any room opening onto it near the entrance", ("near", "near", "all")),
+        ("the rooms the robots would reach last", ("far", "far", "none")),
+        ("the bottom rooms, toward the middle or further", ("none", "far", "none")),
+    ],
+)
+def test_phrasings_audits_8_to_14_had_rejected(text: str, expect: tuple[str, str, str]) -> None:
+    check_parts(text, expect)

@@ -29,12 +29,41 @@ IDIOMS: list[tuple[str, str]] = [
     ),
     (r"\ba little (?:past|beyond|after|inside|in from)\b", "near"),
     (
-        r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|pass|get to) first\b",
+        r"\b(?:that |which )?(?:you|we|they|one|the robots) (?:would |will )?(?:reach|come to|"
+        r"pass|get to) first\b",
         "near the entrance",
     ),
     (
-        r"\b(?:that |which )?(?:you|we|they|one) (?:reach|come to|get to) last\b",
+        r"\b(?:that |which )?(?:you|we|they|one|the robots) (?:would |will )?(?:reach|come to|"
+        r"get to) last\b",
         "at the far end",
+    ),
+    (
+        r"\bfrom the (?:middle|midpoint|halfway point|halfway mark|centre|center)"
+        r"(?: of the (?:corridor|hall|hallway|passage))? on(?:ward|wards)?\b",
+        "past the middle",
+    ),
+    (r",\s*(?:the )?rooms included\b", " "),  # "Everything past the middle, rooms included"
+    (r"\b(further|farther|deeper) (?:along |in |down )?than that\b", r"\1"),
+    # "toward the middle or a bit further": the middle and deeper, of the place said
+    (
+        r"\b(?:toward|towards|in|near|around|at) the (?:middle|midpoint|centre|center),? or "
+        r"(?:a bit |a little |slightly |even |maybe )?(?:further|farther|deeper)"
+        r"(?: in| along| down)?\b",
+        " the middle deep ",  # (one place of both depths)
+    ),
+    (r"\ba bit (further|farther|closer|nearer|deeper|toward|towards|past|beyond)\b", r"\1"),
+    # "the rooms on your left as you walk in": the corridor's left (your own left is no place)
+    (
+        r"\bon your (left|right) as you (?:walk|come|go) in(?: from the (?:entrance|lobby|"
+        r"front))?\b",
+        r"on the \1 hand side of the corridor",
+    ),
+    (r"\bdirectly (across|opposite)\b", r"\1"),
+    (
+        r"\b(?:opening|that opens?|which opens?) (?:onto|into|off) (it|the corridor|the hall|"
+        r"the hallway)\b",
+        r"off \1",
     ),
     (r"\bflanking\b", "beside"),
     (r"\bdeep[- ]lying\b", "deep"),
