@@ -100,3 +100,31 @@ def test_a_closing_ellipsis_or_stop_changes_no_reading(end: str) -> None:
     assert profile(base + end) == profile(base + ".")
     sides = "No luck in the rooms at the end, top or bottom"
     assert profile(sides + end) == profile(sides + ".")
+
+
+@pytest.mark.parametrize(
+    ("text", "near"),
+    [
+        ("Top rooms. Deep ones. Actually both sides.", False),
+        ("The top rooms near the entrance, actually both sides.", True),
+    ],
+)
+def test_actually_both_sides_keeps_the_depth_on_every_side(text: str, near: bool) -> None:
+    top, bottom, corridor = profile(text)
+    assert top == bottom and max(corridor) == 0.0
+    ends = (top[0], top[5]) if near else (top[5], top[0])
+    assert ends == (1.0, 0.0), top
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The corridor, then the rooms. Near the entrance for both.",
+        "The top rooms or the corridor. At the far end in both cases.",
+    ],
+)
+def test_a_qualifier_for_both_is_each_places(text: str) -> None:
+    top, _, corridor = profile(text)
+    near = "entrance" in text
+    assert (top[0] > 0.4) == near and (top[5] > 0.4) != near
+    assert (corridor[0] > 0.9) == near and (corridor[-1] > 0.8) != near

@@ -27,6 +27,7 @@ __all__ = [
     "by_sentence",
     "clause_breaks",
     "comparatives",
+    "for_both",
     "ones_sentence",
     "polite_prefix",
     "same_too",
@@ -198,6 +199,44 @@ def same_too(words: list[str]) -> list[str]:
         if _rules_out(out[start:j]):
             out[j + 1 : k + len(tail)] = ["so", "are", *out[j + 1 : k]]
     return out
+
+
+#: what says a qualifier is every place's: "Near the entrance for both."
+_FOR_ALL = (
+    ("for", "both"), ("for", "all"), ("for", "each"), ("for", "both", "of", "them"),
+    ("for", "all", "of", "them"), ("in", "both", "cases"), ("in", "each", "case"),
+)  # fmt: skip
+
+
+def for_both(words: list[str]) -> list[str]:
+    """ "The corridor, then the rooms. Near the entrance for both.": a sentence of a bare
+    depth, side or landmark said "for both" (or "for all", "in both cases") qualifies each
+    place of the sentence before it ("the corridor near the entrance, then the rooms near
+    the entrance"; it had been a place of its own beside the rooms)."""
+    sentences: list[list[str]] = [[]]
+    for w in words:
+        sentences[-1].append(w)
+        if w in (".", ";"):
+            sentences.append([])
+    for i in range(1, len(sentences)):
+        body = [w for w in sentences[i] if w not in (".", ";")]
+        tail = next((t for t in _FOR_ALL if tuple(body[-len(t) :]) == t), None)
+        qualifier = body[: -len(tail)] if tail else []
+        if not qualifier or any(_kind(w) == "T:" for w in qualifier):
+            continue
+        if not any(_kind(w) in ("D:", "S:", "L:") for w in qualifier):
+            continue
+        before, segment = [], []
+        for w in [*sentences[i - 1], None]:
+            if w in ("then", "or", ",", ".", ";", None):
+                named = any(_kind(x) == "T:" for x in segment)
+                before += [*segment, *(qualifier if named else [])]
+                before += [w] if w is not None else []
+                segment = []
+            else:
+                segment.append(w)
+        sentences[i - 1], sentences[i] = before, []
+    return [w for sentence in sentences for w in sentence]
 
 
 def but_only(words: list[str]) -> list[str]:

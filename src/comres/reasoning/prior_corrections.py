@@ -76,6 +76,9 @@ _RETRACTIONS = (
 )
 
 
+_EVERY_SIDE = [[a, b] for a in ("both", "either", "each") for b in ("sides", "side")]
+
+
 def after_retraction(words: list[str]) -> list[str]:
     """``words`` after the last phrase that takes back what was said before it; a correction
     that names no region type keeps the side and type said before it ("the bottom rooms near
@@ -88,6 +91,10 @@ def after_retraction(words: list[str]) -> list[str]:
     after = words[cut:]
     if not start or any(_kind(w) == "T:" and w not in ("ones", "one") for w in after):
         return after
+    if after[:2] in _EVERY_SIDE:
+        # "Top rooms. Deep ones. Actually both sides.": the place said before, on every side
+        kept = [w for w in words[:start] if _kind(w) in ("T:", "D:")]
+        return [*kept, *_locator(words[:start]), *after[2:]]
     if not any(_names_place(w) for w in after):
         return after  # "The top rooms. Scratch that.": nothing is left (it had kept them)
     # a correction that names a side replaces the side and keeps the depth: "the far rooms on
@@ -138,6 +145,8 @@ def _last_cut(words: list[str]) -> int:
             and any(is_place(w) for w in words[k + 2 : k + 6])
         ):
             cuts.append(_echo_end(words, k + 2))
+        if words[k] == "actually" and words[k + 1 : k + 3] in _EVERY_SIDE:
+            cuts.append(k + 1)  # "Top rooms. Deep ones. Actually both sides."
         cuts += [_spoken_correction(words, k), _said_but(words, k), _moved_to(words, k)]
     cut = max(cuts, default=0)
     placed = [c for c in cuts if c and any(_names_place(w) for w in words[c:])]

@@ -447,6 +447,7 @@ def _words(text: str) -> list[str]:
     words = _tokens(text)
     for before in (
         hesitant_corrections,
+        _clauses.for_both,
         _clauses.polite_prefix,
         _clauses.comparatives,
         _clauses.start_with,
