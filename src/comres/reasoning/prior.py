@@ -232,12 +232,6 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
                 warnings.append(f"{cannot}; that part is ignored")
                 continue
             described = describe(terms)
-            if item.spares and negs:  # "searched all the rooms except the top ones"
-                out_terms, out_name, spared = negs[-1]
-                negs[-1] = (out_terms, f"{out_name} except {described}", [*spared, terms])
-                ruled[-1] += f" except {described}"
-                continue
-            (ruled if item.negated else names).append(described)
             # "on the left of the corridor": the side on that hand, walking down it
             hands = {t: lay.hand_side(t[2:]) for t in terms if t.startswith("H:")}
             if None in hands.values():
@@ -254,6 +248,12 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             terms = [f"S:{hands[t]}" if t in hands else t for t in terms]
             # "the west end of the hallway": the entrance's end or the far one
             terms = [x for t in terms for x in (lay.end_terms(t[2:]) if t[:2] == "E:" else (t,))]
+            if item.spares and negs:  # "searched all the rooms except the top ones"
+                out_terms, out_name, spared = negs[-1]
+                negs[-1] = (out_terms, f"{out_name} except {described}", [*spared, terms])
+                ruled[-1] += f" except {described}"
+                continue
+            (ruled if item.negated else names).append(described)
             if item.negated:
                 negs.append((terms, described, []))
             else:

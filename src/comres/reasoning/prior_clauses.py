@@ -226,12 +226,13 @@ def for_both(words: list[str]) -> list[str]:
             continue
         if not any(_kind(w) in ("D:", "S:", "L:") for w in qualifier):
             continue
-        before, segment = [], []
-        for w in [*sentences[i - 1], None]:
-            if w in ("then", "or", ",", ".", ";", None):
+        before: list[str] = []
+        segment: list[str] = []
+        for w in [*sentences[i - 1], ""]:
+            if w in ("then", "or", ",", ".", ";", ""):
                 named = any(_kind(x) == "T:" for x in segment)
                 before += [*segment, *(qualifier if named else [])]
-                before += [w] if w is not None else []
+                before += [w] if w else []
                 segment = []
             else:
                 segment.append(w)

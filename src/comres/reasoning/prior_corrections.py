@@ -72,7 +72,6 @@ _RETRACTIONS = (
     ("the", "other", "way", "round"),
     ("the", "other", "way", "around"),
     ("reverse", "that"),  # (with sides before it, prior_rewrites has swapped them)
-    ("vice", "versa"),
 )
 
 
@@ -159,8 +158,14 @@ _NAMED = frozenset(
     {"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end", "ones", "wing"}
 )
 _ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
+_RANKING = frozenset({"more", "likelier", "less", "likely", "probably", "then", "than"})
 _APOLOGIES: tuple[tuple[str, ...], ...] = (("my", "bad"), ("my", "mistake"), ("whoops",))
 _APOLOGIES += (("on", "second", "thought"), ("on", "second", "thoughts"))  # ("sorry": _last_cut)
+
+
+def sentence_end(words: list[str], k: int) -> int:
+    """The index of the "." or ";" that ends the sentence of ``words[k]`` (its length: none)."""
+    return next((j for j in range(k, len(words)) if words[j] in (".", ";")), len(words))
 
 
 def hesitant_corrections(words: list[str]) -> list[str]:
@@ -170,14 +175,18 @@ def hesitant_corrections(words: list[str]) -> list[str]:
     say nothing at a sentence's start go; "Um, the corridor too" adds, and "Uh, maybe ..."
     hedges."""
     out = list(words)
+    for k in range(len(out) - 3, -1, -1):  # ("Actually, both sides.": its comma goes)
+        if out[k : k + 2] == ["actually", ","] and out[k + 2 : k + 4] in _EVERY_SIDE:
+            del out[k + 1]
     for k in range(len(out) - 3, 0, -1):
         # "Upper rooms by the entrance. My bad, upper rooms by the middle.": an apology that
         # opens a sentence before a place is its "no" too (the words that say nothing at a
         # sentence's start would drop it)
         said = next((a for a in _APOLOGIES if tuple(out[k : k + len(a)]) == a), None)
         if said and out[k - 1] in (".", ";") and out[k + len(said) : k + len(said) + 1] == [","]:
-            rest = out[k + len(said) + 1 : k + len(said) + 6]
-            if any(names_place(w) for w in rest) and not _ADDS & set(rest):
+            # (what the sentence says after it: "..., the corridor is more likely" ranks)
+            rest = out[k + len(said) + 1 : sentence_end(out, k)]
+            if any(names_place(w) for w in rest[:5]) and not (_ADDS | _RANKING) & set(rest):
                 out[k : k + len(said)] = ["no"]
     for k in range(1, len(out) - 1):
         # ("the south ward at the far end, er, the north ward at the far end": between commas

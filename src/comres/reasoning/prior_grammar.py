@@ -265,7 +265,16 @@ def _split(symbols: list[str]) -> tuple[list[list[Item]], list[int]]:
                 continue
             spares = spare and not n and not neg
             but = after_but and not n
-            item = Item(neg, syms, " ".join(part), exc, refines and not n, spares, but, stops)
+            item = Item(
+                negated=neg,
+                symbols=syms,
+                text=" ".join(part),
+                exception=exc,
+                refines=refines and not n,
+                spares=spares,
+                after_but=but,
+                sentence=stops,
+            )
             alts[-1].items.append(item)
         cur = []
         neg_next = exception = after_but = refines = same = spare = False

@@ -15,8 +15,11 @@ _WALK = r"(?:you|we|they|one) (?:walk|reach|come to|enter|pass)(?: through)?"
 #: (pattern, replacement) pairs, in the order they apply
 IDIOMS: list[tuple[str, str]] = [
     (r"\bthe bit\b", "the part"),
-    (r"\bright there\b", "there"),  # "the rooms right there": no side
-    (r"\bthe back then\b", "the back , then"),  # "at the back then Y": no "back then"
+    (r"(?<!the )\bright there\b", "there"),  # "the rooms right there": no side
+    # "at the back then Y": no "back then" ("at the back then, but now ..." is a time)
+    (r"\bthe back then\b(?!\s*,)", "the back , then"),
+    # "the rooms right past the middle": "right" is no side ("on the right past ..." is)
+    (r"(?<!the )\bright (off|across|opposite|along|past|behind)\b", r"\1"),
     # where the robots come in, and a place by it
     (r"\b(?:the )?street doors?\b", "the entrance"),
     (
@@ -109,11 +112,11 @@ IDIOMS: list[tuple[str, str]] = [
         " ",
     ),
     (r"\bno way (?:it|that) (?:ended up|got|is|was|could be|would be)\b", "not"),
-    (r"\bscratch (.+?) off (?:the|your|our|my) list\b", r"skip \1"),
+    (r"\bscratch ([^.;,]+?) off (?:the|your|our|my) list\b", r"skip \1"),
     (r"\bthe only (?:place|part|spot|area)s? left (?:is|are)\b", "only"),
-    (r",?\s*not just (?:the )?[^.;,]+", " "),
+    # "all the bottom rooms, not just the front ones": all of them ("not just X but Y" stays)
+    (r",\s*not just (?:the )?[^.;,]*?\bones?\b(?=\s*(?:[.;,]|$))", " "),
     (r"\b(?:dear (?:team|all|robots|colleagues|sir|madam)|kindly)\b", " "),
-    (r"\b2 (the|da)\b", r"to \1"),  # "all the way 2 the end"
     # "..., then everything else": the rest of the map is no place of its own (dropped: the
     # places before it keep their ranks)
     (r"[,;.]?\s*(?:and\s+)?then (?:everything|everywhere|anywhere) else\b", " "),
@@ -157,10 +160,16 @@ IDIOMS: list[tuple[str, str]] = [
     (r"\bwell (short of|past|beyond|before|after|into)\b", r"\1"),
     # "about two-thirds of the way down": past the middle; "the further two-thirds"
     (
-        r"\b(?:about |roughly )?two[- ]thirds (?:of the way )?(?:down|along|in|into)\b",
+        r"\b(?:about |roughly )?two[- ]thirds (?:of the way (?:down|along|in|into)|down|along)\b",
         "past the middle",
     ),
-    (r"\bthe (?:further|farther|last|back) two[- ]thirds\b", "away from the entrance"),
+    # ("the last two-thirds of the corridor": of that place)
+    (
+        r"\bthe (?:further|farther|last|back) two[- ]thirds of (the (?:top |bottom |north |south "
+        r"|upper |lower )?(?:rooms|offices|labs|classrooms|corridor|hallway|hall|passage))\b",
+        r"\1 away from the entrance",
+    ),
+    (r"\bthe (?:further|farther|last|back) two[- ]thirds\b(?! of)", "away from the entrance"),
     # "the far-east offices": the end on that side (no "far" of its own)
     (
         r"\bfar[- ](east|west)(?:ern)?\b(?=\s+(?:offices|rooms|labs|wing|classrooms|wards?)\b)",
@@ -168,12 +177,12 @@ IDIOMS: list[tuple[str, str]] = [
     ),
     # "the likeliest of those": of the places just said
     (
-        r"\b(likeliest|most likely|best bet|best guess|top pick)\s+of\s+(?:those|them|"
+        r"\b(likeliest|most likely|best bet|best guess|best pick)\s+of\s+(?:those|them|"
         r"these|the two|the lot|all)\b",
         r"\1",
     ),
     (
-        r"\b(?:i'?d|i would|i'll|i will) put my money on\b|\bmy money'?s? (?:is )?on\b",
+        r"\b(?:(?:i'?d|i would|i'll|i will) )?put my money on\b|\bmy money(?:'s| is) on\b",
         "probably",
     ),
     # "middle of the ward", "deep in the ward": the ward is the building
@@ -195,14 +204,16 @@ IDIOMS: list[tuple[str, str]] = [
         r"searched \1",
     ),
     # a learner's "the rooms up / down", "have search already"
-    (r"\bthe (rooms|offices|labs) up\b", r"the top \1"),
-    (r"\bthe (rooms|offices|labs) down\b", r"the bottom \1"),
+    # (closing its clause: "the rooms down the hall" are any rooms)
+    (r"\bthe (rooms|offices|labs) up\b(?=\s*(?:[.,;]|$|and\b|please\b))", r"the top \1"),
+    (r"\bthe (rooms|offices|labs) down\b(?=\s*(?:[.,;]|$|and\b|please\b))", r"the bottom \1"),
     (r"\b(?:have |has )?search already\b", "searched already"),
     # "the half without the robots in it": the one they are not in
     (r"\bthe half without (?:the |our )?robots(?: in it)?\b", "the farther half"),
     (r"\bthe half with (?:the |our )?robots(?: in it)?\b", "the nearer half"),
     # "The bottom rooms, not so much.": less likely than the rest
-    (r"(?:^|(?<=[.;]))\s*([^.;,]+?),?\s*not so much\b", r" less likely \1"),
+    (r"(?:^|(?<=[.;]))\s*([^.;,]+?),?\s*not so much\b(?=\s*(?:[.;,]|$))", r" less likely \1"),
+    (r",?\s*not so much (?=the\b|in\b)", " , less likely "),  # "X, not so much the Y"
     (r"\bso nothing (?:got|gets|could get|can get) in(?: there)?\b", " "),  # said again
     # "the south offices, probably the first couple": of those offices
     (

@@ -73,7 +73,6 @@ _add(
 # intensifiers and the like that would otherwise read as a side ("right at", "all over")
 _add((), "right at|right in|right on|right inside|all over|over by|over at|over in|all the way")
 _add((), "right around|right about|right by|right near|right next to|right beside|right outside")
-_add((), "right off|right across|right opposite|right along|right past|right behind")
 # times: "found a similar bag last week in the corridor" ("last" is no depth there)
 _add((), _combos("last|this|next|the other|that", "week|month|year|weekend|semester|term"))
 _add((), "at lunch|during lunch|over lunch|lunch|breakfast|dinner|at night|all night|all day")
@@ -165,7 +164,7 @@ _add(
     "where the robots enter|doorway|where we start|where we started|where we entered|"
     "where we came in|where they started|where the team started|where the team starts|"
     "where we enter|the doorway we enter by|where you come in|where we come in|"
-    "front door|main entrance|lobby|main doors|main door|front doors|entrance doors",
+    "front door|main entrance|lobby|main doors|main door",
 )
 # "nowhere near the entrance" says more than "not near" it (a ramp that leaves the rooms at a
 # third of the depth half likely): the farther half

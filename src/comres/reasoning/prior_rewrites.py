@@ -15,29 +15,37 @@ __all__ = ["rewrite"]
 
 
 def rewrite(text: str) -> str:
-    """``text`` (lower case) with every rewrite applied, in order."""
+    """``text`` (lower case) with every rewrite of the table applied, in order, then "nor"
+    read (:func:`_nor`) and a closing "reverse that" (:func:`_reversed`)."""
     for pattern, replacement in _REWRITES:
         text = pattern.sub(replacement, text)
     return _reversed(re.sub(r",?\s*\bnor\b", _nor, text))
 
 
-#: a closing "reverse that": the sides said before it, swapped
+#: a closing "reverse that" (both phrases are corrections as well: prior_corrections)
 _REVERSE = re.compile(
     r"[.;,!]?\s*(?:(?:no|wait|sorry|oops|actually|hmm)\s*[,!.]?\s*)*(?:reverse that|"
-    r"reverse them|the other way (?:a)?round|vice versa|flip that|flip them|swap them|"
-    r"switch them|swap those)\s*[.!]*\s*$"
+    r"the other way (?:a)?round)\s*[.!]*\s*$"
 )
-_SIDE_WORD = re.compile(r"\b(top|bottom|upper|lower|north|south|left|right)\b")
+#: side words ("left" / "right" only as sides: "I left it in ..." is a verb)
+_SIDE_WORD = re.compile(
+    r"\b(top|bottom|upper|lower|north|south|northern|southern|east|west|eastern|western)\b"
+    r"|(?<=the )(left|right)\b|\b(left|right)(?=[- ](?:rooms?|offices?|side|hand|wing|labs?)\b)"
+)
+#: what makes "reverse that" an order or a ranking to reverse, not sides
+_RANKS = re.compile(r"\b(?:then|first|next|more likely|likelier|rather|than|over|before)\b")
 
 
 def _reversed(text: str) -> str:
     """ "Upper rooms, not lower. Wait, reverse that.": the lower rooms, not the upper ones (the
-    sides before it swapped); with no side before it, it takes everything back, as any
-    correction that names nothing."""
+    sides before it swapped). An order or ranking before it ("top rooms first, then ...") is
+    left as it is, and with no side before it the phrase takes everything back, as any
+    correction that names nothing (prior_corrections)."""
     m = _REVERSE.search(text)
-    if m is None or m.start() == 0 or not _SIDE_WORD.search(text[: m.start()]):
+    before = text[: m.start()] if m else ""
+    if not before or not _SIDE_WORD.search(before) or _RANKS.search(before):
         return text
-    return _SIDE_WORD.sub(lambda w: _OPPOSITE[w[1]], text[: m.start()])
+    return _SIDE_WORD.sub(lambda w: _OPPOSITE[next(g for g in w.groups() if g)], before)
 
 
 def _nor(match: re.Match[str]) -> str:
@@ -46,7 +54,7 @@ def _nor(match: re.Match[str]) -> str:
     # (the sentence it is in, or the one before: "It isn't in the corridor. Nor in ...")
     said = [x for x in re.split(r"[.;]", match.string[: match.start()]) if x.strip()]
     before = said[-1] if said else ""
-    if re.search(r"\bneither\b", match.string) or not re.search(r"\bnot\b|n't\b", before):
+    if re.search(r"\bneither\b", before) or not re.search(r"\bnot\b|n't\b", before):
         return match.group(0)
     return " and not"
 
@@ -57,6 +65,7 @@ def _plan(match: re.Match[str]) -> str:
 
 _SIDE = r"(top|bottom|upper|lower|north|south|left|right)"
 _OPPOSITE = {"top": "bottom", "upper": "lower", "north": "south", "left": "right"}
+_OPPOSITE |= {"northern": "southern", "east": "west", "eastern": "western"}
 _OPPOSITE |= {v: k for k, v in _OPPOSITE.items()}
 _PIECE = r"(?:stretch|part|section|bit|leg|portion|length)(?:es|s)?"
 _NEAR_END = frozenset({"entrance", "start", "front", "lobby"})
@@ -198,8 +207,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             r"\s+([^.;]+?)\s+(?:has|have) been (?:searched|checked|covered|cleared|done)\b",
             r"only \1",
         ),
-        # a learner's "the rooms of down part", "more possible in X, less possible in Y"
-        # a learner's "the rooms of up side", "the down rooms"
+        # a learner's "the rooms of down part", "the rooms of up side", "the down rooms"
         (r"\bdown (side|part|rooms|offices|labs)\b", r"bottom \1"),
         (r"\bup (side|part|rooms|offices|labs)\b", r"top \1"),
         (r"\b(top|bottom) part\b", r"\1 side"),
@@ -260,7 +268,7 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         # "went through the south rooms and found nothing", "walked the entire hall. Nothing.":
         # searched
         (
-            r"\b(?:went|gone|been|going) through\b(?=[^.;]*\b(?:found nothing|nothing there|"
+            r"\b(?:went|gone|been) through\b(?=[^.;,]*\b(?:found nothing|nothing there|"
             r"came up empty|no sign|no luck|empty)\b)",
             "searched",
         ),
