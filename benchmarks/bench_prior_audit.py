@@ -1,14 +1,15 @@
-"""The prior grammar against nine audits of natural-language priors (issue 8).
+"""The prior grammar against eleven audits of natural-language priors (issue 8).
 
-Audits 6 to 14 (``benchmarks/prior_audit/``) are 185, 188, 203, 184 and 5 x 200 prior texts
+Audits 6 to 16 (``benchmarks/prior_audit/``) are 185, 188, 203, 184 and 7 x 200 prior texts
 that a helper wrote as users would (terse, chatty, hedged, ranked, negated, "already
 searched", corrected, with typos, counts, stories, texts to reject), each with what a careful
 reader means written down before it was run: per part of the test building of
 ``tests/reasoning/test_prior.py`` (T the top rooms, B the bottom rooms, C the corridor) a
 mean weight, or hot and cold rooms / corridor bands of a depth profile (see ``PROFILES``);
 ``note="reject"`` marks a text nobody could place, whose rejection is the right answer.
-Audit 6 was read while its rules were written; audits 7 to 14 were held out (written against
-frozen copies) until their faults were read.
+Audit 6 was read while its rules were written; audits 7 to 15 were held out (written against
+frozen copies) until their faults were read; audit 16 (written against 2ba7388, measured at
+0f09342) has not been read.
 
 Each text is classed:
 
@@ -23,7 +24,7 @@ Each text is classed:
 Printed: the counts per audit, and with ``--show D,E`` the texts of those classes with what
 was expected and what came out.
 
-    python benchmarks/bench_prior_audit.py [--audits 6,...,14] [--show D,E] [--json out.json]
+    python benchmarks/bench_prior_audit.py [--audits 6,...,16] [--show D,E] [--json out.json]
 """
 
 from __future__ import annotations
@@ -134,7 +135,7 @@ def classify(case: dict[str, Any], warn_ok: dict[str, bool], grid: np.ndarray) -
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--audits", default="6,7,8,9,10,11,12,13,14")
+    ap.add_argument("--audits", default="6,7,8,9,10,11,12,13,14,15,16")
     ap.add_argument("--show", default="", help="classes whose texts to print, e.g. D,E")
     ap.add_argument("--json", default=None, help="write every case's class here")
     args = ap.parse_args(argv)

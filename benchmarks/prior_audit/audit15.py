@@ -409,8 +409,7 @@ CASES = [
         C=0,
     ),
     case(
-        "The hall is possible, the south rooms are more likely, the north rooms are very "
-        "unlikely.",
+        "The hall is possible, the south rooms are more likely, the north rooms are very unlikely.",
         T=("le", 0.4),
         B=1,
         C=("le", 0.7),
@@ -805,7 +804,9 @@ CASES = [
         C=0,
         note="non-native: the top rooms searched, go to the bottom rooms",
     ),
-    case("srry idk exactly, prob sth offices nr the end", T=0, B=(E, 1, 0), C=0, note="sth = south"),
+    case(
+        "srry idk exactly, prob sth offices nr the end", T=0, B=(E, 1, 0), C=0, note="sth = south"
+    ),
     case("corridoor neer entrence, 100%", T=0, B=0, C=(N, 1, 0)),
     case("the rooms of top, all of them, not corridor", T=1, B=0, C=0),
     case(
