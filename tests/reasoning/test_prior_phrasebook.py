@@ -469,7 +469,7 @@ LIMITS = {
     "near the entrance and at the far end of the corridor": (
         "'and' lists both ends, as 'the top and bottom rooms' lists both sides"
     ),
-    "in the last room": "read as the rooms at the far end",
+    "in the last room": "read as the last room of each side (Layout.last_room)",
 }
 
 

@@ -160,3 +160,50 @@ def test_a_ruled_out_place_top_or_bottom_is_both() -> None:
 def test_a_depth_of_the_corridor_in_a_later_sentence_still_frames_the_rooms(text: str) -> None:
     top, bottom, corridor = profile(text.strip())
     assert max(corridor + top) == 0.0 and bottom[5] == 1.0 and bottom[0] == 0.0
+
+
+@pytest.mark.parametrize(
+    ("text", "top", "bottom"),
+    [
+        ("the last room on the north side", [0, 0, 0, 0, 0, 1], [0] * 6),
+        ("the last room", [0, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, 1]),
+        ("every top room except the last one", [1, 1, 1, 1, 1, 0], [0] * 6),
+        ("rooms - top - past the middle - not the very last one", None, [0] * 6),
+        (
+            "We looked everywhere on the south side except the very last room.",
+            [1] * 6,
+            [0, 0, 0, 0, 0, 1],
+        ),
+        (
+            "We looked in every south room except the one at the very end.",
+            [1] * 6,
+            [0, 0, 0, 0, 0, 1],
+        ),
+    ],
+)
+def test_the_last_room_is_one_room(text: str, top: list | None, bottom: list) -> None:
+    """ "The last room" is the room with the deepest cell of the place said (the far end's
+    ramp had spilled 0.43 into the room before it); "the last rooms" stay the far end."""
+    t, b, _ = profile(text)
+    if top is not None:
+        assert t == [float(x) for x in top], t
+    else:
+        assert t[4] == 1.0 and t[5] == 0.0, t
+    assert b == [float(x) for x in bottom], b
+    assert profile("the rooms at the end")[0][4] == 0.43
+
+
+def test_the_last_room_on_a_generated_building_is_one_room() -> None:
+    from scipy import ndimage
+
+    from comres.world.generator import generate_building
+    from comres.world.sampling import sample_starts
+
+    w = generate_building("medium", 1)
+    starts = [tuple(p) for p in sample_starts(w, 3, 1)]
+    g = ground_prior(
+        "the very last room on the top", w.ground_truth, starts, corridor_hint=w.corridor_rows
+    )
+    hot = g.weights > 0.5
+    assert g.source == "text" and ndimage.label(hot)[1] == 1
+    assert 0 < int(hot.sum()) < 0.05 * hot.size  # one room, not a band of the map

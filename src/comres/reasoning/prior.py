@@ -277,9 +277,8 @@ def _ground_text(text: str, lay: Layout) -> tuple[np.ndarray | None, list[PriorR
             depths = [t for t in nt if t != "F:depth" or not typed]
             depth_only = all(t.startswith("D:") for t in depths)
             out = pool_field(depths, lay, f > 0) if depth_only else pool_field(nt, lay)
-            for st in spared:  # (a bare depth is of the ruled-out region: "the last one")
-                bare = all(t.startswith("D:") for t in st)
-                out = out * (1.0 - pool_field(st, lay, out > 0 if bare else None))
+            for st in spared:  # (of the ruled-out region: "except the last one")
+                out = out * (1.0 - pool_field(st, lay, out > 0))
             f = f * (1.0 - out)
             ruled_out.append((described, out))
         fields.append(f)

@@ -15,6 +15,8 @@ _WALK = r"(?:you|we|they|one) (?:walk|reach|come to|enter|pass)(?: through)?"
 #: (pattern, replacement) pairs, in the order they apply
 IDIOMS: list[tuple[str, str]] = [
     (r"\bthe bit\b", "the part"),
+    # "the one at the very end": the last room ("the rooms at the end" are the far ones)
+    (r"\bthe (?:one|room|office) (?:at|in) the (?:very )?end\b(?! of)", "the last one"),
     (r"(?<!the )\bright there\b", "there"),  # "the rooms right there": no side
     # "at the back then Y": no "back then" ("at the back then, but now ..." is a time)
     (r"\bthe back then\b(?!\s*,)", "the back , then"),

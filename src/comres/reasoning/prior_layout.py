@@ -118,7 +118,10 @@ class Layout:
         """Fuzzy membership of a depth word: deep, far (end), mid(dle), near (the entrance),
         front (the nearer half, "before the middle"). The far end is that of the possible
         cells of ``within`` (``(H, W)`` bool, the region the word qualifies) when given: "the
-        last rooms" are the last ones wherever the rooms stop."""
+        last rooms" are the last ones wherever the rooms stop. "last" is the single last room:
+        see :meth:`last_room`."""
+        if word == "last":
+            return self.last_room(within)
         d = self.depth
         if word == "far" and within is not None:
             # the corridor's end and the rooms' are each where that part stops: "the far end"
@@ -143,6 +146,24 @@ class Layout:
         if word == "near":
             return 1.0 - ramp(d, 0.2, 0.4)
         raise ValueError(f"unknown depth word {word!r}")
+
+    def last_room(self, within: np.ndarray | None = None) -> np.ndarray:
+        """``(H, W)`` float32: "the last room" of ``within`` (the region it qualifies, or
+        every possible cell): the room, a connected part of the possible cells off the
+        corridor, whose deepest cell is the deepest (rooms on both sides at that depth are
+        each one), and the far end of the corridor's part of ``within``. A room not yet seen
+        whole may be joined to unknown space: it is then that space too."""
+        region = self.possible if within is None else within & self.possible
+        far = self.depth_field("far", region)
+        rooms = region & ~self.corridor
+        labels, n = ndimage.label(rooms)
+        if n == 0:
+            return far
+        deepest = ndimage.maximum(self.depth, labels, index=np.arange(1, n + 1))
+        # (a few cells of slack: two rooms facing each other across the corridor)
+        last = np.flatnonzero(deepest >= deepest.max() - 3.0 / max(self.length, 1)) + 1
+        out = np.where(self.corridor, far, np.isin(labels, last))
+        return out.astype(np.float32)
 
     def hand_side(self, hand: str) -> str | None:
         """The side (top, bottom, left, right) on the ``hand`` ("left" / "right") of someone

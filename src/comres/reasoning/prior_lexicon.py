@@ -136,6 +136,10 @@ _add(("D:near",), "first few|first couple of|first couple|first ones")
 # "the first half of the corridor" is the nearer half, as "the second half" is the deep one
 _add(("D:front",), "first half|front half|former half")
 _add(("D:far",), "last few|last couple of|last couple|last ones")
+# one room: "the last room on the north side", "not the very last one" (the last room of the
+# place said: Layout.last_room)
+_add(("D:last", "T:rooms"), _combos("last|very last|end|very end", "room|office|lab|classroom"))
+_add(("D:last",), "last one|very last one")
 
 
 # the farther and the nearer half: "beyond the middle of the corridor", "before the middle"
