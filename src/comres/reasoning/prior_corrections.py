@@ -11,7 +11,7 @@ the bottom rooms"). docs/offline-reasoner.md (*Prior grounding*) documents each.
 
 from __future__ import annotations
 
-from comres.reasoning.prior_lexicon import names_place, sentence_start
+from comres.reasoning.prior_lexicon import names_place, sentence_end, sentence_start
 from comres.reasoning.prior_lexicon import word_kind as _kind
 
 __all__ = ["after_retraction", "hesitant_corrections", "is_place"]
@@ -163,11 +163,6 @@ _APOLOGIES: tuple[tuple[str, ...], ...] = (("my", "bad"), ("my", "mistake"), ("w
 _APOLOGIES += (("on", "second", "thought"), ("on", "second", "thoughts"))  # ("sorry": _last_cut)
 
 
-def sentence_end(words: list[str], k: int) -> int:
-    """The index of the "." or ";" that ends the sentence of ``words[k]`` (its length: none)."""
-    return next((j for j in range(k, len(words)) if words[j] in (".", ";")), len(words))
-
-
 def hesitant_corrections(words: list[str]) -> list[str]:
     """ "bottom offices, far end. Er, top offices.": a hesitation that opens a sentence before
     another place ("[the] <word> rooms / side / ...") is that sentence's "no" (read by
@@ -198,7 +193,7 @@ def hesitant_corrections(words: list[str]) -> list[str]:
             continue
         rest = out[k + 2 :]
         rest = rest[1:] if rest[:1] == ["the"] else rest
-        end = next((j for j in range(k, len(out)) if out[j] in (".", ";")), len(out))
+        end = sentence_end(out, k)
         sentence = out[k:end]
         also = bool(_ADDS & set(sentence)) or any(
             sentence[i : i + 2] == ["as", "well"] for i in range(len(sentence))

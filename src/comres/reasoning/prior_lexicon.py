@@ -16,6 +16,7 @@ __all__ = [
     "PLACE_KINDS",
     "PREPOSITIONS",
     "lex",
+    "sentence_end",
     "word_kind",
 ]
 
@@ -487,6 +488,12 @@ def sentence_start(words: list[str], k: int, ends: tuple[str, ...] = (".", ";"))
     """The index where the sentence (or, with ``ends`` holding ",", the clause) that
     ``words[k]`` stands in starts."""
     return max((i for i in range(k) if words[i] in ends), default=-1) + 1
+
+
+def sentence_end(words: list[str], k: int) -> int:
+    """The index of the "." or ";" that ends the sentence ``words[k]`` stands in (the length
+    of ``words`` without one)."""
+    return next((j for j in range(k, len(words)) if words[j] in (".", ";")), len(words))
 
 
 def lex(words: list[str]) -> list[str]:

@@ -14,6 +14,7 @@ from __future__ import annotations
 from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import names_place as _names_place_word
+from comres.reasoning.prior_lexicon import sentence_end
 from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_sequence import opens_region, sequence_words
 
@@ -355,7 +356,7 @@ def _conditional_first(words: list[str]) -> list[str]:
             continue
         # the condition's place, in its own sentence, comes first ("if you don't find it in
         # the bottom rooms, ..."); the consequent must name a place too
-        stop = next((j for j in range(neg + 1, len(out)) if out[j] in (".", ";")), len(out))
+        stop = sentence_end(out, neg + 1)
         place = next((j for j in range(neg + 1, stop) if _names_place_word(out[j])), None)
         first_break = next((j for j in range(neg + 1, stop) if out[j] in (",", "then")), stop)
         if place is None or place > first_break:

@@ -21,7 +21,7 @@ from comres.reasoning.prior_lexicon import MAX_PHRASE as _MAX_PHRASE
 from comres.reasoning.prior_lexicon import PHRASES as _PHRASES
 from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE
 from comres.reasoning.prior_lexicon import lex as _lex
-from comres.reasoning.prior_lexicon import names_place, sentence_start
+from comres.reasoning.prior_lexicon import names_place, sentence_end, sentence_start
 
 __all__ = ["story_breaks"]
 
@@ -105,7 +105,7 @@ def _sentence_turns(words: list[str], k: int) -> bool:
     """Whether the sentence around ``words[k]`` has a word that may turn it around ("The
     guard patrolled in the corridor all night and saw nothing")."""
     a = sentence_start(words, k)
-    b = next((i for i in range(k, len(words)) if words[i] in (".", ";")), len(words))
+    b = sentence_end(words, k)
     return any(x in _TURNS for x in words[a:b])
 
 

@@ -11,6 +11,7 @@ import re
 
 from comres.reasoning.prior_lexicon import PLACE_KINDS as _PLACE_KINDS
 from comres.reasoning.prior_lexicon import lex as _lex
+from comres.reasoning.prior_lexicon import sentence_end
 from comres.reasoning.prior_lexicon import word_kind as _kind
 from comres.reasoning.prior_rewrites import rewrite
 
@@ -168,6 +169,6 @@ def _colons(words: list[str]) -> list[str]:
             # done.", "corridor: maybe." keep their word with the place)
             out.append(",")
     for k in labels:
-        end = next((i for i in range(k, len(out)) if out[i] in (".", ";")), len(out))
+        end = sentence_end(out, k)
         out[k:end] = ["and" if w == "," else w for w in out[k:end]]
     return out
