@@ -160,12 +160,8 @@ IDIOMS: list[tuple[str, str]] = [
         "at the far end",
     ),
     (r"\bwell (short of|past|beyond|before|after|into)\b", r"\1"),
-    # "about two-thirds of the way down": past the middle; "the further two-thirds"
-    (
-        r"\b(?:about |roughly )?two[- ]thirds (?:of the way (?:down|along|in|into)|down|along)\b",
-        "past the middle",
-    ),
-    # ("the last two-thirds of the corridor": of that place)
+    # "the further two-thirds" ("two-thirds of the way down": prior_rewrites); "the last
+    # two-thirds of the corridor": of that place
     (
         r"\bthe (?:further|farther|last|back) two[- ]thirds of (the (?:top |bottom |north |south "
         r"|upper |lower )?(?:rooms|offices|labs|classrooms|corridor|hallway|hall|passage))\b",
@@ -192,11 +188,6 @@ IDIOMS: list[tuple[str, str]] = [
         r"\b(middle|end|back|front|half|part|deep|far|halfway|start|rear|centre|center) "
         r"(of|in|into|down) the ward\b",
         r"\1 \2 the building",
-    ),
-    # "the half by the entrance": the nearer half
-    (
-        r"\bthe half (?:by|near|at|next to|beside) the (?:entrance|lobby|start|front)\b",
-        "the nearer half",
     ),
     (r"\bthe robots'? (?:end|side)\b", "the near end"),  # "hall, the robots' end of it"
     # "was in all the north rooms this morning and would have spotted it": searched

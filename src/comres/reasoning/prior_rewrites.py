@@ -172,9 +172,9 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
         ),
         (r"\bsince (?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|yesterday)\b", " "),
         (r"\bdid (?:her|his|their|my|our|the) rounds? (?:through|in)\b", "searched"),
-        # "the half closest to the entrance", "the entrance side of the halfway mark"
+        # "the half closest to / by the entrance", "the entrance side of the halfway mark"
         (
-            r"\bthe half (?:closest|nearest|nearer|closer)(?: to)? the "
+            r"\bthe half (?:closest|nearest|nearer|closer|by|near|at|next to|beside)(?: to)? the "
             r"(?:entrance|start|lobby|front)\b",
             "the nearer half",
         ),
@@ -399,9 +399,11 @@ _REWRITES: list[tuple[re.Pattern[str], Any]] = [
             rf"\b{_SIDE}(?:ern)?\s+(rooms|offices|ones|side)\s+over\s+(?=(?:the\s+)?{_SIDE}(?:ern)?\b)",
             r"\1 \2 then ",
         ),
-        # "about two thirds of the way down": past the middle (a third: before it)
+        # "about two thirds of the way down", "two-thirds down": past the middle (a third:
+        # before it)
         (
-            r"\b(?:two thirds|2/3|three quarters|3/4) of the way(?: down| along| in)?\b",
+            r"\b(?:about |roughly )?(?:(?:two[- ]thirds|2/3|three quarters|3/4) of the way"
+            r"(?: down| along| in| into)?|two[- ]thirds (?:down|along))\b",
             "past the middle",
         ),
         (r"\b(?:one|a) third of the way(?: down| along| in)?\b", "before the middle"),
