@@ -154,9 +154,7 @@ def _last_cut(words: list[str]) -> int:
 
 #: what a hesitation that opens a sentence may stand before, and what makes it no correction
 _OPENERS = frozenset({"er", "err", "erm", "um", "umm", "uh", "uhh", "uhm", "hmm"})
-_NAMED = frozenset(
-    {"rooms", "offices", "labs", "corridor", "hall", "hallway", "side", "end", "ones", "wing"}
-)
+_NAMED = frozenset({"side", "end", "wing"})  # (besides any region type: "rooms", "ones")
 _ADDS = frozenset({"too", "also", "maybe", "perhaps", "possibly", "either"})
 _RANKING = frozenset({"more", "likelier", "less", "likely", "probably", "then", "than"})
 _APOLOGIES: tuple[tuple[str, ...], ...] = (("my", "bad"), ("my", "mistake"), ("whoops",))
