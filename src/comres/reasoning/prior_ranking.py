@@ -149,9 +149,9 @@ def settle_levels(alts: list[Alt]) -> None:
 
 def refine_hedged(alts: list[Alt]) -> list[Alt]:
     """ "The bottom rooms, maybe near the far end", "... and possibly deep", "..., but probably
-    at the far end": a hedged part that
-    names no region type of its own says where in the places before it (a plain "or" list)
-    the target more likely is, so it becomes each of them narrowed, ranked above it."""
+    at the far end": a hedged part that names no region type of its own says where in the
+    places before it (a plain "or" list; after "but probably", a side alone too) the target
+    more likely is, so it becomes each of them narrowed, ranked above it."""
     out: list[Alt] = []
     run_start = 0
     for alt in alts:
